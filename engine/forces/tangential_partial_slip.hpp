@@ -1,0 +1,59 @@
+// Tangential contact force of Eq. 6: a partial-slip (Mindlin-type) spring on the accumulated
+// tangential displacement ξ_s, saturating at Coulomb sliding μ|F_n|.
+//
+//   F_s = −μ |F_n| [1 − (1 − min(|ξ_s|, ξ_s,max)/ξ_s,max)^{3/2}] ξ̂_s,
+//   ξ_s,max = μ (2 − σ)/(2(1 − σ)) ξ_n.
+//
+// Choices written down (SPEC §2, §7):
+// - |F_n| is the normal contact force of Eq. 5 (Hertz + dashpot), not including van der
+//   Waals cohesion, as the paper's Eq. 6 reads. A tensile F_n (dashpot pulling) gives |F_n|.
+// - ξ_s is the time integral of the relative surface velocity at the contact point
+//   (rotations included). Each step it is first rotated into the current tangent plane
+//   (magnitude kept), then advanced by v_t dt.
+// - Beyond ξ_s,max the spring is "detached": |ξ_s| is held at ξ_s,max, so the force is
+//   μ|F_n| along −ξ̂_s and unloading on reversal starts from the saturated spring.
+// - The initial stiffness is (3/2) μ|F_n|/ξ_s,max = E√R̄√ξ_n · 2(1−σ)/(2−σ): for the
+//   elastic part of F_n it is ≈ 0.83 of the normal stiffness at σ = 0.29.
+#pragma once
+#include <cmath>
+
+#include "contact_geometry.hpp"
+
+namespace packsim {
+
+struct PartialSlipTangential {
+  double sliding_friction = 0.0;  // μ
+  double poisson_ratio = 0.0;     // σ
+
+  // ξ_s,max for an overlap ξ_n, m.
+  double slip_displacement(double overlap_m) const {
+    return sliding_friction * (2.0 - poisson_ratio) / (2.0 * (1.0 - poisson_ratio)) * overlap_m;
+  }
+
+  // Advances the history `xi_s` (m) over dt (s) and returns the force on i (N).
+  // `normal_force_abs` is |F_n| of Eq. 5 at this step.
+  Vec3 force(const ContactGeometry& g, double normal_force_abs, double dt_s, Vec3& xi_s) const {
+    // Keep the spring in the tangent plane as the contact rotates, magnitude preserved.
+    const double before = xi_s.norm();
+    xi_s -= xi_s.dot(g.normal) * g.normal;
+    const double after = xi_s.norm();
+    if (after > 0.0) xi_s *= before / after;
+    xi_s += g.tangential_velocity * dt_s;
+
+    const double s = xi_s.norm();
+    if (s == 0.0) return Vec3::Zero();
+    const double s_max = slip_displacement(g.overlap_m);
+    const double limit = sliding_friction * normal_force_abs;
+    const Vec3 direction = xi_s / s;
+    if (s >= s_max) {
+      // Gross sliding: the spring is detached and held at its saturation length
+      // (zero when ξ_n → 0), the force is Coulomb's along the accumulated slip.
+      xi_s = direction * s_max;
+      return -limit * direction;
+    }
+    const double u = 1.0 - s / s_max;
+    return -limit * (1.0 - u * std::sqrt(u)) * direction;
+  }
+};
+
+}  // namespace packsim

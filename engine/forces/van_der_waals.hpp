@@ -1,0 +1,59 @@
+// Van der Waals attraction of Eq. 8 (Hamaker, two spheres) and its flat-floor limit.
+//
+//   |F_v| = (H_a/6) 64 R_i³R_j³ (h+R_i+R_j) / [(h²+2R_i h+2R_j h)² (h²+2R_i h+2R_j h+4R_iR_j)²]
+//
+// evaluated at max(h, h_min): in contact and below h_min it keeps its h_min value (the
+// paper's minimum separation). Small-h limit H_a R̄/(6h²). Floor (R_j → ∞):
+// |F_v| = (2H_a/3) R_i³ / (h² (h + 2R_i)²). The force acts along −n̂_ij on i.
+// Validity: non-retarded Hamaker theory; h ≪ R for the small-h limit only.
+// A cut-off gap drops the force beyond it (a named physical choice, SPEC §2); the default
+// is the gap where |F_v| falls to a tolerance times the particle weight.
+#pragma once
+#include <algorithm>
+
+namespace packsim {
+
+struct VanDerWaals {
+  double hamaker_j = 0.0;         // H_a
+  double min_separation_m = 0.0;  // h_min
+  double cutoff_gap_m = 0.0;      // force is zero for h > cutoff
+
+  // |F_v| between spheres of radii Ri, Rj (m) at surface gap h (m), N; no cut-off applied.
+  double pair_magnitude(double ri, double rj, double gap_m) const {
+    const double h = std::max(gap_m, min_separation_m);
+    const double a = h * (h + 2.0 * ri + 2.0 * rj);
+    const double b = a + 4.0 * ri * rj;
+    const double r3 = ri * ri * ri * rj * rj * rj;
+    return (hamaker_j / 6.0) * 64.0 * r3 * (h + ri + rj) / (a * a * b * b);
+  }
+
+  // |F_v| between a sphere of radius Ri and the flat floor at gap h, N; no cut-off applied.
+  double floor_magnitude(double ri, double gap_m) const {
+    const double h = std::max(gap_m, min_separation_m);
+    const double s = h * (h + 2.0 * ri);
+    return (2.0 * hamaker_j / 3.0) * ri * ri * ri / (s * s);
+  }
+
+  // The same with the cut-off: zero beyond cutoff_gap_m.
+  double pair(double ri, double rj, double gap_m) const {
+    return gap_m > cutoff_gap_m ? 0.0 : pair_magnitude(ri, rj, gap_m);
+  }
+  double floor(double ri, double gap_m) const {
+    return gap_m > cutoff_gap_m ? 0.0 : floor_magnitude(ri, gap_m);
+  }
+
+  // Gap (m) at which the equal-sphere force falls to `force_n`, by bisection on the
+  // monotone Eq. 8; h_min if it is already below at h_min.
+  double gap_where_pair_force_is(double radius_m, double force_n) const {
+    double lo = min_separation_m, hi = min_separation_m;
+    if (pair_magnitude(radius_m, radius_m, lo) <= force_n) return lo;
+    while (pair_magnitude(radius_m, radius_m, hi) > force_n) hi *= 2.0;
+    for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (pair_magnitude(radius_m, radius_m, mid) > force_n ? lo : hi) = mid;
+    }
+    return hi;
+  }
+};
+
+}  // namespace packsim
