@@ -1,0 +1,202 @@
+// Reader of the engine's packing file (docs/interfaces.md §2), with the HDF5 C API.
+#include <hdf5.h>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "packstat/errors.hpp"
+#include "packstat/io.hpp"
+
+namespace packstat {
+namespace {
+
+// Owns one HDF5 identifier; closes it with the matching H5*close.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+struct Reader {
+  std::string file;
+  hid_t fid;
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(file + ": " + what); }
+
+  // Does every component of the absolute path exist? (H5Lexists on a path through a missing
+  // group is an error, so walk it.)
+  bool exists(const std::string& path) const {
+    std::size_t pos = 1;
+    while (true) {
+      const auto next = path.find('/', pos);
+      const std::string prefix = path.substr(0, next);
+      if (H5Lexists(fid, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+      if (next == std::string::npos) return true;
+      pos = next + 1;
+    }
+  }
+
+  // A floating-point dataset of shape (n) (cols == 0) or (n, cols); n = -1: any n.
+  std::vector<double> dataset(const std::string& path, long long n, int cols,
+                              std::size_t* rows_out = nullptr) const {
+    if (!exists(path)) fail("missing dataset " + path);
+    Handle ds(H5Dopen2(fid, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!ds.valid()) fail(path + " is not a dataset");
+    Handle type(H5Dget_type(ds.get()), H5Tclose);
+    const H5T_class_t cls = H5Tget_class(type.get());
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail("dataset " + path + " is not numeric");
+    Handle space(H5Dget_space(ds.get()), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    hsize_t dims[2] = {0, 0};
+    const int want_rank = cols == 0 ? 1 : 2;
+    if (rank != want_rank) {
+      std::ostringstream m;
+      m << "dataset " << path << " has rank " << rank << ", expected shape "
+        << (cols == 0 ? "(N)" : "(N," + std::to_string(cols) + ")");
+      fail(m.str());
+    }
+    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    if ((cols != 0 && dims[1] != static_cast<hsize_t>(cols)) ||
+        (n >= 0 && dims[0] != static_cast<hsize_t>(n))) {
+      std::ostringstream m;
+      m << "dataset " << path << " has shape (" << dims[0];
+      if (rank == 2) m << "," << dims[1];
+      m << "), expected (" << (n >= 0 ? std::to_string(n) : std::string("N"));
+      if (cols != 0) m << "," << cols;
+      m << ")";
+      fail(m.str());
+    }
+    std::vector<double> v(static_cast<std::size_t>(dims[0]) * (cols == 0 ? 1 : cols));
+    if (!v.empty() &&
+        H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+      fail("cannot read dataset " + path);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (!std::isfinite(v[k])) {
+        std::ostringstream m;
+        m << "dataset " << path << " holds a non-finite value (" << v[k] << ") at row "
+          << (cols == 0 ? k : k / cols);
+        fail(m.str());
+      }
+    }
+    if (rows_out) *rows_out = static_cast<std::size_t>(dims[0]);
+    return v;
+  }
+
+  bool has_attribute(const std::string& object, const std::string& name) const {
+    if (object != "/" && !exists(object)) return false;
+    return H5Aexists_by_name(fid, object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+  }
+
+  double attribute(const std::string& object, const std::string& name) const {
+    const std::string where = (object == "/" ? "" : object) + "@" + name;
+    if (object != "/" && !exists(object)) fail("missing group " + object + " (needed for " + where + ")");
+    if (!has_attribute(object, name)) fail("missing attribute " + where);
+    Handle a(H5Aopen_by_name(fid, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+             H5Aclose);
+    Handle type(H5Aget_type(a.get()), H5Tclose);
+    const H5T_class_t cls = H5Tget_class(type.get());
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail("attribute " + where + " is not numeric");
+    Handle space(H5Aget_space(a.get()), H5Sclose);
+    if (H5Sget_simple_extent_npoints(space.get()) != 1) fail("attribute " + where + " is not a scalar");
+    double v = 0.0;
+    if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v) < 0) fail("cannot read attribute " + where);
+    if (!std::isfinite(v)) fail("attribute " + where + " is not finite");
+    return v;
+  }
+
+  std::string string_attribute(const std::string& object, const std::string& name) const {
+    const std::string where = (object == "/" ? "" : object) + "@" + name;
+    Handle a(H5Aopen_by_name(fid, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+             H5Aclose);
+    Handle type(H5Aget_type(a.get()), H5Tclose);
+    if (H5Tget_class(type.get()) != H5T_STRING) fail("attribute " + where + " is not a string");
+    if (H5Tis_variable_str(type.get()) > 0) {
+      Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+      H5Tset_size(mem.get(), H5T_VARIABLE);
+      H5Tset_cset(mem.get(), H5Tget_cset(type.get()));  // ASCII or UTF-8: no conversion between them
+      char* s = nullptr;
+      if (H5Aread(a.get(), mem.get(), &s) < 0 || s == nullptr) fail("cannot read attribute " + where);
+      std::string out(s);
+      H5free_memory(s);
+      return out;
+    }
+    const std::size_t size = H5Tget_size(type.get());
+    std::string out(size, '\0');
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.get(), size);
+    H5Tset_cset(mem.get(), H5Tget_cset(type.get()));
+    if (H5Aread(a.get(), mem.get(), out.data()) < 0) fail("cannot read attribute " + where);
+    out.resize(out.find('\0') == std::string::npos ? out.size() : out.find('\0'));
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+  }
+};
+
+}  // namespace
+
+Packing read_hdf5_packing(const std::string& path, bool read_forces) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our messages, not the HDF5 error stack
+  {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw InputError(path + ": no such file (or not readable)");
+    std::fclose(f);
+  }
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file");
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw InputError(path + ": cannot open as HDF5");
+  Reader r{path, file.get()};
+
+  if (r.has_attribute("/", "format")) {
+    const std::string format = r.string_attribute("/", "format");
+    if (format != "finepack-packing")
+      r.fail("root attribute format is '" + format + "', expected 'finepack-packing'");
+  }
+  if (r.has_attribute("/", "format_version")) {
+    const double v = r.attribute("/", "format_version");
+    if (v != 1.0) r.fail("format_version " + std::to_string(v) + " is not supported (1 is)");
+  }
+
+  Packing p;
+  p.length_unit_m = 1.0;
+  std::size_t n = 0;
+  const auto pos = r.dataset("/particles/position", -1, 3, &n);
+  if (n == 0) r.fail("dataset /particles/position holds no particles");
+  p.radius = r.dataset("/particles/radius", static_cast<long long>(n), 0);
+  p.lx = r.attribute("/box", "length_x");
+  p.ly = r.attribute("/box", "length_y");
+  const double floor_z = r.has_attribute("/box", "floor_z") ? r.attribute("/box", "floor_z") : 0.0;
+  for (const char* axis : {"periodic_x", "periodic_y"}) {
+    if (r.has_attribute("/box", axis) && r.attribute("/box", axis) != 1.0)
+      r.fail(std::string("attribute /box@") + axis + " is 0: packstat needs a box periodic in x and y");
+  }
+  p.position.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    p.position[i] = Vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2] - floor_z);
+
+  if (read_forces) {
+    ForceSums f;
+    const auto N = static_cast<long long>(n);
+    f.weight = r.dataset("/particles/weight", N, 0);
+    f.vdw_net = r.dataset("/particles/vdw_force_net", N, 0);
+    f.vdw_sum = r.dataset("/particles/vdw_force_sum", N, 0);
+    f.contact_net = r.dataset("/particles/contact_force_net", N, 0);
+    f.contact_sum = r.dataset("/particles/contact_force_sum", N, 0);
+    p.forces = std::move(f);
+  }
+  wrap_lateral(p);
+  validate(p, path);
+  return p;
+}
+
+}  // namespace packstat
