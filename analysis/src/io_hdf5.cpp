@@ -1,8 +1,11 @@
 // Reader of the engine's packing file (docs/interfaces.md §2), with the HDF5 C API.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "packstat/errors.hpp"
@@ -77,7 +80,24 @@ struct Reader {
       m << ")";
       fail(m.str());
     }
-    std::vector<double> v(static_cast<std::size_t>(dims[0]) * (cols == 0 ? 1 : cols));
+    // Allocate only what the file can hold: a corrupt or hostile header may declare any shape
+    // (found by fuzz/fuzz_packing_reader: a (2^40, 3) dataset in a 12 kB file). Without filters
+    // the stored bytes must cover every element; a compressed dataset is trusted as declared.
+    const hsize_t per_row = static_cast<hsize_t>(cols == 0 ? 1 : cols) * H5Tget_size(type.get());
+    const hsize_t elements = dims[0] * static_cast<hsize_t>(cols == 0 ? 1 : cols);
+    {
+      Handle dcpl(H5Dget_create_plist(ds.get()), H5Pclose);
+      if (dims[0] != 0 &&
+          (dims[0] > std::numeric_limits<hsize_t>::max() / std::max<hsize_t>(per_row, 8) ||
+           (dcpl.valid() && H5Pget_nfilters(dcpl.get()) == 0 &&
+            H5Dget_storage_size(ds.get()) < dims[0] * per_row))) {
+        std::ostringstream m;
+        m << "dataset " << path << " declares " << dims[0] << " rows but the file does not hold them"
+          << " (truncated or corrupt file)";
+        fail(m.str());
+      }
+    }
+    std::vector<double> v(static_cast<std::size_t>(elements));
     if (!v.empty() &&
         H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
       fail("cannot read dataset " + path);
@@ -175,6 +195,14 @@ Packing read_hdf5_packing(const std::string& path, bool read_forces) {
   p.radius = r.dataset("/particles/radius", static_cast<long long>(n), 0);
   p.lx = r.attribute("/box", "length_x");
   p.ly = r.attribute("/box", "length_y");
+  // Named here: validate() below can only say "box lengths" (it also serves text packings).
+  for (const auto& [name, v] : {std::pair{"length_x", p.lx}, std::pair{"length_y", p.ly}}) {
+    if (!(v > 0.0)) {
+      std::ostringstream m;
+      m << "attribute /box@" << name << " is " << v << ", must be > 0";
+      r.fail(m.str());
+    }
+  }
   const double floor_z = r.has_attribute("/box", "floor_z") ? r.attribute("/box", "floor_z") : 0.0;
   for (const char* axis : {"periodic_x", "periodic_y"}) {
     if (r.has_attribute("/box", axis) && r.attribute("/box", axis) != 1.0)

@@ -1,0 +1,2 @@
+particles:
+  count: 1e9

@@ -1,0 +1,2 @@
+material:
+  density_kg_m3: .nan

@@ -1,0 +1,2 @@
+particles:
+  diameter_m: -1e-6

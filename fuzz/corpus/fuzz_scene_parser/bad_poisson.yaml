@@ -1,0 +1,2 @@
+material:
+  poisson_ratio: 0.5

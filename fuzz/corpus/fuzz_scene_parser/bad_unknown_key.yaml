@@ -1,0 +1,2 @@
+particles:
+  colour: red

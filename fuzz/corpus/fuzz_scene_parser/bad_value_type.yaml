@@ -1,0 +1,1 @@
+material: {density_kg_m3: [1, 2]}

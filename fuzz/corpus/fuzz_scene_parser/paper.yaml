@@ -1,0 +1,69 @@
+# The paper's scene (Yang, Zou & Yu, PRE 62, 3900, Table I): 1024 monosized spheres
+# poured under gravity into a 10 d x 10 d periodic column onto a floor.
+# Every key is documented in engine/README.md; units are SI and in the key's name.
+# Override any key from the command line: packsim run scenes/paper.yaml --set particles.diameter_m=1e-5
+
+material:
+  density_kg_m3: 2500.0        # rho
+  youngs_modulus_pa: 1.0e7     # Y
+  poisson_ratio: 0.29          # sigma (E = Y / (1 - sigma^2))
+  sliding_friction: 0.3        # mu (Eq. 6)
+  rolling_friction: 0.002      # mu_r, dimensionless; torque arm mu_r R_i (Eq. 7)
+  normal_damping_s: 2.0e-5     # gamma_n (Eq. 5)
+  hamaker_j: 6.5e-20           # H_a (Eq. 8)
+  min_separation_m: 1.0e-9     # h_min: vdW is held at its h_min value below this gap
+
+particles:
+  diameter_m: 1.0e-3           # d, 1e-6 .. 1e-3 in the paper
+  count: 1024                  # N
+
+box:
+  width_diameters: 10.0        # square cross-section L = width * d, periodic in x and y
+  floor: true                  # flat floor at z = 0 with the particles' material
+
+initial:
+  porosity: 0.94               # of the random loose column, height = N (pi/6) d^3 / ((1-eps) L^2)
+
+forces:                        # a force switched off is not in the hot loop at all
+  gravity: true                # m g along -z, g = 9.81 m/s^2
+  gravity_m_s2: 9.81
+  particle:
+    normal: true               # Hertz + dashpot, Eq. 5
+    tangential: true           # Eq. 6 (partial-slip spring capped at mu |F_n|)
+    rolling: true              # Eq. 7
+    van_der_waals: true        # Eq. 8
+  floor:
+    normal: true
+    tangential: true
+    rolling: true
+    van_der_waals: true
+  dashpot_tension: allow       # allow (Eq. 5 as printed: the dashpot may pull) | clip (F_n >= 0)
+
+van_der_waals:
+  cutoff_gap_m: auto           # gap beyond which F_v is dropped; auto = where |F_v| = tol * m g
+  cutoff_force_tolerance: 1.0e-3   # tol for the auto cut-off (fraction of the particle's weight)
+
+time_step:
+  value_s: auto                # auto = safety_factor * (smallest limit), or a number of seconds
+  safety_factor: 0.05
+
+integrator:
+  scheme: explicit             # explicit: the paper's (velocity Verlet, synchronised velocities)
+
+neighbour:
+  skin_diameters: 0.1          # Verlet skin; list reach = d + vdW cut-off + skin
+
+end:                           # "at rest" definition: see engine/README.md
+  window_s: auto               # auto = 5 sqrt(d/g)
+  displacement_tolerance_diameters: 1.0e-3   # max displacement of any particle over the window
+  speed_tolerance: 1.0e-3      # and max speed < tol * sqrt(g d) at the window's end
+  max_time_s: 5.0              # cap on simulated time; the run records why it stopped
+
+output:
+  snapshot_times_s: []         # positions and radii stored at these simulated times (Fig. 2)
+  timeseries_interval_s: auto  # auto = window_s / 20
+
+run:
+  seed: 1                      # initial positions; same seed, build and threads -> same bits
+  threads: 1                   # OpenMP threads (packsim --threads overrides)
+  progress_interval_wall_s: 10.0

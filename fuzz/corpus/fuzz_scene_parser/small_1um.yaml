@@ -1,0 +1,5 @@
+particles:
+  diameter_m: 1.0e-6
+  count: 64
+run:
+  seed: 3
