@@ -1,6 +1,7 @@
 # Fine-particle packing: the packsim DEM engine, the packstat analysis tool, their tests.
 cmake_minimum_required(VERSION 3.20)
-project(finepack VERSION 0.1.0 LANGUAGES CXX)
+# C is enabled only because FindHDF5 (COMPONENTS C) test-compiles a C file.
+project(finepack VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,0 +1,29 @@
+"""Fig. 3: contact network (centre-to-centre bonds within c = 1.005) of a central sphere, per size."""
+import re
+
+import numpy as np
+import pandas as pd
+
+from plotlib import no_data, plt, save, size_label, start
+
+start(snakemake)
+dirs = list(snakemake.input.analyses)
+fig = plt.figure(figsize=(3 * len(dirs), 3.2))
+for k, adir in enumerate(dirs, 1):
+    d_um = float(re.search(r"d_um~([0-9.]+)", adir).group(1))
+    net = pd.read_csv(f"{adir}/contact_network.csv")
+    ax = fig.add_subplot(1, len(dirs), k, projection="3d")
+    if net.empty:
+        no_data(ax)
+    for _, b in net.iterrows():
+        ax.plot([b["xi_d"], b["xj_d"]], [b["yi_d"], b["yj_d"]], [b["zi_d"], b["zj_d"]],
+                color="k", lw=0.6)
+    if len(net):
+        pts = np.unique(np.vstack([net[["xi_d", "yi_d", "zi_d"]].to_numpy(),
+                                   net[["xj_d", "yj_d", "zj_d"]].to_numpy()]), axis=0)
+        ax.scatter(pts[:, 0], pts[:, 1], pts[:, 2], s=2, color="C3")
+    ax.set_title(size_label(d_um), fontsize=9)
+    ax.set_xlabel("x / d")
+    ax.set_ylabel("y / d")
+    ax.set_zlabel("z / d")
+save(fig, snakemake.output)

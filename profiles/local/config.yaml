@@ -1,0 +1,14 @@
+# Local default profile (Snakemake 7):
+#   snakemake --profile profiles/local --config study=studies/quick.yaml
+# Threads per job come from here, never from a study. N = 1024 packings parallelise better
+# across runs than inside one, so each run gets one thread and runs share the cores.
+cores: all
+printshellcmds: true
+rerun-incomplete: true
+show-failed-logs: true
+set-threads:
+  - simulate_packing=1
+  - analyse_packing=1
+set-resources:
+  - simulate_packing:mem_mb=2000
+  - analyse_packing:mem_mb=1000

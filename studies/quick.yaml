@@ -1,0 +1,56 @@
+# The quick study: what CI runs (target: under 15 minutes on 2 cores).
+# One coarse size, where gravity dominates, and one fine size, where van der Waals is
+# already ~20 m g at contact (SPEC §5); N = 1024 as in the paper. Sizes and seeds are
+# tentative until the engine's speed is measured (see docs/workflow.md).
+name: quick
+description: >
+  Smoke reproduction: 1000 µm and 100 µm spheres, one seed each, the paper's scene,
+  checked against Table II.
+scene: scenes/paper.yaml
+
+grid:
+  diameters_um: [1000, 100]
+  seeds: [1]
+
+overrides: {}              # any scene key, e.g. forces.dashpot_tension: clip
+
+overrides_by_size:         # Fig. 2 snapshots, spaced on the column's free-fall time (SPEC §5)
+  - d_um: 1000
+    set:
+      output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]
+
+analysis:
+  sample: slab
+  floor_margin_d: 2.0
+  surface_margin_d: 2.0
+  contact_separation: 1.005
+  critical_separations: [1.005, 1.02, 1.05]
+
+figures:
+  snapshots: {d_um: 1000, seed: 1}
+  contact_network: {diameters_um: [1000, 100], seed: 1}
+  force_ratio_statistic: mean
+
+reference:
+  checks:
+    # The paper states no uncertainty for Table II. Porosity of one N = 1024 packing scatters
+    # from seed to seed by about 0.01 (finite-size estimate for ~700 particles in the central
+    # slab); the paper's value is itself one packing, sampled with internal spheres rather than
+    # our slab, which can shift porosity by a comparable amount. Tolerance = 3 x 0.01.
+    - quantity: porosity
+      tolerance:
+        abs: 0.03
+        seed_spread_factor: 3
+        source: >-
+          estimate, not measured: 3 x 0.01, the expected one-seed scatter of porosity for
+          N = 1024 (paper gives no uncertainty); widened to 3 x the measured seed spread if larger
+    # Mean coordination at c = 1.005: the per-particle distribution has a width of ~1.2, so
+    # the sample mean of ~700 particles is good to ~0.05, but packing-to-packing variation and
+    # the sample definition make ~0.1 a defensible one-seed scatter. Tolerance = 3 x 0.1.
+    - quantity: coordination_mean
+      tolerance:
+        abs: 0.3
+        seed_spread_factor: 3
+        source: >-
+          estimate, not measured: 3 x 0.1, the expected one-seed scatter of mean coordination
+          for N = 1024 (paper gives no uncertainty); widened to 3 x the measured seed spread if larger

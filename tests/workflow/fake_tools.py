@@ -1,0 +1,285 @@
+#!/usr/bin/python3
+"""TEST ONLY: stand-ins for packsim and packstat that write files in the layouts of
+docs/interfaces.md, with synthetic (not simulated!) numbers, so that the workflow can be
+exercised end to end before, or without, the real tools.
+
+    fake_tools.py packsim run SCENE.yaml -o OUT.h5 [--set k=v ...] [--threads N]
+    fake_tools.py packstat PACKING.h5 -o OUTDIR [--critical-separations 1.001,1.005 ...]
+    fake_tools.py install DIR      # writes DIR/packsim and DIR/packstat wrapper scripts
+
+Synthetic porosity and coordination follow the paper's Table II (interpolated in log d) plus
+seeded noise, so checks against the paper pass on them; nothing here is physics.
+"""
+import argparse
+import math
+import os
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+import h5py
+import numpy as np
+import yaml
+
+TABLE2_D = np.array([1, 2, 5, 10, 20, 50, 100, 200, 1000], dtype=float)
+TABLE2_EPS = np.array([0.835, 0.783, 0.674, 0.580, 0.539, 0.457, 0.409, 0.387, 0.378])
+TABLE2_CN = np.array([2.13, 2.26, 3.13, 4.18, 4.17, 5.25, 5.57, 5.78, 5.98])
+
+
+def table2_like(d_um):
+    x = np.log10(TABLE2_D)
+    lx = math.log10(d_um)
+    return float(np.interp(lx, x, TABLE2_EPS)), float(np.interp(lx, x, TABLE2_CN))
+
+
+def _set_path(tree, dotted, value):
+    keys = dotted.split(".")
+    for k in keys[:-1]:
+        tree = tree.setdefault(k, {})
+    tree[keys[-1]] = value
+
+
+def _get(tree, dotted, default=None):
+    for k in dotted.split("."):
+        if not isinstance(tree, dict) or k not in tree:
+            return default
+        tree = tree[k]
+    return tree
+
+
+def write_packing(out, scene, threads=1, command_line="fake"):
+    """A packing HDF5 file per docs/interfaces.md §2 (synthetic contents)."""
+    d = float(_get(scene, "particles.diameter_m", 1e-3))
+    n = int(_get(scene, "particles.count", 1024))
+    seed = int(_get(scene, "run.seed", 1))
+    width = float(_get(scene, "box.width_diameters", 10.0))
+    rho = float(_get(scene, "material.density_kg_m3", 2500.0))
+    d_um = d * 1e6
+    eps, _ = table2_like(d_um)
+    rng = np.random.default_rng(seed * 7919 + int(d_um * 1000))
+    L = width * d
+    height = n * (math.pi / 6) * d ** 3 / ((1 - eps) * L * L)
+    pos = np.column_stack([rng.uniform(0, L, n), rng.uniform(0, L, n),
+                           rng.uniform(d / 2, height, n)])
+    radius = np.full(n, d / 2)
+    weight = (4 / 3) * math.pi * (d / 2) ** 3 * rho * 9.81 * np.ones(n)
+    # van der Waals over weight at contact ~ 2e5 (d / 1 µm)^-2 (SPEC §5), lognormal spread.
+    scale = 2.1e5 * d_um ** -2
+    vdw_sum = weight * scale * rng.lognormal(0.5, 0.5, n)
+    vdw_net = vdw_sum * rng.uniform(0.05, 0.9, n)
+    c_sum = vdw_sum + weight * rng.lognormal(0.0, 1.0, n)
+    c_net = np.abs(vdw_net + weight * rng.normal(1.0, 0.3, n))
+    m = 3 * n
+    ci = rng.integers(0, n - 1, m)
+    cj = np.minimum(ci + 1 + rng.integers(0, 5, m), n - 1)
+    ci[:20] = np.arange(20)
+    cj[:20] = -1
+    nf = rng.normal(0, 1, (m, 3)) * weight[0]
+    tf = rng.normal(0, 0.3, (m, 3)) * weight[0]
+    times = np.linspace(0, 0.3, 31)
+    snaps = _get(scene, "output.snapshot_times_s", []) or []
+    resolved = yaml.safe_dump(scene, sort_keys=False)
+    tmp = Path(str(out) + ".tmp")
+    with h5py.File(tmp, "w") as f:
+        f.attrs["format"] = "finepack-packing"
+        f.attrs["format_version"] = 1
+        p = f.create_group("particles")
+        p["position"] = pos
+        p["velocity"] = np.zeros((n, 3))
+        p["angular_velocity"] = np.zeros((n, 3))
+        p["radius"] = radius
+        p["weight"] = weight
+        p["vdw_force_net"] = vdw_net
+        p["vdw_force_sum"] = vdw_sum
+        p["contact_force_net"] = c_net
+        p["contact_force_sum"] = c_sum
+        c = f.create_group("contacts")
+        c["i"] = ci.astype(np.int64)
+        c["j"] = cj.astype(np.int64)
+        c["normal_force"] = nf
+        c["tangential_force"] = tf
+        b = f.create_group("box")
+        b.attrs.update({"length_x": L, "length_y": L, "floor_z": 0.0,
+                        "periodic_x": 1, "periodic_y": 1})
+        t = f.create_group("timeseries")
+        t["time"] = times
+        t["kinetic_energy"] = 1e-3 * np.exp(-times / 0.05)
+        t["max_speed"] = np.exp(-times / 0.05)
+        t["contacts"] = np.linspace(0, 3 * n, len(times)).astype(np.int64)
+        s = f.create_group("snapshots")
+        top = 89 * d
+        for k, ts in enumerate(snaps):
+            frac = min(1.0, float(ts) / 0.3)
+            z0 = rng.uniform(d / 2, top, n)
+            g = s.create_group(f"{k:04d}")
+            g["position"] = np.column_stack([pos[:, 0], pos[:, 1], z0 + frac * (pos[:, 2] - z0)])
+            g["radius"] = radius
+            g.attrs["time"] = float(ts)
+        sc = f.create_group("scene")
+        sc.attrs["given"] = resolved
+        sc.attrs["resolved"] = resolved
+        pr = f.create_group("provenance")
+        pr.attrs.update({
+            "version": "0.0.0-fake", "git_revision": "fake", "compiler": "none",
+            "cxx_flags": "", "threads": threads, "wall_time_s": 0.01, "steps": 1000,
+            "simulated_time_s": 0.3, "time_step_s": 3e-4,
+            "time_step_limits": "fake: 1.0e-3\n", "integrator": "fake",
+            "stop_reason": "settled", "particle_steps_per_s": 1e8,
+            "command_line": command_line, "state_hash": f"{seed:016x}"})
+    os.replace(tmp, out)
+    Path(out).with_suffix(".vtp").write_text('<?xml version="1.0"?>\n<VTKFile type="PolyData"/>\n')
+
+
+def packsim(argv):
+    ap = argparse.ArgumentParser(prog="packsim")
+    ap.add_argument("command", choices=["run"])
+    ap.add_argument("scene")
+    ap.add_argument("-o", required=True)
+    ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--quiet", action="store_true")
+    a = ap.parse_args(argv)
+    scene = yaml.safe_load(Path(a.scene).read_text())
+    for item in a.set:
+        key, _, value = item.partition("=")
+        if not value:
+            print(f"packsim: --set {item}: expected key=value", file=sys.stderr)
+            return 2
+        _set_path(scene, key, yaml.safe_load(value))
+    print(f"fake packsim: writing {a.o}", file=sys.stderr)
+    write_packing(a.o, scene, a.threads, " ".join(["packsim", *argv]))
+    return 0
+
+
+def _hist_pdf(values, lo, hi, width):
+    edges = np.arange(lo, hi + width / 2, width)
+    h, e = np.histogram(values, bins=edges, density=True)
+    return 0.5 * (e[1:] + e[:-1]), h
+
+
+def write_analysis(outdir, packing, seps, contact_sep):
+    """A packstat output folder per docs/interfaces.md §4 (synthetic contents)."""
+    with h5py.File(packing, "r") as f:
+        r = f["particles/radius"][...]
+        pos = f["particles/position"][...]
+        w = f["particles/weight"][...]
+        ratios = {"chi_v": f["particles/vdw_force_net"][...] / w,
+                  "chi_v_prime": f["particles/vdw_force_sum"][...] / w,
+                  "chi_c": f["particles/contact_force_net"][...] / w,
+                  "chi_c_prime": f["particles/contact_force_sum"][...] / w}
+        seed = int(f["provenance"].attrs["state_hash"], 16)
+    d = 2 * float(r.mean())
+    d_um = d * 1e6
+    rng = np.random.default_rng(seed * 31 + int(d_um * 1000))
+    eps, cn = table2_like(d_um)
+    eps += rng.normal(0, 0.005)
+    cn += rng.normal(0, 0.05)
+    n = len(r)
+    out = Path(outdir)
+    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=out.name + ".tmp"))
+    summary = {"n_particles": n, "n_sample": int(0.7 * n), "sample": "slab", "porosity": eps,
+               "surface_z_d": float(pos[:, 2].max() / d), "diameter_m": d,
+               "coordination_mean": cn}
+    for c in seps:
+        summary[f"coordination_mean_c{c:g}"] = cn * (1 + 2.0 * (c - contact_sep) * (1 - eps) ** 2)
+    for k, v in ratios.items():
+        summary[f"{k}_mean"] = float(v.mean())
+    summary["log10_chi_v_mean"] = float(np.log10(ratios["chi_v"]).mean())
+    summary["log10_chi_c_mean"] = float(np.log10(ratios["chi_c"]).mean())
+    with open(tmp / "summary.csv", "w") as fh:
+        fh.write(",".join(summary) + "\n")
+        fh.write(",".join(f"{v:.10g}" if isinstance(v, float) else str(v) for v in summary.values()) + "\n")
+    z = np.arange(0.05, 60, 0.1)
+    prof = np.where(z < pos[:, 2].max() / d, 1 - eps, 0.0)
+    np.savetxt(tmp / "porosity_profile.csv", np.column_stack([z, prof]), delimiter=",",
+               header="z_d,solid_fraction", comments="", fmt="%.6g")
+    rr = np.arange(0.01, 5.0, 0.02)
+    sharp = 1.0 + 2.0 * (1 - eps)
+    g = np.where(rr < 1, 0, 1 + sharp * np.exp(-(rr - 1) / 0.05) + 0.3 * np.exp(-((rr - 2) / 0.1) ** 2)
+                 + 0.3 * (d_um >= 100) * np.exp(-((rr - 1.73) / 0.05) ** 2))
+    g = g * (1 + rng.normal(0, 0.02, len(rr)))
+    nwithin = np.cumsum(g * 4 * np.pi * rr ** 2 * 0.02 * 6 * (1 - eps) / np.pi)
+    np.savetxt(tmp / "rdf.csv", np.column_stack([rr, g, nwithin]), delimiter=",",
+               header="r_d,g,n_within", comments="", fmt="%.6g")
+    th = np.arange(0.5, 180, 1.0)
+    p = np.exp(-((th - 60) / 5) ** 2) + (d_um >= 100) * 0.4 * np.exp(-((th - 120) / 8) ** 2) \
+        + 0.2 * np.sin(np.radians(th)) * (th > 55)
+    p /= p.sum()
+    np.savetxt(tmp / "angles.csv", np.column_stack([th, p]), delimiter=",",
+               header="theta_deg,pdf", comments="", fmt="%.6g")
+    with open(tmp / "coordination.csv", "w") as fh:
+        fh.write("c,coordination,count,fraction\n")
+        for c in seps:
+            mean = summary[f"coordination_mean_c{c:g}"]
+            k = rng.poisson(mean, int(0.7 * n))
+            for cnum in range(0, 13):
+                cnt = int((k == cnum).sum())
+                fh.write(f"{c:g},{cnum},{cnt},{cnt / len(k):.6g}\n")
+    with open(tmp / "force_ratios.csv", "w") as fh:
+        fh.write("id,chi_v,chi_v_prime,chi_c,chi_c_prime\n")
+        for i in range(n):
+            fh.write(f"{i}," + ",".join(f"{ratios[k][i]:.6g}" for k in ratios) + "\n")
+    with open(tmp / "force_ratio_pdf.csv", "w") as fh:
+        fh.write("quantity,log10_chi,pdf\n")
+        for k, v in ratios.items():
+            x, h = _hist_pdf(np.log10(v), math.floor(np.log10(v).min()), math.ceil(np.log10(v).max()), 0.1)
+            for a, b in zip(x, h):
+                fh.write(f"{k},{a:.4g},{b:.6g}\n")
+    with open(tmp / "contact_network.csv", "w") as fh:
+        fh.write("i,j,xi_d,yi_d,zi_d,xj_d,yj_d,zj_d\n")
+        centre = np.array([5.0, 5.0, 0.5 * pos[:, 2].max() / d])
+        near = np.where(np.linalg.norm(pos / d - centre, axis=1) < 4)[0]
+        for a in near[:200]:
+            b = near[(np.abs(near - a) < 4) & (near != a)][:2]
+            for bb in b:
+                pi, pj = pos[a] / d, pos[bb] / d
+                fh.write(f"{a},{bb}," + ",".join(f"{v:.5g}" for v in (*pi, *pj)) + "\n")
+    if out.exists():
+        shutil.rmtree(out)
+    os.replace(tmp, out)
+
+
+def packstat(argv):
+    ap = argparse.ArgumentParser(prog="packstat")
+    ap.add_argument("packing")
+    ap.add_argument("-o", required=True)
+    ap.add_argument("--sample", default="slab")
+    ap.add_argument("--floor-margin-d", type=float, default=2)
+    ap.add_argument("--surface-margin-d", type=float, default=2)
+    ap.add_argument("--critical-separations", default="1.005")
+    ap.add_argument("--contact-separation", type=float, default=1.005)
+    a = ap.parse_args(argv)
+    seps = [float(c) for c in a.critical_separations.split(",")]
+    write_analysis(a.o, a.packing, seps, a.contact_separation)
+    return 0
+
+
+def install(directory):
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    me = Path(__file__).resolve()
+    for tool in ("packsim", "packstat"):
+        exe = directory / tool
+        exe.write_text(f'#!/bin/sh\nexec /usr/bin/python3 "{me}" {tool} "$@"\n')
+        exe.chmod(0o755)
+    return directory / "packsim", directory / "packstat"
+
+
+def main(argv):
+    if not argv:
+        print(__doc__, file=sys.stderr)
+        return 2
+    if argv[0] == "packsim":
+        return packsim(argv[1:])
+    if argv[0] == "packstat":
+        return packstat(argv[1:])
+    if argv[0] == "install":
+        install(argv[1])
+        return 0
+    print(f"unknown tool {argv[0]}", file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

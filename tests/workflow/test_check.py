@@ -1,0 +1,100 @@
+"""The reference check on synthetic aggregates: passes, breaches, missing values, spread."""
+import math
+
+import pandas as pd
+import pytest
+
+import checklib
+
+TABLE2 = pd.DataFrame({"d_um": [100, 1000], "porosity": [0.409, 0.378],
+                       "coordination_mean": [5.57, 5.98], "source": "paper"})
+COARSE = pd.DataFrame({"name": ["random_dense", "random_loose"], "porosity": [0.36, 0.40],
+                       "source": "lit"})
+TOL = {"abs": 0.03, "source": "test tolerance, 3 x 0.01"}
+
+
+def by_size(eps100, eps1000, std=float("nan"), n=1):
+    return pd.DataFrame({"d_um": [100.0, 1000.0], "n_seeds": [n, n],
+                         "porosity_mean": [eps100, eps1000], "porosity_std": [std, std],
+                         "coordination_mean_mean": [5.6, 5.9],
+                         "coordination_mean_std": [std, std]})
+
+
+def test_within_tolerance_passes():
+    t = checklib.compare(by_size(0.41, 0.39), TABLE2, COARSE, [{"quantity": "porosity", "tolerance": TOL}])
+    assert list(t["verdict"]) == ["pass", "pass"]
+    assert checklib.passed(t)
+    assert t["difference"].iloc[1] == pytest.approx(0.012)
+
+
+def test_breach_fails_and_says_so():
+    t = checklib.compare(by_size(0.50, 0.39), TABLE2, COARSE, [{"quantity": "porosity", "tolerance": TOL}])
+    assert list(t["verdict"]) == ["FAIL", "pass"]
+    assert not checklib.passed(t)
+    s = checklib.statement(t)
+    assert "DISAGREES" in s and "porosity at 100 µm" in s
+    md = checklib.to_markdown(t)
+    assert "| FAIL |" in md and "test tolerance, 3 x 0.01" in md
+
+
+def test_edge_of_tolerance():
+    t = checklib.compare(by_size(0.409 + 0.0299, 0.378 - 0.0301), TABLE2, COARSE,
+                         [{"quantity": "porosity", "tolerance": TOL}])
+    assert list(t["verdict"]) == ["pass", "FAIL"]
+
+
+def test_missing_value_or_reference_fails():
+    bs = by_size(float("nan"), 0.38)
+    t = checklib.compare(bs, TABLE2, COARSE, [{"quantity": "porosity", "tolerance": TOL}])
+    assert t["verdict"].iloc[0] == "FAIL (no value)"
+    bs = pd.concat([bs, pd.DataFrame({"d_um": [3.0], "n_seeds": [1], "porosity_mean": [0.7]})])
+    t = checklib.compare(bs, TABLE2, COARSE, [{"quantity": "porosity", "d_um": [3], "tolerance": TOL}])
+    assert t["verdict"].iloc[0] == "FAIL (no reference)"
+    assert not checklib.passed(checklib.compare(bs.iloc[:0], TABLE2, COARSE, []))
+
+
+def test_seed_spread_widens_but_never_narrows():
+    spec = {**TOL, "seed_spread_factor": 3}
+    assert checklib.tolerance_for(spec, 0.001, 3) == 0.03
+    assert checklib.tolerance_for(spec, 0.02, 3) == pytest.approx(3 * 0.02 * math.sqrt(4 / 3))
+    assert checklib.tolerance_for(spec, float("nan"), 1) == 0.03
+    t = checklib.compare(by_size(0.409 + 0.05, 0.378, std=0.02, n=3), TABLE2, COARSE,
+                         [{"quantity": "porosity", "tolerance": spec}])
+    assert t["verdict"].iloc[0] == "pass"
+
+
+def test_coarse_limits():
+    checks = [{"quantity": "porosity", "against": "coarse_limits", "d_um": [1000],
+               "tolerance": {"abs": 0.01, "source": "test tolerance 0.01"}}]
+    ok = checklib.compare(by_size(0.41, 0.385), TABLE2, COARSE, checks)
+    assert ok["verdict"].iloc[0] == "pass" and ok["difference"].iloc[0] == 0
+    bad = checklib.compare(by_size(0.41, 0.42), TABLE2, COARSE, checks)
+    assert bad["verdict"].iloc[0] == "FAIL"
+    assert bad["difference"].iloc[0] == pytest.approx(0.02)
+
+
+def test_coordination_check():
+    t = checklib.compare(by_size(0.41, 0.38), TABLE2, COARSE,
+                         [{"quantity": "coordination_mean", "tolerance": {"abs": 0.05, "source": "test 0.05 tolerance"}}])
+    assert list(t["verdict"]) == ["pass", "FAIL"]
+
+
+def test_unsettled_runs_fail():
+    runs = pd.DataFrame({"d_um": [100.0, 1000.0], "seed": [1, 1],
+                         "prov_stop_reason": ["max_time", "settled"]})
+    rows = checklib.settled_rows(runs)
+    assert len(rows) == 1 and rows["verdict"].iloc[0] == "FAIL" and rows["d_um"].iloc[0] == 100
+    assert "max_time, not settled" in checklib.statement(rows)
+
+
+def test_table_survives_a_csv_round_trip(tmp_path):
+    t = checklib.compare(by_size(0.41, 0.39), TABLE2, COARSE, [
+        {"quantity": "porosity", "tolerance": TOL},
+        {"quantity": "porosity", "against": "coarse_limits", "d_um": [1000], "tolerance": TOL}])
+    t = pd.concat([checklib.settled_rows(pd.DataFrame({"d_um": [100.0], "seed": [2],
+                                                        "prov_stop_reason": ["max_time"]})), t])
+    t.to_csv(tmp_path / "c.csv", index=False)
+    back = pd.read_csv(tmp_path / "c.csv")
+    md = checklib.to_markdown(back)
+    assert "| 0.41 |" in md and "0.36–0.4" in md and "max_time" in md
+    assert not checklib.passed(back)

@@ -1,0 +1,77 @@
+# Over the runs of a study: per-run and per-size tables, Table II beside the paper's,
+# and the Eq. 10 and Eq. 13 fits.
+# Light rules: on a cluster they run on the submitting host.
+localrules:
+    aggregate_study,
+    tabulate_table2,
+    fit_eq10,
+    fit_eq13,
+
+
+rule aggregate_study:
+    input:
+        analyses=run_file("analysis"),
+        packings=run_file("packing.h5"),
+    output:
+        runs=f"{RESULTS}/aggregate/runs.csv",
+        by_size=f"{RESULTS}/aggregate/summary_by_size.csv",
+        rdf=f"{RESULTS}/aggregate/rdf_by_size.csv",
+        angles=f"{RESULTS}/aggregate/angles_by_size.csv",
+        coordination=f"{RESULTS}/aggregate/coordination_by_size.csv",
+        force_ratio_pdf=f"{RESULTS}/aggregate/force_ratio_pdf_by_size.csv",
+        profile=f"{RESULTS}/aggregate/porosity_profile_by_size.csv",
+        provenance=f"{RESULTS}/aggregate/provenance.yaml",
+    log:
+        f"{LOGS}/aggregate/aggregate_study.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/aggregate_study.py"
+
+
+rule tabulate_table2:
+    input:
+        by_size=f"{RESULTS}/aggregate/summary_by_size.csv",
+        paper="paper/reference/table2.csv",
+    output:
+        csv=f"{RESULTS}/tables/table2.csv",
+        md=f"{RESULTS}/tables/table2.md",
+    log:
+        f"{LOGS}/tables/table2.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/tabulate_table2.py"
+
+
+rule fit_eq10:
+    input:
+        runs=f"{RESULTS}/aggregate/runs.csv",
+        paper="paper/reference/eq10.csv",
+    output:
+        f"{RESULTS}/fits/eq10.csv",
+    params:
+        separations=STUDY["analysis"]["critical_separations"],
+        contact_separation=STUDY["analysis"]["contact_separation"],
+    log:
+        f"{LOGS}/fits/eq10.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/fit_eq10.py"
+
+
+rule fit_eq13:
+    input:
+        runs=f"{RESULTS}/aggregate/runs.csv",
+        paper="paper/reference/eq13.csv",
+    output:
+        f"{RESULTS}/fits/eq13.csv",
+    params:
+        statistic=STUDY["figures"]["force_ratio_statistic"],
+    log:
+        f"{LOGS}/fits/eq13.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/fit_eq13.py"

@@ -1,0 +1,48 @@
+"""Per-run and per-size tables of a study from packstat outputs and packsim provenance."""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+import aggregatelib as agg
+
+sys.stderr = open(snakemake.log[0], "w")
+analyses = list(snakemake.input.analyses)
+packings = list(snakemake.input.packings)
+
+runs = agg.run_table(analyses, packings)
+# Geometric means of the force ratios over the sample (Fig. 12 / Eq. 13 may use them).
+for adir in analyses:
+    d_um, seed = agg.run_of(adir)
+    path = Path(adir) / "force_ratios.csv"
+    ratios = pd.read_csv(path) if path.is_file() else pd.DataFrame()
+    row = (runs["d_um"] == d_um) & (runs["seed"] == seed)
+    for q in ("chi_v", "chi_v_prime", "chi_c", "chi_c_prime"):
+        vals = ratios[q].to_numpy(float) if q in ratios else np.array([])
+        vals = vals[np.isfinite(vals) & (vals > 0)]
+        runs.loc[row, f"{q}_geomean"] = float(np.exp(np.log(vals).mean())) if len(vals) else np.nan
+runs.to_csv(snakemake.output.runs, index=False)
+agg.by_size(runs).to_csv(snakemake.output.by_size, index=False)
+print(f"{len(runs)} runs, sizes {sorted(runs['d_um'].unique())}", file=sys.stderr)
+
+agg.curves_by_size(analyses, "rdf.csv", ["r_d"], ["g", "n_within"]).to_csv(snakemake.output.rdf, index=False)
+agg.curves_by_size(analyses, "angles.csv", ["theta_deg"], ["pdf"], fill_value=0.0).to_csv(
+    snakemake.output.angles, index=False)
+agg.curves_by_size(analyses, "coordination.csv", ["c", "coordination"], ["fraction"],
+                   fill_value=0.0).to_csv(snakemake.output.coordination, index=False)
+agg.curves_by_size(analyses, "force_ratio_pdf.csv", ["quantity", "log10_chi"], ["pdf"],
+                   fill_value=0.0).to_csv(snakemake.output.force_ratio_pdf, index=False)
+agg.curves_by_size(analyses, "porosity_profile.csv", ["z_d"], ["solid_fraction"]).to_csv(
+    snakemake.output.profile, index=False)
+
+# Settings and code version of every run, as the packing files record them.
+provenance = {}
+for packing in packings:
+    d_um, seed = agg.run_of(packing)
+    prov, scene = agg.read_provenance(packing)
+    provenance[f"d_um~{d_um:g}/seed~{seed}"] = {"provenance": prov,
+                                                "scene_resolved": scene.get("resolved", "")}
+with open(snakemake.output.provenance, "w") as fh:
+    yaml.safe_dump(provenance, fh, sort_keys=True, allow_unicode=True)

@@ -1,0 +1,143 @@
+"""The reference check: a study's per-size means against the paper's numbers.
+
+Each check of the study names a quantity (porosity, coordination_mean), what to compare with
+(the paper's Table II value at the same size, or the coarse random-packing limits), the sizes,
+and a tolerance with its source. A row passes when |mean - reference| <= tolerance
+(for the coarse limits: when the mean lies within [dense - tol, loose + tol]).
+A missing value or reference is a failure, never a silent pass.
+"""
+import math
+
+import pandas as pd
+
+COLUMNS = ["quantity", "against", "d_um", "value", "seed_std", "n_seeds", "reference",
+           "difference", "tolerance", "verdict", "tolerance_source"]
+
+
+def _size_key(d):
+    return f"{float(d):g}"
+
+
+def tolerance_for(spec, std, n):
+    """abs, or max(abs, k s sqrt(1 + 1/n)) when a seed-spread factor k is given."""
+    tol = float(spec["abs"])
+    k = spec.get("seed_spread_factor")
+    if k is not None and n and n > 1 and std is not None and math.isfinite(std):
+        tol = max(tol, float(k) * float(std) * math.sqrt(1.0 + 1.0 / n))
+    return tol
+
+
+def compare(by_size, table2, coarse, checks):
+    """Rows of the check table (a DataFrame with COLUMNS)."""
+    by_size = by_size.assign(_key=by_size["d_um"].map(_size_key)).set_index("_key")
+    table2 = table2.assign(_key=table2["d_um"].map(_size_key)).set_index("_key")
+    limits = dict(zip(coarse["name"], coarse["porosity"]))
+    rows = []
+    for check in checks:
+        q = check["quantity"]
+        against = check.get("against", "table2")
+        if check.get("d_um"):
+            sizes = [_size_key(d) for d in check["d_um"]]
+        elif against == "table2":
+            sizes = [k for k in by_size.index if k in table2.index]
+        else:
+            sizes = list(by_size.index)
+        for key in sizes:
+            have = key in by_size.index and f"{q}_mean" in by_size.columns
+            value = float(by_size.at[key, f"{q}_mean"]) if have else math.nan
+            std = float(by_size.at[key, f"{q}_std"]) if have and f"{q}_std" in by_size.columns else math.nan
+            n = int(by_size.at[key, "n_seeds"]) if key in by_size.index else 0
+            tol = tolerance_for(check["tolerance"], std, n)
+            if against == "table2":
+                ref = float(table2.at[key, q]) if key in table2.index else math.nan
+                reference = ref
+                diff = value - ref
+                ok = abs(diff) <= tol
+            else:
+                lo, hi = float(limits["random_dense"]), float(limits["random_loose"])
+                reference = f"{lo:g}–{hi:g}"
+                diff = 0.0 if lo <= value <= hi else (value - lo if value < lo else value - hi)
+                ok = lo - tol <= value <= hi + tol
+            if not math.isfinite(value):
+                verdict = "FAIL (no value)"
+            elif against == "table2" and not math.isfinite(reference):
+                verdict = "FAIL (no reference)"
+            else:
+                verdict = "pass" if ok else "FAIL"
+            rows.append({"quantity": q, "against": against, "d_um": float(key), "value": value,
+                         "seed_std": std, "n_seeds": n, "reference": reference,
+                         "difference": diff, "tolerance": tol, "verdict": verdict,
+                         "tolerance_source": check["tolerance"]["source"]})
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def settled_rows(runs):
+    """One row per run that did not come to rest: its numbers are not a packing at rest."""
+    rows = []
+    for _, r in runs.iterrows():
+        reason = r.get("prov_stop_reason")
+        if reason != "settled":
+            rows.append({"quantity": f"stop reason (seed {int(r['seed'])})", "against": "settled",
+                         "d_um": float(r["d_um"]), "value": str(reason), "seed_std": math.nan,
+                         "n_seeds": 1, "reference": "settled", "difference": math.nan,
+                         "tolerance": math.nan, "verdict": "FAIL",
+                         "tolerance_source": "reference.require_settled: a run must end at rest "
+                                             "(packsim provenance stop_reason)"})
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def passed(table):
+    return bool(len(table)) and bool((table["verdict"] == "pass").all())
+
+
+def _fmt(v, digits=4):
+    if isinstance(v, str):
+        try:
+            v = float(v)
+        except ValueError:
+            return v
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "—"
+    if isinstance(v, float):
+        return f"{v:.{digits}g}"
+    return str(v)
+
+
+def to_markdown(table):
+    """The check table as Markdown (sources as numbered notes below it)."""
+    sources = list(dict.fromkeys(table["tolerance_source"]))
+    head = ["quantity", "d (µm)", "value", "seed std", "seeds", "reference", "difference",
+            "tolerance", "verdict", "source"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for _, r in table.iterrows():
+        suffix = {"table2": "", "coarse_limits": " (coarse limits)"}.get(r["against"], "")
+        cells = [r["quantity"] + suffix,
+                 _fmt(r["d_um"]), _fmt(r["value"]), _fmt(r["seed_std"], 2), str(r["n_seeds"]),
+                 _fmt(r["reference"]), _fmt(r["difference"], 3), _fmt(r["tolerance"], 3),
+                 r["verdict"], f"[{sources.index(r['tolerance_source']) + 1}]"]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    for i, s in enumerate(sources, 1):
+        lines.append(f"[{i}] {s}  ")
+    return "\n".join(lines) + "\n"
+
+
+def statement(table):
+    """A plain sentence or two: where we agree with the paper and where we do not."""
+    if table.empty:
+        return "No quantity was checked against the paper.\n"
+    def item(r):
+        what = str(r["quantity"]).replace("_", " ")
+        ref = r["reference"] if isinstance(r["reference"], str) else _fmt(r["reference"])
+        if r["against"] == "settled":
+            return f"{what} at {_fmt(r['d_um'])} µm is {r['value']}, not settled"
+        return f"{what} at {_fmt(r['d_um'])} µm ({_fmt(r['value'])} against {ref}, tolerance {_fmt(r['tolerance'], 3)})"
+    good = [item(r) for _, r in table.iterrows() if r["verdict"] == "pass"]
+    bad = [item(r) + f": {r['verdict']}" for _, r in table.iterrows() if r["verdict"] != "pass"]
+    out = []
+    if bad:
+        out.append(f"The study DISAGREES with the paper on {len(bad)} of {len(table)} checked values: "
+                   + "; ".join(bad) + ".")
+    if good:
+        out.append(f"{'It' if bad else 'The study'} agrees within tolerance on {len(good)} of {len(table)}: " + "; ".join(good) + ".")
+    return " ".join(out) + "\n"

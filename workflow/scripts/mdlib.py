@@ -1,0 +1,24 @@
+"""Small Markdown helpers for generated report parts (numbers always come from data)."""
+import math
+
+
+def fmt(value, digits=3, std=None):
+    """A number for a table: '—' when missing, 'mean ± std' when a spread is given."""
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "—"
+    if isinstance(value, str):
+        return value
+    value = float(value)
+    if value.is_integer() and abs(value) < 1e7:
+        text = str(int(value))
+    else:
+        text = f"{value:.{digits}g}"
+    if std is not None and isinstance(std, float) and math.isfinite(std):
+        text += f" ± {std:.1g}"
+    return text
+
+
+def table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,160 @@
+"""Reading, validating and expanding a study YAML (used by workflow/rules/common.smk and tests).
+
+A study is checked against workflow/schemas/study.schema.yaml and then for consistency
+(sizes named in overrides, figures and checks must be in the grid). Every problem is reported
+as `<key path>: <message>`, all at once, before any job is scheduled.
+"""
+import math
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+
+class StudyError(Exception):
+    """A study file that cannot be run; the message names the offending keys."""
+
+
+def _key_path(error):
+    parts = [str(p) for p in error.absolute_path]
+    return ".".join(parts) if parts else "(top level)"
+
+
+def _fill_defaults(instance, schema):
+    """Insert the schema's `default`s into `instance`, recursing into objects and arrays."""
+    if not isinstance(instance, dict):
+        return
+    for key, sub in schema.get("properties", {}).items():
+        if key not in instance and "default" in sub:
+            instance[key] = yaml.safe_load(yaml.safe_dump(sub["default"]))
+        if key in instance:
+            if sub.get("type") == "object":
+                _fill_defaults(instance[key], sub)
+            elif sub.get("type") == "array" and isinstance(instance[key], list):
+                for item in instance[key]:
+                    _fill_defaults(item, sub.get("items", {}))
+
+
+def schema_errors(study, schema):
+    """Messages `key.path: problem` for every schema violation (empty if valid)."""
+    validator = jsonschema.Draft7Validator(schema)
+    messages = []
+    for error in sorted(validator.iter_errors(study), key=lambda e: list(map(str, e.absolute_path))):
+        where = _key_path(error)
+        if error.validator == "not":
+            what = "must not set particles.diameter_m, run.seed or run.threads (the grid and the profile own them)"
+        elif error.validator == "additionalProperties":
+            what = error.message.replace("Additional properties are not allowed", "unknown key")
+        else:
+            what = error.message
+        messages.append(f"{where}: {what}")
+    return messages
+
+
+def _same_size(a, b):
+    return math.isclose(float(a), float(b), rel_tol=1e-9)
+
+
+def consistency_errors(study, root="."):
+    """Cross-key problems the schema cannot express."""
+    messages = []
+    sizes = study["grid"]["diameters_um"]
+    seeds = study["grid"]["seeds"]
+
+    def in_grid(d):
+        return any(_same_size(d, s) for s in sizes)
+
+    if not (Path(root) / study["scene"]).is_file():
+        messages.append(f"scene: file {study['scene']} not found")
+    for i, entry in enumerate(study.get("overrides_by_size", [])):
+        if not in_grid(entry["d_um"]):
+            messages.append(f"overrides_by_size.{i}.d_um: {entry['d_um']} is not in grid.diameters_um")
+    figs = study.get("figures", {})
+    snap = figs.get("snapshots", {})
+    if "d_um" in snap and not in_grid(snap["d_um"]):
+        messages.append(f"figures.snapshots.d_um: {snap['d_um']} is not in grid.diameters_um")
+    if "seed" in snap and snap["seed"] not in seeds:
+        messages.append(f"figures.snapshots.seed: {snap['seed']} is not in grid.seeds")
+    net = figs.get("contact_network", {})
+    for i, d in enumerate(net.get("diameters_um", [])):
+        if not in_grid(d):
+            messages.append(f"figures.contact_network.diameters_um.{i}: {d} is not in grid.diameters_um")
+    if "seed" in net and net["seed"] not in seeds:
+        messages.append(f"figures.contact_network.seed: {net['seed']} is not in grid.seeds")
+    analysis = study.get("analysis", {})
+    if "contact_separation" in analysis and "critical_separations" in analysis:
+        if not any(math.isclose(analysis["contact_separation"], c) for c in analysis["critical_separations"]):
+            messages.append("analysis.critical_separations: must include analysis.contact_separation")
+    for i, check in enumerate(study["reference"]["checks"]):
+        for j, d in enumerate(check.get("d_um", [])):
+            if not in_grid(d):
+                messages.append(f"reference.checks.{i}.d_um.{j}: {d} is not in grid.diameters_um")
+        if check.get("against") == "coarse_limits" and check["quantity"] != "porosity":
+            messages.append(f"reference.checks.{i}.against: coarse_limits applies to porosity only")
+    return messages
+
+
+def load_study(path, schema_path, root="."):
+    """Read, validate and default-fill a study; raise StudyError naming every bad key."""
+    path = Path(path)
+    if not path.is_file():
+        raise StudyError(f"study file {path} not found")
+    try:
+        study = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise StudyError(f"study {path}: not valid YAML: {err}") from None
+    if not isinstance(study, dict):
+        raise StudyError(f"study {path}: expected a mapping at the top level")
+    schema = yaml.safe_load(Path(schema_path).read_text())
+    messages = schema_errors(study, schema)
+    if not messages:
+        _fill_defaults(study, schema)
+        messages = consistency_errors(study, root)
+    if messages:
+        raise StudyError(f"study {path} is not valid:\n  " + "\n  ".join(messages))
+    return study
+
+
+def format_size(d_um):
+    """The wildcard spelling of a size in µm: 1000, 50, 2.5."""
+    return f"{float(d_um):g}"
+
+
+def yaml_value(value):
+    """A Python value as the one-line YAML text packsim --set parses."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, (int, str)) and not isinstance(value, bool):
+        return str(value)
+    return yaml.safe_dump(value, default_flow_style=True).strip()
+
+
+def scene_settings(study, d_um):
+    """Ordered {key.path: value} of the study's overrides for one size (size-specific last)."""
+    settings = dict(study.get("overrides", {}))
+    for entry in study.get("overrides_by_size", []):
+        if _same_size(entry["d_um"], d_um):
+            settings.update(entry["set"])
+    return settings
+
+
+def set_arguments(study, d_um, seed):
+    """The packsim --set key=value strings for one run (diameter and seed first)."""
+    args = [f"particles.diameter_m={float(d_um) * 1e-6:.6e}", f"run.seed={int(seed)}"]
+    args += [f"{k}={yaml_value(v)}" for k, v in scene_settings(study, d_um).items()]
+    return args
+
+
+def analysis_arguments(study):
+    """The packstat options for every run of a study."""
+    a = study["analysis"]
+    seps = ",".join(f"{c:g}" for c in a["critical_separations"])
+    return [
+        "--sample", a["sample"],
+        "--floor-margin-d", f"{a['floor_margin_d']:g}",
+        "--surface-margin-d", f"{a['surface_margin_d']:g}",
+        "--critical-separations", seps,
+        "--contact-separation", f"{a['contact_separation']:g}",
+    ]
