@@ -3,3 +3,5 @@ include(GoogleTest)
 foreach(part IN LISTS FINEPACK_PARTS)
   add_subdirectory(${part})
 endforeach()
+# The workflow's Python tests (schema, check logic, fits, a whole run on fake tools).
+add_subdirectory(workflow)

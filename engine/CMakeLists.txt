@@ -1,0 +1,24 @@
+# packsim: the DEM engine library (packsim_core) and its command line (packsim).
+add_library(packsim_core STATIC
+  scene.cpp
+  resolve.cpp
+  time_step.cpp
+  initial_state.cpp
+  neighbour_list.cpp
+  interactions.cpp
+  integrator.cpp
+  simulation.cpp
+  output_hdf5.cpp
+  input_hdf5.cpp
+  output_vtp.cpp)
+target_include_directories(packsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(packsim_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE yaml-cpp ${HDF5_C_LIBRARIES})
+target_include_directories(packsim_core PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(packsim_core PRIVATE ${HDF5_C_DEFINITIONS})
+
+add_executable(packsim main.cpp)
+target_link_libraries(packsim PRIVATE packsim_core)
+# sqrt without the errno check (a NaN test and a branch after every square root in the
+# contact loop). IEEE results are unchanged; this is not -ffast-math.
+target_compile_options(packsim_core PRIVATE -fno-math-errno)

@@ -1,0 +1,68 @@
+// Random sequential insertion of the initial column (see initial_state.hpp).
+#include "initial_state.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "random.hpp"
+
+namespace packsim {
+
+double column_height_m(const Scene& s) {
+  const double d = s.diameter_m, L = s.width_diameters * d;
+  return static_cast<double>(s.count) * (M_PI / 6.0) * d * d * d / ((1.0 - s.initial_porosity) * L * L);
+}
+
+Particles initial_column(const Scene& s) {
+  const double d = s.diameter_m, R = 0.5 * d, L = s.width_diameters * d;
+  const double H = column_height_m(s);
+  if (H < d) throw SceneError("scene: initial.porosity: the column is lower than one diameter");
+  const auto n = static_cast<std::size_t>(s.count);
+
+  // A uniform grid of cells of side >= d makes each check look at 27 cells only.
+  const int nxy = std::max(1, static_cast<int>(std::floor(L / d)));
+  const int nz = std::max(1, static_cast<int>(std::floor(H / d)));
+  const double cxy = L / nxy, cz = H / nz;
+  std::vector<std::vector<std::int32_t>> cells(static_cast<std::size_t>(nxy) * nxy * nz);
+  auto cell_of = [&](int ix, int iy, int iz) -> std::vector<std::int32_t>& {
+    return cells[(static_cast<std::size_t>(iz) * nxy + iy) * nxy + ix];
+  };
+
+  std::mt19937_64 rng(s.seed);
+  Particles p;
+  const std::size_t max_tries = 1000 * n + 100000;
+  std::size_t tries = 0;
+  while (p.size() < n) {
+    if (++tries > max_tries)
+      throw SceneError("scene: initial.porosity: could not insert " + std::to_string(n) +
+                       " non-overlapping spheres (placed " + std::to_string(p.size()) + ")");
+    const Vec3 x(uniform01(rng) * L, uniform01(rng) * L, R + uniform01(rng) * (H - 2.0 * R));
+    const int ix = std::min(nxy - 1, static_cast<int>(x.x() / cxy));
+    const int iy = std::min(nxy - 1, static_cast<int>(x.y() / cxy));
+    const int iz = std::min(nz - 1, static_cast<int>(x.z() / cz));
+    bool free = true;
+    for (int dz = -1; dz <= 1 && free; ++dz) {
+      const int jz = iz + dz;
+      if (jz < 0 || jz >= nz) continue;
+      for (int dy = -1; dy <= 1 && free; ++dy)
+        for (int dx = -1; dx <= 1 && free; ++dx) {
+          const int jx = ((ix + dx) % nxy + nxy) % nxy, jy = ((iy + dy) % nxy + nxy) % nxy;
+          for (std::int32_t k : cell_of(jx, jy, jz)) {
+            Vec3 r = x - p.position[k];
+            r.x() -= L * std::round(r.x() / L);  // minimum image in x and y
+            r.y() -= L * std::round(r.y() / L);
+            if (r.squaredNorm() < d * d) {
+              free = false;
+              break;
+            }
+          }
+        }
+    }
+    if (!free) continue;
+    cell_of(ix, iy, iz).push_back(static_cast<std::int32_t>(p.size()));
+    p.add(x, R, s.material.density_kg_m3);
+  }
+  return p;
+}
+
+}  // namespace packsim

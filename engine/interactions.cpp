@@ -1,0 +1,281 @@
+// Force kernels: every combination of laws instantiated once (see interactions.hpp).
+#include "interactions.hpp"
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace packsim {
+
+unsigned law_flags(const ForceSwitches& on, bool clip, bool present) {
+  if (!present) return 0u;
+  unsigned f = 0u;
+  if (on.normal) f |= kNormal;
+  // Tangential and rolling friction scale with |F_n|: without the normal law they vanish.
+  if (on.normal && on.tangential) f |= kTangential;
+  if (on.normal && on.rolling) f |= kRolling;
+  if (on.van_der_waals) f |= kVanDerWaals;
+  if (on.normal && clip) f |= kClipTension;
+  return f;
+}
+
+Laws make_laws(const Scene& s) {
+  const Material& m = s.material;
+  Laws l;
+  l.hertz = HertzDashpot{m.contact_modulus_pa(), m.normal_damping_s, s.dashpot_clip};
+  l.tangential = PartialSlipTangential{m.sliding_friction, m.poisson_ratio};
+  l.rolling = RollingFriction{m.rolling_friction};
+  l.vdw = VanDerWaals{m.hamaker_j, m.min_separation_m, s.vdw_cutoff_gap_m.value_or(0.0)};
+  return l;
+}
+
+namespace {
+
+// Velocity part of the geometry (needed only in contact).
+inline void fill_velocities(ContactGeometry& g, const Vec3& vi, const Vec3& vj, const Vec3& wi,
+                            const Vec3& wj, bool floor) {
+  g.relative_velocity = vi - vj;
+  g.normal_velocity = g.relative_velocity.dot(g.normal);
+  const Vec3 spin = floor ? Vec3(g.radius_i_m * wi) : Vec3(g.radius_i_m * wi + g.radius_j_m * wj);
+  g.tangential_velocity = g.relative_velocity - g.normal_velocity * g.normal - spin.cross(g.normal);
+}
+
+// The laws of F for one pair whose geometry is complete (velocities filled if in contact).
+template <unsigned F, bool Floor>
+inline PairForces evaluate(const Laws& laws, const HertzDashpot& hertz, const ContactGeometry& g,
+                           Vec3& xi, double dt) {
+  PairForces r;
+  r.overlap_m = g.overlap_m;
+  if (g.overlap_m > 0.0) {
+    r.contact = true;
+    if constexpr ((F & kNormal) != 0u) {
+      const HertzDashpot::Result n = hertz.force(g);
+      r.normal = n.total_n * g.normal;
+      r.normal_abs = std::abs(n.total_n);
+      if constexpr ((F & kTangential) != 0u) r.tangential = laws.tangential.force(g, r.normal_abs, dt, xi);
+    }
+  } else {
+    xi.setZero();  // separated: the history is erased
+  }
+  if constexpr ((F & kVanDerWaals) != 0u) {
+    const double mag = Floor ? laws.vdw.floor(g.radius_i_m, g.gap_m)
+                             : laws.vdw.pair(g.radius_i_m, g.radius_j_m, g.gap_m);
+    r.vdw = -mag * g.normal;
+  }
+  return r;
+}
+
+template <unsigned F>
+HertzDashpot kernel_hertz(const Laws& laws) {
+  // A local copy with the clip switch a constant: the compiler folds the branch away.
+  return HertzDashpot{laws.hertz.contact_modulus_pa, laws.hertz.damping_s, (F & kClipTension) != 0u};
+}
+
+// flatten: inline the force laws and the geometry into the loop (GCC otherwise keeps
+// PartialSlipTangential::force out of line, half of the run time).
+template <unsigned F>
+[[gnu::flatten]] void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairOut* out,
+                      ForceStats& stats, int threads) {
+  const HertzDashpot hertz = kernel_hertz<F>(laws);
+  const Particles& p = *in.particles;
+  const Vec3* x = p.position.data();
+  const double* R = p.radius.data();
+  const Vec3* v = in.velocity;
+  const Vec3* w = in.angular_velocity;
+  const std::int32_t* pi = list.i.data();
+  const std::int32_t* pj = list.j.data();
+  const double* shx = list.shift_x.data();
+  const double* shy = list.shift_y.data();
+  Vec3* hist = list.history.data();
+  const double cutoff = (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
+  const double dt = in.dt_history;
+  const std::int64_t np = static_cast<std::int64_t>(list.size());
+  double max_ov = 0.0;
+  std::int64_t contacts = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_ov) reduction(+ : contacts) \
+    num_threads(threads) if (threads > 1)
+  for (std::int64_t k = 0; k < np; ++k) {
+    const std::int32_t a = pi[k], b = pj[k];
+    Vec3 r = x[a] - x[b];
+    r.x() += shx[k];
+    r.y() += shy[k];
+    const double dist2 = r.squaredNorm();
+    const double rsum = R[a] + R[b], range = rsum + cutoff;
+    if (!(dist2 <= range * range)) {  // beyond every law's range (or not finite)
+      out[k].force.setZero();
+      out[k].n_cross_fs.setZero();
+      out[k].rolling = 0.0;
+      hist[k].setZero();
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    ContactGeometry g;
+    g.normal = r * (1.0 / dist);
+    g.overlap_m = rsum - dist;  // from the difference vector: no cancellation of positions
+    g.gap_m = -g.overlap_m;
+    g.radius_i_m = R[a];
+    g.radius_j_m = R[b];
+    g.effective_radius_m = R[a] * R[b] / rsum;
+    g.effective_mass_kg = 0.0;  // no law uses m*; left out of the hot loop (diagnostics fill it)
+    if (g.overlap_m > 0.0) {
+      fill_velocities(g, v[a], v[b], w[a], w[b], false);
+      ++contacts;
+      max_ov = std::max(max_ov, g.overlap_m / std::min(R[a], R[b]));
+    } else {
+      g.relative_velocity.setZero();
+      g.normal_velocity = 0.0;
+      g.tangential_velocity.setZero();
+    }
+    const PairForces f = evaluate<F, false>(laws, hertz, g, hist[k], dt);
+    out[k].force = f.normal + f.tangential + f.vdw;
+    out[k].n_cross_fs = g.normal.cross(f.tangential);
+    out[k].rolling = (F & kRolling) != 0u ? f.normal_abs : 0.0;
+  }
+  stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
+  stats.contacts += contacts;
+}
+
+template <unsigned F>
+[[gnu::flatten]] void sum_kernel_impl(const Laws& laws, const ForceInputs& in, const PairList& list, const PairOut* out,
+                     std::vector<Vec3>& floor_history, Particles& p, ForceStats& stats, int threads) {
+  const HertzDashpot hertz = kernel_hertz<F>(laws);
+  const Vec3* x = p.position.data();
+  const double* R = p.radius.data();
+  const double* mass = p.mass.data();
+  const Vec3* v = in.velocity;
+  const Vec3* w = in.angular_velocity;
+  const std::int32_t* start = list.start.data();
+  const std::int32_t* middle = list.middle.data();
+  const std::int32_t* entry = list.entry.data();
+  Vec3* fhist = floor_history.data();
+  const Vec3 gravity = in.gravity;
+  const double cutoff = (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
+  const double mu_r = laws.rolling.rolling_friction;
+  const double dt = in.dt_history;
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  double max_ov = 0.0;
+  std::int64_t contacts = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_ov) reduction(+ : contacts) \
+    num_threads(threads) if (threads > 1)
+  for (std::int64_t a = 0; a < n; ++a) {
+    Vec3 f = Vec3::Zero(), nxfs = Vec3::Zero();
+    double roll = 0.0;
+    // The particle's pairs in increasing pair order: the same sum for any thread count.
+    // First those where it is j (force −F), then those where it is i (+F).
+    for (std::int32_t q = start[a]; q < middle[a]; ++q) {
+      const PairOut& o = out[entry[q]];
+      f -= o.force;
+      nxfs += o.n_cross_fs;
+      roll += o.rolling;
+    }
+    for (std::int32_t q = middle[a]; q < start[a + 1]; ++q) {
+      const PairOut& o = out[entry[q]];
+      f += o.force;
+      nxfs += o.n_cross_fs;
+      roll += o.rolling;
+    }
+    if constexpr ((F & (kNormal | kVanDerWaals)) != 0u) {
+      const double gap = x[a].z() - R[a];  // floor at z = 0
+      if (gap <= cutoff) {
+        ContactGeometry g;
+        g.normal = Vec3::UnitZ();
+        g.overlap_m = -gap;
+        g.gap_m = gap;
+        g.radius_i_m = R[a];
+        g.radius_j_m = kInfinity;
+        g.effective_radius_m = R[a];
+        g.effective_mass_kg = mass[a];
+        if (g.overlap_m > 0.0) {
+          fill_velocities(g, v[a], Vec3::Zero(), w[a], Vec3::Zero(), true);
+          ++contacts;
+          max_ov = std::max(max_ov, g.overlap_m / R[a]);
+        } else {
+          g.relative_velocity.setZero();
+          g.normal_velocity = 0.0;
+          g.tangential_velocity.setZero();
+        }
+        const PairForces pf = evaluate<F, true>(laws, hertz, g, fhist[a], dt);
+        f += pf.normal + pf.tangential + pf.vdw;
+        nxfs += g.normal.cross(pf.tangential);
+        if constexpr ((F & kRolling) != 0u) roll += pf.normal_abs;
+      } else {
+        fhist[a].setZero();
+      }
+    }
+    f += mass[a] * gravity;
+    p.force[a] = f;
+    p.torque[a] = -R[a] * nxfs;
+    p.rolling_torque[a] = mu_r * R[a] * roll;
+  }
+  stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
+  stats.contacts += contacts;
+}
+
+template <std::size_t... I>
+constexpr std::array<PairKernel, sizeof...(I)> pair_table(std::index_sequence<I...>) {
+  return {&pair_kernel_impl<I>...};
+}
+template <std::size_t... I>
+constexpr std::array<SumKernel, sizeof...(I)> sum_table(std::index_sequence<I...>) {
+  return {&sum_kernel_impl<I>...};
+}
+
+using EvalFn = PairForces (*)(const Laws&, const HertzDashpot&, const ContactGeometry&, Vec3&, double);
+template <bool Floor, std::size_t... I>
+constexpr std::array<EvalFn, sizeof...(I)> eval_table(std::index_sequence<I...>) {
+  return {&evaluate<I, Floor>...};
+}
+
+}  // namespace
+
+PairKernel pair_kernel(unsigned flags) {
+  static constexpr auto table = pair_table(std::make_index_sequence<kAllLaws>{});
+  return table.at(flags);
+}
+
+SumKernel sum_kernel(unsigned floor_flags) {
+  static constexpr auto table = sum_table(std::make_index_sequence<kAllLaws>{});
+  return table.at(floor_flags);
+}
+
+PairForces pair_forces(unsigned flags, bool floor, const Laws& laws, const ContactGeometry& g,
+                       Vec3& history, double dt) {
+  static constexpr auto pairs = eval_table<false>(std::make_index_sequence<kAllLaws>{});
+  static constexpr auto floors = eval_table<true>(std::make_index_sequence<kAllLaws>{});
+  const HertzDashpot hertz{laws.hertz.contact_modulus_pa, laws.hertz.damping_s, (flags & kClipTension) != 0u};
+  return (floor ? floors : pairs).at(flags)(laws, hertz, g, history, dt);
+}
+
+ContactGeometry pair_geometry(const Particles& p, const Vec3* v, const Vec3* w, std::int32_t a,
+                              std::int32_t b, double shift_x, double shift_y) {
+  Vec3 r = p.position[a] - p.position[b];
+  r.x() += shift_x;
+  r.y() += shift_y;
+  const double dist = r.norm();
+  const double rsum = p.radius[a] + p.radius[b];
+  ContactGeometry g;
+  g.normal = r / dist;
+  g.overlap_m = rsum - dist;
+  g.gap_m = -g.overlap_m;
+  g.radius_i_m = p.radius[a];
+  g.radius_j_m = p.radius[b];
+  g.effective_radius_m = p.radius[a] * p.radius[b] / rsum;
+  g.effective_mass_kg = p.mass[a] * p.mass[b] / (p.mass[a] + p.mass[b]);
+  fill_velocities(g, v[a], v[b], w[a], w[b], false);
+  return g;
+}
+
+ContactGeometry floor_geometry(const Particles& p, const Vec3* v, const Vec3* w, std::int32_t a) {
+  ContactGeometry g;
+  g.normal = Vec3::UnitZ();
+  g.gap_m = p.position[a].z() - p.radius[a];
+  g.overlap_m = -g.gap_m;
+  g.radius_i_m = p.radius[a];
+  g.radius_j_m = kInfinity;
+  g.effective_radius_m = p.radius[a];
+  g.effective_mass_kg = p.mass[a];
+  fill_velocities(g, v[a], Vec3::Zero(), w[a], Vec3::Zero(), true);
+  return g;
+}
+
+}  // namespace packsim

@@ -1,0 +1,101 @@
+// Force composition: the force laws of a run, chosen once, and the per-pair / per-floor kernels.
+//
+// Which laws act is a set of compile-time flags. Every combination is instantiated once
+// (interactions.cpp) and the run picks its kernels through function pointers at start, so
+// the hot loops carry no branch on scene switches: a law that is off is not in the code.
+//
+// Forces on particle i from j (or from the floor, j = floor: R_j = ∞, R̄ = R_i, m* = m_i):
+//   F_c = F_n n̂ + F_s        (F_n of Eq. 5, signed; F_s of Eq. 6)
+//   F_v = −|F_v| n̂           (Eq. 8 at max(h, h_min), zero beyond the cut-off gap)
+//   T_i = (−R_i n̂) × F_s,  T_j = (R_j n̂) × (−F_s) = −R_j n̂ × F_s
+//   rolling (Eq. 7): each contact adds μ_r R_i |F_n| to the particle's brake magnitude.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>  // cross products
+
+#include "forces/contact_geometry.hpp"
+#include "forces/hertz_normal.hpp"
+#include "forces/rolling_friction.hpp"
+#include "forces/tangential_partial_slip.hpp"
+#include "forces/van_der_waals.hpp"
+#include "neighbour_list.hpp"
+#include "particles.hpp"
+#include "scene.hpp"
+
+namespace packsim {
+
+// Compile-time switches of one kernel.
+enum LawFlag : unsigned {
+  kNormal = 1u, kTangential = 2u, kRolling = 4u, kVanDerWaals = 8u, kClipTension = 16u,
+  kAllLaws = 32u  // number of combinations
+};
+
+unsigned law_flags(const ForceSwitches& on, bool clip_tension, bool present = true);
+
+// The coefficients of every law (the flags decide which are used).
+struct Laws {
+  HertzDashpot hertz;
+  PartialSlipTangential tangential;
+  RollingFriction rolling;
+  VanDerWaals vdw;
+};
+Laws make_laws(const Scene& scene);
+
+// What one pair (or a particle and the floor) exerts on i.
+struct PairForces {
+  Vec3 normal = Vec3::Zero();      // F_n n̂ (Hertz + dashpot), N
+  Vec3 tangential = Vec3::Zero();  // F_s, N
+  Vec3 vdw = Vec3::Zero();         // −|F_v| n̂, N
+  double normal_abs = 0.0;         // |F_n| (for rolling friction), N
+  double overlap_m = 0.0;          // ξ_n (negative: gap)
+  bool contact = false;            // ξ_n > 0
+};
+
+// Per-pair result of the hot loop, summed by each particle in a fixed order.
+struct PairOut {
+  Vec3 force;       // total force on i (contact + vdW); on j it is −force
+  Vec3 n_cross_fs;  // n̂ × F_s: torque on i is −R_i of it, on j −R_j of it
+  double rolling;   // |F_n| if rolling friction acts, else 0
+};
+
+// Read-only inputs of a force evaluation at x(t+dt), with the contact velocities.
+struct ForceInputs {
+  const Particles* particles;
+  const Vec3* velocity;          // v* (predicted) or v(t+dt/2), per scene
+  const Vec3* angular_velocity;  // ω* likewise
+  Vec3 gravity;                  // g vector (zero when gravity is off)
+  double dt_history;             // dt for the ξ_s increment (0: evaluate without advancing)
+};
+
+// Reductions of one evaluation (order-independent: maxima and integer counts).
+struct ForceStats {
+  double max_overlap_fraction = 0.0;  // max ξ_n / min(R_i, R_j)
+  std::int64_t contacts = 0;          // pairs and floor contacts with ξ_n > 0
+};
+
+// Pair kernel: fills out[k] for every pair, advancing list.history.
+using PairKernel = void (*)(const Laws&, const ForceInputs&, PairList&, PairOut* out,
+                            ForceStats& stats, int threads);
+// Particle kernel: floor force (advancing floor_history), gravity, the sum of the particle's
+// pairs (CSR order: pairs as j, then as i, each in pair order), then stores particles.force/torque/rolling_torque. Does not kick.
+using SumKernel = void (*)(const Laws&, const ForceInputs&, const PairList&, const PairOut* out,
+                           std::vector<Vec3>& floor_history, Particles& particles,
+                           ForceStats& stats, int threads);
+
+PairKernel pair_kernel(unsigned flags);
+SumKernel sum_kernel(unsigned floor_flags);
+
+// Runtime-dispatched single evaluation for diagnostics (outside the hot loop): the same
+// templates as the kernels. `history` is advanced by dt_history (pass a copy to leave it).
+// `floor` selects the floor form of Eq. 8.
+PairForces pair_forces(unsigned flags, bool floor, const Laws& laws, const ContactGeometry& geometry,
+                       Vec3& history, double dt_history);
+
+// Geometry of pair (a, b) with the list's shift, from positions and contact velocities.
+ContactGeometry pair_geometry(const Particles& p, const Vec3* v, const Vec3* w, std::int32_t a,
+                              std::int32_t b, double shift_x, double shift_y);
+ContactGeometry floor_geometry(const Particles& p, const Vec3* v, const Vec3* w, std::int32_t a);
+
+}  // namespace packsim

@@ -1,0 +1,202 @@
+// packsim: the command line (docs/interfaces.md §1): run, check, bench.
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "build_info.hpp"
+#include "initial_state.hpp"
+#include "output.hpp"
+#include "resolve.hpp"
+#include "scene.hpp"
+#include "simulation.hpp"
+#include "stability.hpp"
+
+namespace {
+
+const char* kHelp = R"(packsim - DEM settling of monosized spheres (Yang, Zou & Yu, PRE 62, 3900, 2000)
+
+usage:
+  packsim --help
+  packsim run SCENE.yaml -o OUT.h5 [--set key.path=value ...] [--threads N] [--quiet]
+  packsim check SCENE.yaml [--set key.path=value ...]
+  packsim bench SCENE.yaml [--set ...] [--threads N] [--steps N] [--from PACKING.h5]
+
+run     settle the scene; write OUT.h5 (docs/interfaces.md) and OUT.vtp (ParaView), each
+        under a temporary name first. Progress on stderr every run.progress_interval_wall_s,
+        a summary line on stdout.
+check   validate the scene, print it resolved (autos filled in) and the time-step limits.
+bench   run the scene for N steps (default: to its end) and print ns per particle-step;
+        --from starts from the particles of a packing file (e.g. a settled bed).
+
+--set key.path=value   override any scene key; the value is YAML (auto, true, 1e-5, [0.1, 0.2])
+--threads N            OpenMP threads (overrides run.threads)
+--quiet                no progress lines
+
+exit status: 0 settled or reached end.max_time_s; 2 bad input (the message names the key or
+file); 3 numerical instability (the message names the remedy); 1 other failure.
+Scene keys, units and defaults: engine/README.md.
+)";
+
+struct Args {
+  std::string command, scene, output, from;
+  std::vector<packsim::Override> sets;
+  int threads = 0;
+  long long steps = 0;
+  bool quiet = false;
+};
+
+long long parse_count(const std::string& flag, const char* text, long long lo, long long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text, &end, 10);
+  if (errno || end == text || *end || v < lo || v > hi)
+    throw packsim::SceneError(flag + ": expected an integer in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "], got '" + text + "'");
+  return v;
+}
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  if (argc < 2) throw packsim::SceneError("no command given (packsim --help)");
+  a.command = argv[1];
+  for (int k = 2; k < argc; ++k) {
+    const std::string s = argv[k];
+    auto value = [&](const char* flag) -> const char* {
+      if (k + 1 >= argc) throw packsim::SceneError(std::string(flag) + ": missing value");
+      return argv[++k];
+    };
+    if (s == "-o" || s == "--output") a.output = value("-o");
+    else if (s == "--set") a.sets.push_back(packsim::parse_override(value("--set")));
+    else if (s.rfind("--set=", 0) == 0) a.sets.push_back(packsim::parse_override(s.substr(6)));
+    else if (s == "--threads") a.threads = static_cast<int>(parse_count("--threads", value("--threads"), 1, 1024));
+    else if (s == "--from") a.from = value("--from");
+    else if (s == "--steps") a.steps = parse_count("--steps", value("--steps"), 1, 1000000000000LL);
+    else if (s == "--quiet") a.quiet = true;
+    else if (!s.empty() && s[0] == '-') throw packsim::SceneError(s + ": unknown option (packsim --help)");
+    else if (a.scene.empty()) a.scene = s;
+    else throw packsim::SceneError(s + ": unexpected argument (packsim --help)");
+  }
+  if (a.scene.empty()) throw packsim::SceneError(a.command + ": no scene file given");
+  return a;
+}
+
+std::string duration(double s) {
+  if (!std::isfinite(s)) return "?";
+  char b[32];
+  const long long t = std::llround(s);
+  std::snprintf(b, sizeof b, "%lld:%02lld:%02lld", t / 3600, (t / 60) % 60, t % 60);
+  return b;
+}
+
+void print_progress(const packsim::ProgressInfo& p) {
+  std::fprintf(stderr,
+               "packsim: t = %.4g s of %.4g, %lld steps, %.3g steps/s, %.3g particle-steps/s, "
+               "KE = %.3e J, at-rest: displacement %.3g x tol, speed %.3g x tol, <= %s left\n",
+               p.time_s, p.max_time_s, static_cast<long long>(p.steps), p.steps_per_s,
+               p.particle_steps_per_s, p.kinetic_energy_j, p.displacement_ratio, p.speed_ratio,
+               duration(p.eta_s).c_str());
+}
+
+void check_writable(const std::string& path) {
+  if (path.empty()) throw packsim::SceneError("run: -o OUT.h5 is required");
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw packsim::SceneError("-o " + path + ": directory '" + dir + "' does not exist or is not writable");
+}
+
+int command_run(const Args& a, const std::string& command_line) {
+  check_writable(a.output);
+  packsim::Scene scene = packsim::load_scene(a.scene, a.sets);
+  if (a.threads > 0) scene.threads = a.threads;
+  const packsim::TimeStepLimits limits = packsim::resolve_scene(scene);
+  packsim::Simulation sim(scene, packsim::initial_column(scene));
+  if (!a.quiet)
+    std::fprintf(stderr, "packsim: N = %zu, d = %g m, dt = %.4g s (%s), threads = %d\n",
+                 sim.particles().size(), scene.diameter_m, sim.time_step_s(),
+                 scene.time_step_s == limits.automatic_s ? limits.binding.c_str() : "given", sim.threads());
+  const packsim::RunSummary summary = a.quiet ? sim.run() : sim.run(print_progress);
+  const packsim::RunRecord record{&scene, &limits, &sim, &summary, command_line};
+  const std::string vtp = packsim::vtp_path_for(a.output);
+  packsim::write_particles_vtp(vtp, sim.particles());
+  try {
+    packsim::write_packing_hdf5(a.output, record);
+  } catch (...) {
+    std::remove(vtp.c_str());
+    throw;
+  }
+  std::printf("packsim: %s after %lld steps, %.6g s simulated, %.3f s wall, %.4g particle-steps/s "
+              "(%.1f ns per particle-step), state_hash %s\n",
+              summary.stop_reason.c_str(), static_cast<long long>(summary.steps), summary.simulated_time_s,
+              summary.wall_time_s, summary.particle_steps_per_s, 1e9 / summary.particle_steps_per_s,
+              packsim::hash_hex(sim.state_hash()).c_str());
+  return 0;
+}
+
+int command_check(const Args& a) {
+  packsim::Scene scene = packsim::load_scene(a.scene, a.sets);
+  if (a.threads > 0) scene.threads = a.threads;
+  const packsim::TimeStepLimits limits = packsim::resolve_scene(scene);
+  std::cout << "# resolved scene\n" << packsim::scene_to_yaml(scene) << "---\n# time-step limits (s)\n"
+            << packsim::limits_to_yaml(limits) << "neighbour_reach_m: "
+            << packsim::format_double(packsim::neighbour_reach_m(scene)) << "\n";
+  return 0;
+}
+
+int command_bench(const Args& a) {
+  packsim::Scene scene = packsim::load_scene(a.scene, a.sets);
+  if (a.threads > 0) scene.threads = a.threads;
+  if (a.steps > 0) scene.max_time_s = 0.0;  // replaced below
+  packsim::resolve_scene(scene);
+  if (a.steps > 0) scene.max_time_s = static_cast<double>(a.steps) * *scene.time_step_s;
+  packsim::Simulation sim(scene, a.from.empty() ? packsim::initial_column(scene)
+                                                : packsim::read_particles_hdf5(a.from, scene.material.density_kg_m3));
+  const packsim::RunSummary s = sim.run();
+  const double n = static_cast<double>(sim.particles().size());
+  std::printf("bench: N = %zu, d = %g m, threads = %d, dt = %.4g s, %lld steps (%s), %.3f s wall, "
+              "%.1f ns per particle-step; at the end %.2f listed pairs and %.2f contacts per particle\n",
+              sim.particles().size(), scene.diameter_m, sim.threads(), sim.time_step_s(),
+              static_cast<long long>(s.steps), s.stop_reason.c_str(), s.wall_time_s,
+              1e9 / s.particle_steps_per_s, static_cast<double>(sim.pairs().size()) / n,
+              static_cast<double>(sim.last_stats().contacts) / n);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string command_line;
+  for (int k = 0; k < argc; ++k) command_line += (k ? " " : "") + std::string(argv[k]);
+  try {
+    if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+      std::cout << kHelp;
+      return 0;
+    }
+    if (argc >= 2 && std::strcmp(argv[1], "--version") == 0) {
+      std::cout << "packsim " << build_info::version << " (" << build_info::git_revision << ")\n";
+      return 0;
+    }
+    const Args a = parse_args(argc, argv);
+    if (a.command == "run") return command_run(a, command_line);
+    if (a.command == "check") return command_check(a);
+    if (a.command == "bench") return command_bench(a);
+    throw packsim::SceneError(a.command + ": unknown command (packsim --help)");
+  } catch (const packsim::SceneError& e) {
+    std::fprintf(stderr, "packsim: error: %s\n", e.what());
+    return 2;
+  } catch (const packsim::InstabilityError& e) {
+    std::fprintf(stderr, "packsim: numerical instability: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "packsim: failure: %s\n", e.what());
+    return 1;
+  }
+}

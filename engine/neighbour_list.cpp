@@ -1,0 +1,141 @@
+// Cell list → Verlet pair list (see neighbour_list.hpp).
+#include "neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "contact_history.hpp"
+#include "stability.hpp"
+
+namespace packsim {
+namespace {
+
+// Wrapped cell indices of offsets −1, 0, +1 along a periodic axis of n cells, without
+// repeats (n = 1 or 2 would otherwise visit a cell twice).
+std::vector<int> periodic_neighbours(int c, int n) {
+  std::vector<int> out;
+  for (int d = -1; d <= 1; ++d) {
+    const int k = ((c + d) % n + n) % n;
+    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+  }
+  return out;
+}
+
+}  // namespace
+
+void rebuild_pair_list(PairList& list, Particles& p, double L, double reach) {
+  const std::size_t n = p.size();
+  double zmin = 0.0, zmax = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    Vec3& x = p.position[k];
+    if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !std::isfinite(x.z()))
+      throw InstabilityError("particle " + std::to_string(k) +
+                             " has a non-finite position: the time step is too large; set a "
+                             "smaller time_step.value_s or time_step.safety_factor");
+    const double fx = std::floor(x.x() / L), fy = std::floor(x.y() / L);
+    x.x() -= fx * L;
+    x.y() -= fy * L;
+    if (x.x() >= L) x.x() -= L;  // −1e-20 + L rounds to L
+    if (x.y() >= L) x.y() -= L;
+    p.image_x[k] += static_cast<std::int32_t>(fx);
+    p.image_y[k] += static_cast<std::int32_t>(fy);
+    zmin = k == 0 ? x.z() : std::min(zmin, x.z());
+    zmax = k == 0 ? x.z() : std::max(zmax, x.z());
+  }
+
+  // Cells of side >= reach: every listed pair lies in neighbouring cells.
+  const int nxy = std::max(1, static_cast<int>(std::floor(L / reach)));
+  int nz = std::max(1, static_cast<int>(std::floor((zmax - zmin) / reach)));
+  nz = std::min<long long>(nz, 4 * static_cast<long long>(n) / (nxy * nxy) + 1);
+  const double cxy = L / nxy, cz = std::max((zmax - zmin) / nz, reach);
+  auto cell_index = [&](const Vec3& x) {
+    const int ix = std::min(nxy - 1, static_cast<int>(x.x() / cxy));
+    const int iy = std::min(nxy - 1, static_cast<int>(x.y() / cxy));
+    const int iz = std::min(nz - 1, static_cast<int>((x.z() - zmin) / cz));
+    return (static_cast<std::size_t>(iz) * nxy + iy) * nxy + ix;
+  };
+  const std::size_t ncells = static_cast<std::size_t>(nxy) * nxy * nz;
+  std::vector<std::int32_t> cell_start(ncells + 1, 0), cell_items(n), cell_of(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    cell_of[k] = static_cast<std::int32_t>(cell_index(p.position[k]));
+    ++cell_start[cell_of[k] + 1];
+  }
+  for (std::size_t c = 0; c < ncells; ++c) cell_start[c + 1] += cell_start[c];
+  {
+    std::vector<std::int32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) cell_items[fill[cell_of[k]]++] = static_cast<std::int32_t>(k);
+  }
+
+  std::vector<std::int32_t> ni, nj;
+  std::vector<double> sx, sy;
+  ni.reserve(list.i.size() + n);
+  nj.reserve(list.i.size() + n);
+  sx.reserve(list.i.size() + n);
+  sy.reserve(list.i.size() + n);
+  struct Candidate { std::int32_t j; double sx, sy; };
+  std::vector<Candidate> found;
+  const double reach2 = reach * reach;
+  for (std::size_t a = 0; a < n; ++a) {
+    const Vec3& xa = p.position[a];
+    const std::size_t c = static_cast<std::size_t>(cell_of[a]);
+    const int ix = static_cast<int>(c % nxy), iy = static_cast<int>((c / nxy) % nxy),
+              iz = static_cast<int>(c / (static_cast<std::size_t>(nxy) * nxy));
+    found.clear();
+    for (int jz = std::max(0, iz - 1); jz <= std::min(nz - 1, iz + 1); ++jz)
+      for (int jy : periodic_neighbours(iy, nxy))
+        for (int jx : periodic_neighbours(ix, nxy)) {
+          const std::size_t cc = (static_cast<std::size_t>(jz) * nxy + jy) * nxy + jx;
+          for (std::int32_t q = cell_start[cc]; q < cell_start[cc + 1]; ++q) {
+            const std::int32_t b = cell_items[q];
+            if (b <= static_cast<std::int32_t>(a)) continue;
+            const Vec3 r = xa - p.position[b];
+            const double shx = -L * std::round(r.x() / L), shy = -L * std::round(r.y() / L);
+            const double dx = r.x() + shx, dy = r.y() + shy, dz = r.z();
+            if (dx * dx + dy * dy + dz * dz < reach2) found.push_back({b, shx, shy});
+          }
+        }
+    std::sort(found.begin(), found.end(), [](const Candidate& u, const Candidate& v) { return u.j < v.j; });
+    for (const Candidate& f : found) {
+      ni.push_back(static_cast<std::int32_t>(a));
+      nj.push_back(f.j);
+      sx.push_back(f.sx);
+      sy.push_back(f.sy);
+    }
+  }
+
+  std::vector<Vec3> history;
+  carry_history(list.i, list.j, list.history, ni, nj, history);
+  list.i.swap(ni);
+  list.j.swap(nj);
+  list.shift_x.swap(sx);
+  list.shift_y.swap(sy);
+  list.history.swap(history);
+
+  // CSR index, entries in increasing pair order for every particle.
+  list.start.assign(n + 1, 0);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    ++list.start[list.i[k] + 1];
+    ++list.start[list.j[k] + 1];
+  }
+  for (std::size_t q = 0; q < n; ++q) list.start[q + 1] += list.start[q];
+  list.entry.resize(2 * list.size());
+  std::vector<std::int32_t> fill(list.start.begin(), list.start.end() - 1);
+  // Increasing k: each particle's entries come in pair order; those with p == j precede
+  // those with p == i because the list is sorted by i.
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    list.entry[fill[list.i[k]]++] = static_cast<std::int32_t>(k);
+    list.entry[fill[list.j[k]]++] = static_cast<std::int32_t>(k);
+  }
+  list.middle.resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    std::int32_t m = list.start[q];
+    while (m < list.start[q + 1] && list.j[list.entry[m]] == static_cast<std::int32_t>(q)) ++m;
+    list.middle[q] = m;
+  }
+  list.reference_position = p.position;
+  list.reach_m = reach;
+  ++list.builds;
+}
+
+}  // namespace packsim

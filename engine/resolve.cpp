@@ -1,0 +1,44 @@
+// Resolution of `auto` scene values (see resolve.hpp).
+#include "resolve.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "forces/van_der_waals.hpp"
+
+namespace packsim {
+
+double neighbour_reach_m(const Scene& s) {
+  const double cutoff = s.particle.van_der_waals ? s.vdw_cutoff_gap_m.value_or(0.0) : 0.0;
+  return s.diameter_m + cutoff + s.skin_diameters * s.diameter_m;
+}
+
+TimeStepLimits resolve_scene(Scene& s) {
+  const double d = s.diameter_m, R = 0.5 * d;
+  const double weight = 4.0 / 3.0 * M_PI * R * R * R * s.material.density_kg_m3 * s.gravity_m_s2;
+  if (!s.vdw_cutoff_gap_m) {
+    // The gap at which the equal-sphere force of Eq. 8 falls to tol × m g (the floor uses
+    // the same gap; see engine/README.md).
+    const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, 0.0};
+    s.vdw_cutoff_gap_m = s.material.hamaker_j > 0.0
+        ? vdw.gap_where_pair_force_is(R, s.vdw_cutoff_force_tolerance * weight) : 0.0;
+  }
+  const double reach = neighbour_reach_m(s), L = s.width_diameters * d;
+  if (L <= 2.0 * reach)
+    throw SceneError("scene: box.width_diameters: the box (" + format_double(s.width_diameters) +
+                     " d) must be wider than twice the neighbour reach (" +
+                     format_double(reach / d) +
+                     " d = d + van_der_waals.cutoff_gap_m + neighbour.skin_diameters)");
+  if (!s.window_s) s.window_s = 5.0 * std::sqrt(d / s.gravity_m_s2);
+  if (!s.timeseries_interval_s) s.timeseries_interval_s = *s.window_s / 20.0;
+  TimeStepLimits limits = time_step_limits(s);
+  if (!s.time_step_s) s.time_step_s = limits.automatic_s;
+  limits.chosen_s = *s.time_step_s;
+  const double steps = s.max_time_s / *s.time_step_s;
+  if (steps > 1e13)
+    throw SceneError("scene: end.max_time_s: " + format_double(steps) +
+                     " steps of " + format_double(*s.time_step_s) + " s would never finish");
+  return limits;
+}
+
+}  // namespace packsim

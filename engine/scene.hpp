@@ -1,0 +1,84 @@
+// Scene definition: every key of a scene YAML as a plain struct, its parser and validator.
+//
+// scene.cpp is the only file that includes yaml-cpp. Every key is optional and takes the
+// default written here (the paper's Table I scene, scenes/paper.yaml); unknown keys, wrong
+// types and out-of-range values are errors naming the full key path. Keys whose value may be
+// `auto` are std::optional: empty until resolve_scene() (resolve.cpp) fills them in.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "forces/material.hpp"
+
+namespace packsim {
+
+// Bad input: the message names the key path (or the file). packsim exits with status 2.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Which force laws act between two particles, or between a particle and the floor.
+struct ForceSwitches {
+  bool normal = true;         // Hertz + dashpot, Eq. 5
+  bool tangential = true;     // partial-slip spring, Eq. 6
+  bool rolling = true;        // rolling friction, Eq. 7
+  bool van_der_waals = true;  // Eq. 8
+};
+
+struct Scene {
+  Material material;                   // material.* (Table I)
+  double diameter_m = 1.0e-3;          // particles.diameter_m, d
+  std::int64_t count = 1024;           // particles.count, N
+  double width_diameters = 10.0;       // box.width_diameters: L = width * d
+  bool floor = true;                   // box.floor: flat floor at z = 0
+  double initial_porosity = 0.94;      // initial.porosity
+  bool gravity = true;                 // forces.gravity
+  double gravity_m_s2 = 9.81;          // forces.gravity_m_s2, g (also the scale of the end criterion)
+  ForceSwitches particle;              // forces.particle.*
+  ForceSwitches floor_forces;          // forces.floor.*
+  bool dashpot_clip = false;           // forces.dashpot_tension: allow (false) | clip (true)
+  std::optional<double> vdw_cutoff_gap_m;     // van_der_waals.cutoff_gap_m (auto: empty)
+  double vdw_cutoff_force_tolerance = 1.0e-3; // van_der_waals.cutoff_force_tolerance
+  std::optional<double> time_step_s;          // time_step.value_s (auto: empty)
+  double safety_factor = 0.05;                // time_step.safety_factor
+  double max_overlap_fraction = 0.3;          // time_step.max_overlap_fraction (guard)
+  std::string scheme = "explicit";            // integrator.scheme
+  std::string contact_velocity = "predicted"; // integrator.contact_velocity: predicted | half_step
+  double skin_diameters = 0.1;                // neighbour.skin_diameters
+  std::optional<double> window_s;             // end.window_s (auto: empty)
+  double displacement_tolerance_diameters = 1.0e-3;  // end.displacement_tolerance_diameters
+  double speed_tolerance = 1.0e-3;            // end.speed_tolerance (times sqrt(g d))
+  double max_time_s = 5.0;                    // end.max_time_s
+  std::vector<double> snapshot_times_s;       // output.snapshot_times_s
+  std::optional<double> timeseries_interval_s;  // output.timeseries_interval_s (auto: empty)
+  std::uint64_t seed = 1;                     // run.seed
+  int threads = 1;                            // run.threads
+  double progress_interval_wall_s = 10.0;     // run.progress_interval_wall_s
+
+  std::string given_yaml;  // the scene text as read (plus the --set overrides as comments)
+};
+
+// One "--set key.path=value" override, already split at the first '='.
+using Override = std::pair<std::string, std::string>;
+
+// Splits "key.path=value"; throws SceneError naming the argument when there is no '='.
+Override parse_override(const std::string& argument);
+
+// Parses a scene from YAML text (`source` names it in messages) with overrides applied on
+// top. Throws SceneError with the full key path on any bad key or value.
+Scene parse_scene(const std::string& yaml_text, const std::vector<Override>& overrides = {},
+                  const std::string& source = "scene");
+Scene load_scene(const std::string& path, const std::vector<Override>& overrides = {});
+
+// The scene as YAML text, every key; autos as resolved (or "auto" where still empty).
+std::string scene_to_yaml(const Scene& scene);
+
+// Shortest decimal text that reads back as the same double.
+std::string format_double(double value);
+
+}  // namespace packsim

@@ -1,0 +1,304 @@
+// The run loop, guards and end criterion (see simulation.hpp).
+#include "simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "integrator.hpp"
+#include "resolve.hpp"
+#include "stability.hpp"
+
+namespace packsim {
+namespace {
+
+std::string remedy() {
+  return "the time step is too large; set a smaller time_step.value_s or time_step.safety_factor";
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+}  // namespace
+
+std::string hash_hex(std::uint64_t h) {
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene), p_(std::move(particles)) {
+  if (!scene_.time_step_s || !scene_.window_s || !scene_.timeseries_interval_s || !scene_.vdw_cutoff_gap_m)
+    throw SceneError("scene: internal: Simulation needs a resolved scene (resolve_scene)");
+  dt_ = *scene_.time_step_s;
+  box_ = scene_.width_diameters * scene_.diameter_m;
+  reach_ = neighbour_reach_m(scene_);
+  skin_ = scene_.skin_diameters * scene_.diameter_m;
+  prediction_ = scene_.contact_velocity == "half_step" ? 0.0 : 1.0;
+  threads_ = scene_.threads;
+  gravity_ = scene_.gravity ? Vec3(0.0, 0.0, -scene_.gravity_m_s2) : Vec3::Zero();
+  laws_ = make_laws(scene_);
+  pair_flags_ = law_flags(scene_.particle, scene_.dashpot_clip);
+  floor_flags_ = law_flags(scene_.floor_forces, scene_.dashpot_clip, scene_.floor);
+  pair_kernel_ = pair_kernel(pair_flags_);
+  sum_kernel_ = sum_kernel(floor_flags_);
+  const std::size_t n = p_.size();
+  floor_history_.assign(n, Vec3::Zero());
+  v_pred_.assign(n, Vec3::Zero());
+  w_pred_.assign(n, Vec3::Zero());
+
+  // Energy guard: the kinetic energy can never exceed what gravity and van der Waals can
+  // supply: the initial kinetic and potential energy (above z = R) plus a well depth
+  // H_a R/(6 h_min) (the floor's, the deepest) for up to 7 contacts per particle (6 pair
+  // contacts per particle at 12 neighbours, plus the floor).
+  double bound = kinetic_energy_j();
+  double well = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (scene_.gravity) bound += p_.mass[i] * scene_.gravity_m_s2 * std::max(0.0, p_.position[i].z() - p_.radius[i]);
+    well = std::max(well, scene_.material.hamaker_j * p_.radius[i] / (6.0 * scene_.material.min_separation_m));
+  }
+  if (scene_.particle.van_der_waals || scene_.floor_forces.van_der_waals) bound += 7.0 * static_cast<double>(n) * well;
+  energy_bound_j_ = bound;
+
+  rebuild();
+  evaluate_forces(0.0);  // F(0): no history increment (nothing has moved yet)
+}
+
+void Simulation::rebuild() {
+  rebuild_pair_list(list_, p_, box_, reach_);
+  pair_out_.resize(list_.size());
+}
+
+const Vec3* Simulation::pair_history(std::int32_t i, std::int32_t j) const {
+  if (i > j) std::swap(i, j);
+  for (std::int32_t q = list_.start[i]; q < list_.start[i + 1]; ++q) {
+    const std::int32_t k = list_.entry[q];
+    if (list_.i[k] == i && list_.j[k] == j) return &list_.history[k];
+  }
+  return nullptr;
+}
+
+void Simulation::evaluate_forces(double dt_history) {
+  const bool at_start = dt_history == 0.0;
+  ForceInputs in{&p_, at_start ? p_.velocity.data() : v_pred_.data(),
+                 at_start ? p_.angular_velocity.data() : w_pred_.data(), gravity_, dt_history};
+  stats_ = ForceStats{};
+  pair_kernel_(laws_, in, list_, pair_out_.data(), stats_, threads_);
+  sum_kernel_(laws_, in, list_, pair_out_.data(), floor_history_, p_, stats_, threads_);
+}
+
+void Simulation::step() {
+  const FirstHalfResult drift =
+      first_half(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(), w_pred_.data(), threads_);
+  ++steps_;
+  if (!drift.finite)
+    throw InstabilityError("non-finite position at t = " + num(time_s()) + " s: " + remedy());
+  if (4.0 * drift.max_displacement2 > skin_ * skin_) rebuild();
+  evaluate_forces(dt_);
+  second_half(p_, dt_, threads_);
+  if (stats_.max_overlap_fraction > scene_.max_overlap_fraction)
+    throw InstabilityError("an overlap reached " + num(stats_.max_overlap_fraction) +
+                           " R at t = " + num(time_s()) + " s (time_step.max_overlap_fraction = " +
+                           num(scene_.max_overlap_fraction) + "): " + remedy());
+}
+
+double Simulation::kinetic_energy_j() const {
+  double e = 0.0;  // serial, index order: the same bits for any thread count
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    e += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm() +
+         0.5 / p_.inv_inertia[i] * p_.angular_velocity[i].squaredNorm();
+  return e;
+}
+
+double Simulation::max_speed_m_s() const {
+  double m = 0.0;
+  for (const Vec3& v : p_.velocity) m = std::max(m, v.squaredNorm());
+  return std::sqrt(m);
+}
+
+Vec3 Simulation::unwrapped_position(std::size_t i) const {
+  return p_.position[i] + Vec3(p_.image_x[i] * box_, p_.image_y[i] * box_, 0.0);
+}
+
+void Simulation::check_energy(double ke) const {
+  if (!std::isfinite(ke))
+    throw InstabilityError("non-finite kinetic energy at t = " + num(time_s()) + " s: " + remedy());
+  if (ke > 1.5 * energy_bound_j_ + std::numeric_limits<double>::min())
+    throw InstabilityError("kinetic energy " + num(ke) + " J at t = " + num(time_s()) +
+                           " s exceeds what gravity and van der Waals can supply (" +
+                           num(energy_bound_j_) + " J): " + remedy());
+}
+
+void Simulation::sample() {
+  const double ke = kinetic_energy_j();
+  check_energy(ke);
+  timeseries_.push_back({time_s(), ke, max_speed_m_s(), stats_.contacts});
+}
+
+RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progress) {
+  using clock = std::chrono::steady_clock;
+  const auto wall0 = clock::now();
+  const double d = scene_.diameter_m, g = scene_.gravity_m_s2;
+  const double disp_tol = scene_.displacement_tolerance_diameters * d;
+  const double speed_tol = scene_.speed_tolerance * std::sqrt(g * d);
+  const auto per = [this](double interval) {
+    return std::max<std::int64_t>(1, std::llround(interval / dt_));
+  };
+  const std::int64_t sample_every = per(*scene_.timeseries_interval_s);
+  const std::int64_t window_every = per(*scene_.window_s);
+  const std::int64_t max_steps = steps_ + std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(std::ceil(scene_.max_time_s / dt_ - 1e-9)));
+  const auto& snap_times = scene_.snapshot_times_s;
+  std::size_t next_snap = 0;
+  auto take_snapshots = [&] {
+    while (next_snap < snap_times.size() && time_s() >= snap_times[next_snap] - 0.5 * dt_) {
+      Snapshot s{time_s(), {}, p_.radius};
+      s.position.reserve(p_.size());
+      for (const Vec3& x : p_.position) {
+        Vec3 y = x;
+        y.x() -= box_ * std::floor(y.x() / box_);
+        y.y() -= box_ * std::floor(y.y() / box_);
+        s.position.push_back(y);
+      }
+      snapshots_.push_back(std::move(s));
+      ++next_snap;
+    }
+  };
+
+  std::vector<Vec3> window_start(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) window_start[i] = unwrapped_position(i);
+  double disp_ratio = std::numeric_limits<double>::infinity();
+  double last_disp = std::numeric_limits<double>::infinity();
+  sample();
+  take_snapshots();
+  RunSummary out;
+  out.stop_reason = "max_time";
+  auto last_report = wall0;
+  const std::int64_t first_step = steps_;
+
+  while (true) {
+    step();
+    take_snapshots();
+    const bool at_sample = steps_ % sample_every == 0;
+    if (at_sample) sample();
+    if (steps_ % window_every == 0) {
+      double m2 = 0.0;
+      for (std::size_t i = 0; i < p_.size(); ++i) {
+        const Vec3 u = unwrapped_position(i);
+        m2 = std::max(m2, (u - window_start[i]).squaredNorm());
+        window_start[i] = u;
+      }
+      last_disp = std::sqrt(m2);
+      disp_ratio = last_disp / disp_tol;
+      if (last_disp < disp_tol && max_speed_m_s() < speed_tol) {
+        out.stop_reason = "settled";
+        if (!at_sample) sample();
+        break;
+      }
+    }
+    if (steps_ >= max_steps) {
+      if (!at_sample) sample();
+      break;
+    }
+    if (progress && (steps_ & 1023) == 0) {
+      const auto now = clock::now();
+      if (std::chrono::duration<double>(now - last_report).count() >= scene_.progress_interval_wall_s) {
+        last_report = now;
+        const double wall = std::chrono::duration<double>(now - wall0).count();
+        const double rate = static_cast<double>(steps_ - first_step) / wall;
+        progress({time_s(), scene_.max_time_s, wall, steps_, rate, rate * static_cast<double>(p_.size()),
+                  kinetic_energy_j(), disp_ratio, max_speed_m_s() / speed_tol,
+                  static_cast<double>(max_steps - steps_) / rate});
+      }
+    }
+  }
+  rebuild();  // wrap x, y into [0, L) for the output (history carried, nothing else changes)
+  const double wall = std::chrono::duration<double>(clock::now() - wall0).count();
+  out.steps = steps_ - first_step;
+  out.simulated_time_s = time_s();
+  out.wall_time_s = wall;
+  out.particle_steps_per_s = wall > 0.0 ? static_cast<double>(out.steps) * static_cast<double>(p_.size()) / wall : 0.0;
+  const double m0 = p_.mass.empty() ? 0.0 : p_.mass[0];
+  out.final_kinetic_energy_per_particle_mgd =
+      p_.size() ? kinetic_energy_j() / (static_cast<double>(p_.size()) * m0 * g * d) : 0.0;
+  out.last_window_displacement_d = last_disp / d;
+  out.final_speed_ratio = max_speed_m_s() / std::sqrt(g * d);
+  out.list_builds = list_.builds;
+  return out;
+}
+
+Diagnostics Simulation::diagnostics() const {
+  const std::size_t n = p_.size();
+  Diagnostics dg;
+  std::vector<Vec3> vnet(n, Vec3::Zero()), cnet(n, Vec3::Zero());
+  dg.vdw_sum.assign(n, 0.0);
+  dg.contact_sum.assign(n, 0.0);
+  const Vec3* v = p_.velocity.data();
+  const Vec3* w = p_.angular_velocity.data();
+  for (std::size_t k = 0; k < list_.size(); ++k) {
+    const std::int32_t a = list_.i[k], b = list_.j[k];
+    const ContactGeometry g = pair_geometry(p_, v, w, a, b, list_.shift_x[k], list_.shift_y[k]);
+    if (g.gap_m > laws_.vdw.cutoff_gap_m && g.overlap_m <= 0.0) continue;
+    Vec3 h = list_.history[k];  // a copy: diagnostics do not advance the history
+    const PairForces f = pair_forces(pair_flags_, false, laws_, g, h, 0.0);
+    const Vec3 fc = f.normal + f.tangential;
+    vnet[a] += f.vdw;
+    vnet[b] -= f.vdw;
+    cnet[a] += fc;
+    cnet[b] -= fc;
+    dg.vdw_sum[a] += f.vdw.norm();
+    dg.vdw_sum[b] += f.vdw.norm();
+    dg.contact_sum[a] += fc.norm();
+    dg.contact_sum[b] += fc.norm();
+    if (f.contact) dg.contacts.push_back({a, b, f.normal, f.tangential});
+  }
+  if (floor_flags_ != 0u) {
+    for (std::size_t a = 0; a < n; ++a) {
+      const ContactGeometry g = floor_geometry(p_, v, w, static_cast<std::int32_t>(a));
+      if (g.gap_m > laws_.vdw.cutoff_gap_m && g.overlap_m <= 0.0) continue;
+      Vec3 h = floor_history_[a];
+      const PairForces f = pair_forces(floor_flags_, true, laws_, g, h, 0.0);
+      const Vec3 fc = f.normal + f.tangential;
+      vnet[a] += f.vdw;
+      cnet[a] += fc;
+      dg.vdw_sum[a] += f.vdw.norm();
+      dg.contact_sum[a] += fc.norm();
+      if (f.contact) dg.contacts.push_back({static_cast<std::int64_t>(a), -1, f.normal, f.tangential});
+    }
+  }
+  dg.vdw_net.resize(n);
+  dg.contact_net.resize(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    dg.vdw_net[a] = vnet[a].norm();
+    dg.contact_net[a] = cnet[a].norm();
+  }
+  // Contacts sorted by (i, j) with the floor (j = −1) first for each i.
+  std::sort(dg.contacts.begin(), dg.contacts.end(), [](const ContactRecord& x, const ContactRecord& y) {
+    return x.i != y.i ? x.i < y.i : x.j < y.j;
+  });
+  return dg;
+}
+
+std::uint64_t Simulation::state_hash() const {
+  std::uint64_t h = 14695981039346656037ull;
+  auto eat = [&h](const void* data, std::size_t bytes) {
+    const auto* c = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) {
+      h ^= c[k];
+      h *= 1099511628211ull;
+    }
+  };
+  eat(p_.position.data(), p_.size() * sizeof(Vec3));
+  eat(p_.velocity.data(), p_.size() * sizeof(Vec3));
+  eat(p_.angular_velocity.data(), p_.size() * sizeof(Vec3));
+  return h;
+}
+
+}  // namespace packsim

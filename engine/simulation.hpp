@@ -1,0 +1,120 @@
+// One DEM run: state, step loop (stages of integrator.hpp), guards, end criterion, records.
+//
+//   step():  first_half ─▶ [rebuild if max displacement > skin/2] ─▶ pair kernel ─▶
+//            sum kernel (floor + gravity + CSR sum) ─▶ second_half ─▶ guards
+//   run():   step() until "at rest" (end criterion, engine/README.md) or end.max_time_s,
+//            sampling the time series, snapshots and progress on the way.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "interactions.hpp"
+#include "neighbour_list.hpp"
+#include "particles.hpp"
+#include "scene.hpp"
+
+namespace packsim {
+
+struct TimeseriesSample {
+  double time_s;
+  double kinetic_energy_j;  // translational + rotational, whole system
+  double max_speed_m_s;
+  std::int64_t contacts;    // pairs and floor contacts with overlap > 0
+};
+
+struct Snapshot {
+  double time_s;
+  std::vector<Vec3> position;
+  std::vector<double> radius;
+};
+
+struct ProgressInfo {
+  double time_s, max_time_s, wall_s;
+  std::int64_t steps;
+  double steps_per_s, particle_steps_per_s, kinetic_energy_j;
+  double displacement_ratio;  // last window's max displacement / tolerance (< 1 needed)
+  double speed_ratio;         // current max speed / tolerance (< 1 needed)
+  double eta_s;               // wall time left to end.max_time_s at the current rate (upper bound)
+};
+
+struct RunSummary {
+  std::string stop_reason;  // settled | max_time
+  std::int64_t steps = 0;
+  double simulated_time_s = 0.0, wall_time_s = 0.0, particle_steps_per_s = 0.0;
+  double final_kinetic_energy_per_particle_mgd = 0.0;  // KE / (N m g d) at the end
+  double last_window_displacement_d = 0.0;             // max displacement over the last window, d
+  double final_speed_ratio = 0.0;                      // max speed / √(g d) at the end
+  std::int64_t list_builds = 0;
+};
+
+struct ContactRecord {
+  std::int64_t i, j;  // j = −1: the floor
+  Vec3 normal_force, tangential_force;  // on i from j, N
+};
+
+// Forces of the current state, per contact and per particle (output time only).
+struct Diagnostics {
+  std::vector<ContactRecord> contacts;
+  std::vector<double> vdw_net, vdw_sum, contact_net, contact_sum;  // N, per particle
+};
+
+class Simulation {
+ public:
+  // `scene` must be resolved (resolve_scene); `particles` is the initial state.
+  Simulation(const Scene& scene, Particles particles);
+
+  void step();     // one velocity Verlet step; throws InstabilityError
+  void rebuild();  // wrap positions and rebuild the pair list now (history carried)
+  RunSummary run(const std::function<void(const ProgressInfo&)>& progress = {});
+
+  double time_s() const { return static_cast<double>(steps_) * dt_; }
+  std::int64_t steps() const { return steps_; }
+  double time_step_s() const { return dt_; }
+  int threads() const { return threads_; }
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  const PairList& pairs() const { return list_; }
+  const Vec3* pair_history(std::int32_t i, std::int32_t j) const;  // nullptr if not listed
+  const Vec3& floor_history(std::int32_t i) const { return floor_history_[i]; }
+  const ForceStats& last_stats() const { return stats_; }
+
+  double kinetic_energy_j() const;
+  double max_speed_m_s() const;
+  Vec3 unwrapped_position(std::size_t i) const;
+  Diagnostics diagnostics() const;
+  std::uint64_t state_hash() const;  // FNV-1a 64 of position, velocity, angular velocity bytes
+
+  const std::vector<TimeseriesSample>& timeseries() const { return timeseries_; }
+  const std::vector<Snapshot>& snapshots() const { return snapshots_; }
+
+ private:
+  void evaluate_forces(double dt_history);
+  void sample();
+  void check_energy(double ke) const;
+
+  Scene scene_;
+  Particles p_;
+  PairList list_;
+  std::vector<Vec3> floor_history_;
+  std::vector<PairOut> pair_out_;
+  std::vector<Vec3> v_pred_, w_pred_;
+  Laws laws_;
+  unsigned pair_flags_ = 0, floor_flags_ = 0;
+  PairKernel pair_kernel_ = nullptr;
+  SumKernel sum_kernel_ = nullptr;
+  Vec3 gravity_ = Vec3::Zero();
+  double dt_ = 0.0, box_ = 0.0, reach_ = 0.0, skin_ = 0.0, prediction_ = 1.0;
+  double energy_bound_j_ = 0.0;
+  int threads_ = 1;
+  std::int64_t steps_ = 0;
+  ForceStats stats_;
+  std::vector<TimeseriesSample> timeseries_;
+  std::vector<Snapshot> snapshots_;
+};
+
+// The FNV-1a 64-bit hash as 16 hex digits.
+std::string hash_hex(std::uint64_t hash);
+
+}  // namespace packsim

@@ -1,0 +1,34 @@
+# Engine tests: one GoogleTest executable (packsim_engine_tests) from the list below.
+# To add a test file: add its name (without .cpp) to PACKSIM_ENGINE_TESTS, or call
+# packsim_test(name) before the add_executable at the bottom.
+set(PACKSIM_ENGINE_TESTS "")
+function(packsim_test name)
+  set(PACKSIM_ENGINE_TESTS ${PACKSIM_ENGINE_TESTS} ${name} PARENT_SCOPE)
+endfunction()
+
+# Engine helper (engine/**): scene, integrator, history, physics and end-to-end tests.
+packsim_test(test_scene)
+packsim_test(test_collision)
+packsim_test(test_history)
+packsim_test(test_rolling)
+packsim_test(test_vdw_pair)
+packsim_test(test_rest)
+packsim_test(test_guards)
+packsim_test(test_determinism)
+packsim_test(test_bed)
+# Force-law helper: add test_force_* here.
+packsim_test(test_force_hertz)
+packsim_test(test_force_tangential)
+packsim_test(test_force_vdw)
+packsim_test(test_force_rolling)
+
+list(TRANSFORM PACKSIM_ENGINE_TESTS APPEND .cpp OUTPUT_VARIABLE _sources)
+add_executable(packsim_engine_tests ${_sources} test_support.cpp)
+target_link_libraries(packsim_engine_tests PRIVATE packsim_core GTest::gtest GTest::gtest_main
+  ${HDF5_C_LIBRARIES})  # test_scene reads the packing file back
+target_include_directories(packsim_engine_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(packsim_engine_tests PRIVATE
+  PACKSIM_EXE="$<TARGET_FILE:packsim>" PACKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(packsim_engine_tests packsim)
+# The settling bed takes a while: give discovered tests room (seconds).
+gtest_discover_tests(packsim_engine_tests PROPERTIES TIMEOUT 900 DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,38 @@
+// The paper's coarse bed: 1024 spheres of 1000 µm settle to a porosity in [0.36, 0.42].
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "initial_state.hpp"
+#include "test_support.hpp"
+
+namespace packsim {
+namespace {
+
+TEST(Bed, CoarseBedSettlesToRandomPackingPorosity) {
+  // The paper's scene without van der Waals (F_v/m g = 0.21 at 1 mm: it would not change the
+  // coarse packing much, and the test is about the bed, not cohesion).
+  Scene s = load_scene(std::string(PACKSIM_SOURCE_DIR) + "/scenes/paper.yaml",
+                       {{"forces.particle.van_der_waals", "false"}, {"forces.floor.van_der_waals", "false"}});
+  resolve_scene(s);
+  Simulation sim(s, initial_column(s));
+  const RunSummary r = sim.run();
+  EXPECT_EQ(r.stop_reason, "settled");
+  const Particles& p = sim.particles();
+  const double d = s.diameter_m, L = s.width_diameters * d;
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+  // Central slab: 2 d above the floor to 2 d below the highest sphere top (exact sphere–slab
+  // volumes). Random close 0.36, random loose 0.40-0.45; the paper's poured bed 0.378.
+  const double porosity = 1.0 - testing::slab_solid_fraction(p, L, 2.0 * d, top - 2.0 * d);
+  RecordProperty("porosity", std::to_string(porosity));
+  RecordProperty("steps", std::to_string(r.steps));
+  std::printf("coarse bed: porosity %.4f, %lld steps, %.3f s simulated, %.1f s wall, %.1f ns/particle-step\n",
+              porosity, static_cast<long long>(r.steps), r.simulated_time_s, r.wall_time_s,
+              1e9 / r.particle_steps_per_s);
+  EXPECT_GE(porosity, 0.36);
+  EXPECT_LE(porosity, 0.42);
+}
+
+}  // namespace
+}  // namespace packsim

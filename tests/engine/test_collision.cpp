@@ -1,0 +1,133 @@
+// Two-particle head-on collisions through the real integrator, against Hertz theory and an
+// independent high-resolution integration of the same contact law.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.hpp"
+
+namespace packsim {
+namespace {
+
+// Two spheres of diameter d on the x axis, centres 1.01 d apart, approaching at v_rel.
+struct Collision {
+  double duration_s = 0.0;    // time with overlap > 0, ends interpolated linearly
+  double max_overlap_m = 0.0;
+  double ke_before = 0.0, ke_after = 0.0;
+  double v_rel_after = 0.0;   // separation speed
+};
+
+Collision collide(const Scene& s, double v_rel) {
+  const double d = s.diameter_m, R = 0.5 * d, L = s.width_diameters * d;
+  Particles p;
+  p.add(Vec3(0.5 * L - 0.505 * d, 0.5 * L, 0.5 * L), R, s.material.density_kg_m3, Vec3(0.5 * v_rel, 0, 0));
+  p.add(Vec3(0.5 * L + 0.505 * d, 0.5 * L, 0.5 * L), R, s.material.density_kg_m3, Vec3(-0.5 * v_rel, 0, 0));
+  Simulation sim(s, p);
+  Collision c;
+  c.ke_before = sim.kinetic_energy_j();
+  auto overlap = [&] { return d - (sim.particles().position[1] - sim.particles().position[0]).norm(); };
+  double prev = overlap(), t_in = -1.0;
+  for (int k = 0; k < 10000000; ++k) {
+    sim.step();
+    const double ov = overlap();
+    c.max_overlap_m = std::max(c.max_overlap_m, ov);
+    const double t = sim.time_s(), dt = sim.time_step_s();
+    if (prev <= 0.0 && ov > 0.0) t_in = t - dt * ov / (ov - prev);
+    if (prev > 0.0 && ov <= 0.0) {
+      c.duration_s = (t - dt * ov / (ov - prev)) - t_in;
+      break;
+    }
+    prev = ov;
+  }
+  c.ke_after = sim.kinetic_energy_j();
+  c.v_rel_after = sim.particles().velocity[1].x() - sim.particles().velocity[0].x();
+  return c;
+}
+
+// Hertz with F = k ξ^{3/2}, k = (2/3) E √R̄: energy ½ m* v² = (2/5) k ξ_max^{5/2} and
+// T = 2 ∫₀^ξmax dξ / √(v² − (4k/5m*) ξ^{5/2}) = 2.9432 ξ_max / v = 3.218 (m*²/(k² v))^{1/5}.
+// (2 ∫₀¹ du/√(1 − u^{5/2}) = 0.8 B(2/5, 1/2) = 2.9432; the often-quoted 2.94 is this factor
+// in front of ξ_max/v, and 2.87 the one with the E*, R* of F = (4/3) E* √R* ξ^{3/2}.)
+TEST(Collision, UndampedHertzDurationAndEnergy) {
+  const double d = 1e-3, v = 0.1;
+  Scene s = testing::resolved_scene(testing::isolated_yaml(d),
+                                    {{"forces.particle.normal", "true"}, {"material.normal_damping_s", "0"},
+                                     {"time_step.value_s", "1e-8"}});
+  const Material& m = s.material;
+  const double E = m.contact_modulus_pa(), Rbar = d / 4, mstar = 0.5 * testing::sphere_mass(s);
+  const double k = 2.0 / 3.0 * E * std::sqrt(Rbar);
+  const double xi_max = std::pow(5.0 * mstar * v * v / (4.0 * k), 0.4);
+  const double T = 2.9432 * xi_max / v;
+  ASSERT_NEAR(T, 3.218 * std::pow(mstar * mstar / (k * k * v), 0.2), 1e-4 * T);
+  const Collision c = collide(s, v);
+  ASSERT_GT(c.duration_s, 0.0);
+  // T ≈ 1.7e-4 s = 17000 steps: the interpolated ends are good to O(dt²/T²) and the
+  // scheme to O((dt ω)²) ≈ 1e-8; the constant 2.9432 has 5 digits: 2e-4.
+  EXPECT_NEAR(c.duration_s / T, 1.0, 2e-4) << "T = " << T;
+  EXPECT_NEAR(c.max_overlap_m / xi_max, 1.0, 1e-4);
+  // Velocity Verlet is symplectic: after the contact the energy returns to within the
+  // shadow-Hamiltonian error O((dt ω)²) ≈ 1e-8; 1e-6 leaves margin for rounding.
+  EXPECT_NEAR(c.ke_after / c.ke_before, 1.0, 1e-6);
+}
+
+// Restitution of the damped Eq. 5 contact against RK4 of the same ODE at 1e-4 of the step:
+//   m* ξ'' = −(2/3) E √R̄ ξ^{3/2} − γ_n E √R̄ √ξ ξ',  ξ(0) = 0, ξ'(0) = v,
+// until ξ returns to 0 (with the dashpot allowed to pull, as printed).
+double restitution_rk4(double E, double Rbar, double mstar, double gamma, double v) {
+  auto acc = [&](double x, double u) {
+    const double xp = std::max(x, 0.0);
+    return (-(2.0 / 3.0) * E * std::sqrt(Rbar) * xp * std::sqrt(xp) - gamma * E * std::sqrt(Rbar * xp) * u) / mstar;
+  };
+  const double xi_max = std::pow(15.0 * mstar * v * v / (8.0 * E * std::sqrt(Rbar)), 0.4);
+  const double h = 1e-6 * xi_max / v;
+  double x = 0.0, u = v;
+  for (long k = 0; k < 100000000; ++k) {
+    const double k1x = u, k1u = acc(x, u);
+    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
+    const double xn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double un = u + h / 6 * (k1u + 2 * k2u + 2 * k3u + k4u);
+    if (k > 10 && xn <= 0.0) return -un / v;
+    x = xn;
+    u = un;
+  }
+  return NAN;
+}
+
+TEST(Collision, DampedRestitutionMatchesDirectIntegration) {
+  const double d = 1e-3;
+  for (const double v : {0.01, 0.1, 1.0}) {
+    Scene s = testing::resolved_scene(testing::isolated_yaml(d), {{"forces.particle.normal", "true"},
+                                                                  {"time_step.value_s", "2e-8"}});
+    const Material& m = s.material;
+    const double e_ref = restitution_rk4(m.contact_modulus_pa(), d / 4, 0.5 * testing::sphere_mass(s),
+                                         m.normal_damping_s, v);
+    const Collision c = collide(s, v);
+    // dt = 2e-8 s against contacts of 3e-5 … 1.3e-4 s (> 1500 steps): the predicted-velocity
+    // dashpot is first-order accurate, error ≈ c dt/m* ≈ 1e-4 … 1e-3 of the damping; 0.5 %.
+    EXPECT_NEAR(c.v_rel_after / v / e_ref, 1.0, 5e-3) << "v = " << v << " e_ref = " << e_ref;
+  }
+}
+
+// SPEC §7: a sticky collision (van der Waals on, overdamped 10 µm contact) must stay finite:
+// the pair either sticks or separates, without NaN, and the dashpot is derived from Hertz alone.
+TEST(Collision, StickyFineCollisionStaysFinite) {
+  const double d = 1e-5;
+  Scene s = testing::resolved_scene(testing::isolated_yaml(d), {{"forces.particle.normal", "true"},
+                                                                {"forces.particle.tangential", "true"},
+                                                                {"forces.particle.rolling", "true"},
+                                                                {"forces.particle.van_der_waals", "true"}});
+  const double R = 0.5 * d, L = s.width_diameters * d;
+  Particles p;
+  p.add(Vec3(0.5 * L - 0.51 * d, 0.5 * L, 0.5 * L), R, 2500.0, Vec3(0.05, 0.01, 0));
+  p.add(Vec3(0.5 * L + 0.51 * d, 0.5 * L, 0.5 * L), R, 2500.0, Vec3(-0.05, 0, 0));
+  Simulation sim(s, p);
+  for (int k = 0; k < 200000; ++k) sim.step();  // 1.2e-4 s: many contact times
+  const double gap = (sim.particles().position[1] - sim.particles().position[0]).norm() - d;
+  EXPECT_TRUE(std::isfinite(gap));
+  EXPECT_LT(gap, 0.0) << "vdW at 2e3 m g and an overdamped contact: the pair sticks";
+}
+
+}  // namespace
+}  // namespace packsim
