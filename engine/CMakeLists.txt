@@ -7,7 +7,10 @@ add_library(packsim_core STATIC
   neighbour_list.cpp
   interactions.cpp
   integrator.cpp
+  dashpot_implicit.cpp
   simulation.cpp
+  checkpoint.cpp
+  resources.cpp
   output_hdf5.cpp
   input_hdf5.cpp
   output_vtp.cpp)

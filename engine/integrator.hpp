@@ -51,6 +51,12 @@ struct FirstHalfResult {
 FirstHalfResult first_half(Particles& p, const Vec3* reference, double dt, double prediction,
                            Vec3* v_pred, Vec3* w_pred, int threads);
 
+// Stage 1 in two parts, for the implicit dashpot that acts between them (Simulation::step):
+// the half kick v(t+dt/2), ω(t+dt/2); then the drift x(t+dt) and the prediction v*, ω*.
+void kick_half(Particles& p, double dt, int threads);
+FirstHalfResult drift_and_predict(Particles& p, const Vec3* reference, double dt, double prediction,
+                                  Vec3* v_pred, Vec3* w_pred, int threads);
+
 // Stage 3 from the new p.force, p.torque, p.rolling_torque.
 void second_half(Particles& p, double dt, int threads);
 

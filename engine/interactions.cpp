@@ -7,7 +7,7 @@
 
 namespace packsim {
 
-unsigned law_flags(const ForceSwitches& on, bool clip, bool present) {
+unsigned law_flags(const ForceSwitches& on, bool clip, bool present, bool implicit_dashpot) {
   if (!present) return 0u;
   unsigned f = 0u;
   if (on.normal) f |= kNormal;
@@ -16,6 +16,7 @@ unsigned law_flags(const ForceSwitches& on, bool clip, bool present) {
   if (on.normal && on.rolling) f |= kRolling;
   if (on.van_der_waals) f |= kVanDerWaals;
   if (on.normal && clip) f |= kClipTension;
+  if (on.normal && implicit_dashpot) f |= kImplicitDashpot;
   return f;
 }
 
@@ -50,8 +51,22 @@ inline PairForces evaluate(const Laws& laws, const HertzDashpot& hertz, const Co
     r.contact = true;
     if constexpr ((F & kNormal) != 0u) {
       const HertzDashpot::Result n = hertz.force(g);
-      r.normal = n.total_n * g.normal;
-      r.normal_abs = std::abs(n.total_n);
+      if constexpr ((F & kImplicitDashpot) != 0u) {
+        // Only the elastic part acts as a force; the dashpot comes as an impulse after the
+        // kick (dashpot_implicit.hpp). For |F_n| in Eqs. 6–7 its size is that impulse's for
+        // this contact alone: the backward-Euler dashpot force −c/(1 + λ) (v*·n̂),
+        // λ = c dt/m*, which tends to c (v·n̂) for λ → 0 and stays bounded for λ ≫ 1.
+        const double c = hertz.damping_coefficient(g.overlap_m, g.effective_radius_m);
+        const double lambda = c * dt / g.effective_mass_kg;
+        double total = n.elastic_n + n.damping_n / (1.0 + lambda);
+        if constexpr ((F & kClipTension) != 0u) total = std::max(total, 0.0);
+        r.normal = n.elastic_n * g.normal;
+        r.normal_abs = std::abs(total);
+        r.dashpot_coefficient = c;
+      } else {
+        r.normal = n.total_n * g.normal;
+        r.normal_abs = std::abs(n.total_n);
+      }
       if constexpr ((F & kTangential) != 0u) r.tangential = laws.tangential.force(g, r.normal_abs, dt, xi);
     }
   } else {
@@ -80,6 +95,9 @@ template <unsigned F>
   const Particles& p = *in.particles;
   const Vec3* x = p.position.data();
   const double* R = p.radius.data();
+  const double* mass = p.mass.data();
+  double* dashpot_c = list.dashpot_coefficient.data();
+  Vec3* contact_normal = list.contact_normal.data();
   const Vec3* v = in.velocity;
   const Vec3* w = in.angular_velocity;
   const std::int32_t* pi = list.i.data();
@@ -106,6 +124,7 @@ template <unsigned F>
       out[k].n_cross_fs.setZero();
       out[k].rolling = 0.0;
       hist[k].setZero();
+      if constexpr ((F & kImplicitDashpot) != 0u) dashpot_c[k] = 0.0;
       continue;
     }
     const double dist = std::sqrt(dist2);
@@ -116,7 +135,8 @@ template <unsigned F>
     g.radius_i_m = R[a];
     g.radius_j_m = R[b];
     g.effective_radius_m = R[a] * R[b] / rsum;
-    g.effective_mass_kg = 0.0;  // no law uses m*; left out of the hot loop (diagnostics fill it)
+    // Only the implicit dashpot's |F_n| estimate needs m*; otherwise it stays out of the loop.
+    g.effective_mass_kg = (F & kImplicitDashpot) != 0u ? mass[a] * mass[b] / (mass[a] + mass[b]) : 0.0;
     if (g.overlap_m > 0.0) {
       fill_velocities(g, v[a], v[b], w[a], w[b], false);
       ++contacts;
@@ -127,6 +147,10 @@ template <unsigned F>
       g.tangential_velocity.setZero();
     }
     const PairForces f = evaluate<F, false>(laws, hertz, g, hist[k], dt);
+    if constexpr ((F & kImplicitDashpot) != 0u) {
+      dashpot_c[k] = f.dashpot_coefficient;  // 0 unless touching
+      contact_normal[k] = g.normal;
+    }
     out[k].force = f.normal + f.tangential + f.vdw;
     out[k].n_cross_fs = g.normal.cross(f.tangential);
     out[k].rolling = (F & kRolling) != 0u ? f.normal_abs : 0.0;

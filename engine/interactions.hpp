@@ -27,12 +27,17 @@
 namespace packsim {
 
 // Compile-time switches of one kernel.
+// kImplicitDashpot: the dashpot is not applied as a force in the kernels but as an implicit
+// impulse after the kick (dashpot_implicit.hpp); the kernels only estimate its size for the
+// |F_n| of Eqs. 6–7.
 enum LawFlag : unsigned {
   kNormal = 1u, kTangential = 2u, kRolling = 4u, kVanDerWaals = 8u, kClipTension = 16u,
-  kAllLaws = 32u  // number of combinations
+  kImplicitDashpot = 32u,
+  kAllLaws = 64u  // number of combinations
 };
 
-unsigned law_flags(const ForceSwitches& on, bool clip_tension, bool present = true);
+unsigned law_flags(const ForceSwitches& on, bool clip_tension, bool present = true,
+                   bool implicit_dashpot = false);
 
 // The coefficients of every law (the flags decide which are used).
 struct Laws {
@@ -50,6 +55,7 @@ struct PairForces {
   Vec3 vdw = Vec3::Zero();         // −|F_v| n̂, N
   double normal_abs = 0.0;         // |F_n| (for rolling friction), N
   double overlap_m = 0.0;          // ξ_n (negative: gap)
+  double dashpot_coefficient = 0.0;  // c = γ_n E √R̄ √ξ (implicit dashpot only), N s/m
   bool contact = false;            // ξ_n > 0
 };
 

@@ -7,14 +7,17 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "build_info.hpp"
+#include "checkpoint.hpp"
 #include "initial_state.hpp"
 #include "output.hpp"
 #include "resolve.hpp"
+#include "resources.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
 #include "stability.hpp"
@@ -25,7 +28,7 @@ const char* kHelp = R"(packsim - DEM settling of monosized spheres (Yang, Zou & 
 
 usage:
   packsim --help
-  packsim run SCENE.yaml -o OUT.h5 [--set key.path=value ...] [--threads N] [--quiet]
+  packsim run SCENE.yaml -o OUT.h5 [--set key.path=value ...] [--threads N] [--quiet] [--resume]
   packsim check SCENE.yaml [--set key.path=value ...]
   packsim bench SCENE.yaml [--set ...] [--threads N] [--steps N] [--from PACKING.h5]
 
@@ -39,9 +42,14 @@ bench   run the scene for N steps (default: to its end) and print ns per particl
 --set key.path=value   override any scene key; the value is YAML (auto, true, 1e-5, [0.1, 0.2])
 --threads N            OpenMP threads (overrides run.threads)
 --quiet                no progress lines
+--resume               run: continue from OUT.h5.ckpt if it exists (same scene, --set and
+                       build, else refused); without it a run starts afresh
 
 exit status: 0 settled or reached end.max_time_s; 2 bad input (the message names the key or
-file); 3 numerical instability (the message names the remedy); 1 other failure.
+file); 3 numerical instability (the message names the remedy); 4 interrupted by SIGINT or
+SIGTERM, checkpoint written (resume with --resume); 1 other failure.
+run writes OUT.h5.ckpt every run.checkpoint_interval_wall_s and on SIGINT/SIGTERM, and
+removes it once OUT.h5 is complete.
 Scene keys, units and defaults: engine/README.md.
 )";
 
@@ -51,6 +59,7 @@ struct Args {
   int threads = 0;
   long long steps = 0;
   bool quiet = false;
+  bool resume = false;
 };
 
 long long parse_count(const std::string& flag, const char* text, long long lo, long long hi) {
@@ -80,6 +89,7 @@ Args parse_args(int argc, char** argv) {
     else if (s == "--from") a.from = value("--from");
     else if (s == "--steps") a.steps = parse_count("--steps", value("--steps"), 1, 1000000000000LL);
     else if (s == "--quiet") a.quiet = true;
+    else if (s == "--resume") a.resume = true;
     else if (!s.empty() && s[0] == '-') throw packsim::SceneError(s + ": unknown option (packsim --help)");
     else if (a.scene.empty()) a.scene = s;
     else throw packsim::SceneError(s + ": unexpected argument (packsim --help)");
@@ -118,12 +128,31 @@ int command_run(const Args& a, const std::string& command_line) {
   packsim::Scene scene = packsim::load_scene(a.scene, a.sets);
   if (a.threads > 0) scene.threads = a.threads;
   const packsim::TimeStepLimits limits = packsim::resolve_scene(scene);
-  packsim::Simulation sim(scene, packsim::initial_column(scene));
-  if (!a.quiet)
+  packsim::check_resources(scene);  // before anything is allocated or written
+  const std::string ckpt = packsim::checkpoint_path_for(a.output);
+  const bool resuming = a.resume && ::access(ckpt.c_str(), F_OK) == 0;
+  if (a.resume && !resuming && !a.quiet)
+    std::fprintf(stderr, "packsim: --resume: no checkpoint %s, starting from the beginning\n", ckpt.c_str());
+  packsim::install_interrupt_handlers();
+  packsim::Simulation sim = resuming ? packsim::read_checkpoint(ckpt, scene)
+                                     : packsim::Simulation(scene, packsim::initial_column(scene));
+  if (!a.quiet) {
     std::fprintf(stderr, "packsim: N = %zu, d = %g m, dt = %.4g s (%s), threads = %d\n",
                  sim.particles().size(), scene.diameter_m, sim.time_step_s(),
                  scene.time_step_s == limits.automatic_s ? limits.binding.c_str() : "given", sim.threads());
-  const packsim::RunSummary summary = a.quiet ? sim.run() : sim.run(print_progress);
+    if (resuming)
+      std::fprintf(stderr, "packsim: resuming from %s at step %lld (t = %.6g s)\n", ckpt.c_str(),
+                   static_cast<long long>(sim.steps()), sim.time_s());
+  }
+  packsim::Checkpointer checkpointer(ckpt, scene.checkpoint_interval_wall_s);
+  packsim::RunSummary summary;
+  try {
+    summary = sim.run(a.quiet ? std::function<void(const packsim::ProgressInfo&)>() : print_progress,
+                      [&checkpointer](const packsim::Simulation& s) { checkpointer(s); });
+  } catch (const packsim::RunInterrupted& e) {
+    std::fprintf(stderr, "packsim: %s; continue with: packsim run ... -o %s --resume\n", e.what(), a.output.c_str());
+    return 4;
+  }
   const packsim::RunRecord record{&scene, &limits, &sim, &summary, command_line};
   const std::string vtp = packsim::vtp_path_for(a.output);
   packsim::write_particles_vtp(vtp, sim.particles());
@@ -133,6 +162,8 @@ int command_run(const Args& a, const std::string& command_line) {
     std::remove(vtp.c_str());
     throw;
   }
+  std::remove(ckpt.c_str());  // the output is complete: the checkpoint has served
+  std::remove((ckpt + ".tmp").c_str());
   std::printf("packsim: %s after %lld steps, %.6g s simulated, %.3f s wall, %.4g particle-steps/s "
               "(%.1f ns per particle-step), state_hash %s\n",
               summary.stop_reason.c_str(), static_cast<long long>(summary.steps), summary.simulated_time_s,

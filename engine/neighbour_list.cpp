@@ -111,6 +111,8 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach) {
   list.shift_x.swap(sx);
   list.shift_y.swap(sy);
   list.history.swap(history);
+  list.dashpot_coefficient.assign(list.size(), 0.0);
+  list.contact_normal.assign(list.size(), Vec3::UnitZ());
 
   // CSR index, entries in increasing pair order for every particle.
   list.start.assign(n + 1, 0);

@@ -27,6 +27,11 @@ struct PairList {
   // first, up to middle[p]; from there on p == i.
   std::vector<std::int32_t> start, middle, entry;
 
+  // Implicit dashpot (integrator.scheme: implicit_dashpot) only, written by the pair kernel:
+  // c of each touching pair (0 otherwise) and its n̂, at x(t+dt).
+  std::vector<double> dashpot_coefficient;
+  std::vector<Vec3> contact_normal;
+
   std::vector<Vec3> reference_position;  // positions at the build (displacement check)
   double reach_m = 0.0;
   std::int64_t builds = 0;

@@ -155,7 +155,10 @@ void write_all(hid_t file, const RunRecord& r) {
   attr(gv, "time_step_limits", limits_to_yaml(*r.limits));
   attr(gv, "integrator", std::string("velocity Verlet; contact velocity ") + s.contact_velocity +
                              (s.contact_velocity == "predicted" ? " (v* = v(t+dt/2) + dt/2 a(t))" : " (v(t+dt/2))") +
-                             "; rolling friction as a non-reversing brake");
+                             "; rolling friction as a non-reversing brake" +
+                             (s.scheme == "implicit_dashpot"
+                                  ? "; normal dashpot as implicit (backward-Euler) impulses after the kick"
+                                  : "; normal dashpot explicit"));
   attr(gv, "stop_reason", sum.stop_reason);
   attr(gv, "particle_steps_per_s", sum.particle_steps_per_s);
   attr(gv, "command_line", r.command_line);

@@ -3,8 +3,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -81,6 +83,13 @@ bool read_bool(const YAML::Node& node, const std::string& path) {
   if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v))
     fail(path, "expected true or false, got '" + scalar_text(node) + "'");
   return v;
+}
+
+// Control bytes as '?', so a message about a binary file stays one readable line.
+std::string printable(std::string s) {
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return s;
 }
 
 bool is_auto(const YAML::Node& node) { return node.IsScalar() && node.Scalar() == "auto"; }
@@ -193,7 +202,7 @@ const std::vector<Field>& fields() {
     f.push_back(real_or_auto("time_step.value_s", PACKSIM_REF(time_step_s), positive(1.0)));
     f.push_back(real("time_step.safety_factor", PACKSIM_REF(safety_factor), positive(1.0)));
     f.push_back(real("time_step.max_overlap_fraction", PACKSIM_REF(max_overlap_fraction), positive(1.0)));
-    f.push_back(choice("integrator.scheme", PACKSIM_REF(scheme), {"explicit"}));
+    f.push_back(choice("integrator.scheme", PACKSIM_REF(scheme), {"explicit", "implicit_dashpot"}));
     f.push_back(choice("integrator.contact_velocity", PACKSIM_REF(contact_velocity), {"predicted", "half_step"}));
     f.push_back(real("neighbour.skin_diameters", PACKSIM_REF(skin_diameters), {0.0, 2.0, false, true}));
     f.push_back(real_or_auto("end.window_s", PACKSIM_REF(window_s), positive(1e6)));
@@ -229,6 +238,8 @@ const std::vector<Field>& fields() {
                  },
                  [](const Scene& s) { return YAML::Node(std::to_string(s.threads)); }});
     f.push_back(real("run.progress_interval_wall_s", PACKSIM_REF(progress_interval_wall_s), positive(1e6)));
+    f.push_back(real("run.checkpoint_interval_wall_s", PACKSIM_REF(checkpoint_interval_wall_s), at_least(0.0, 1e6)));
+    f.push_back(boolean("run.allow_huge", PACKSIM_REF(allow_huge)));
     return f;
   }();
   return table;
@@ -258,10 +269,13 @@ std::vector<std::string> split_path(const std::string& path) {
 
 // Walks a mapping: every key must be a known section or leaf.
 void read_map(Scene& scene, const YAML::Node& map, const std::string& prefix) {
+  std::vector<std::string> seen;  // YAML forbids duplicate keys; yaml-cpp keeps them all
   for (const auto& kv : map) {
     if (!kv.first.IsScalar()) fail(prefix.empty() ? "(top level)" : prefix, "keys must be plain names");
     const std::string key = kv.first.Scalar();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) fail(path, "key given twice");
+    seen.push_back(key);
     if (const Field* f = find_field(path)) {
       if (kv.second.IsMap()) fail(path, "expected a value, got a mapping");
       f->read(scene, kv.second, path);
@@ -323,7 +337,7 @@ Scene parse_scene(const std::string& yaml_text, const std::vector<Override>& ove
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw SceneError(source + ": not valid YAML: " + e.what());
+    throw SceneError(source + ": not valid YAML: " + printable(e.what()));
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw SceneError(source + ": expected a mapping of sections at the top level");
@@ -353,10 +367,22 @@ Scene parse_scene(const std::string& yaml_text, const std::vector<Override>& ove
 }
 
 Scene load_scene(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneError(path + ": is a directory, not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot read the scene file");
   std::ostringstream text;
   text << in.rdbuf();
+  if (in.bad()) throw SceneError(path + ": cannot read the scene file");
+  // A file with no keys at all is more likely truncated or the wrong file than a request for
+  // every default; `{}` asks for the defaults explicitly.
+  bool blank = true;
+  try {
+    blank = YAML::Load(text.str()).IsNull();
+  } catch (const YAML::Exception&) {
+    blank = false;  // parse_scene reports it
+  }
+  if (blank) throw SceneError(path + ": the scene file is empty (write {} for the paper scene's defaults)");
   return parse_scene(text.str(), overrides, path);
 }
 

@@ -47,7 +47,7 @@ struct Scene {
   std::optional<double> time_step_s;          // time_step.value_s (auto: empty)
   double safety_factor = 0.05;                // time_step.safety_factor
   double max_overlap_fraction = 0.3;          // time_step.max_overlap_fraction (guard)
-  std::string scheme = "explicit";            // integrator.scheme
+  std::string scheme = "explicit";            // integrator.scheme: explicit | implicit_dashpot
   std::string contact_velocity = "predicted"; // integrator.contact_velocity: predicted | half_step
   double skin_diameters = 0.1;                // neighbour.skin_diameters
   std::optional<double> window_s;             // end.window_s (auto: empty)
@@ -59,6 +59,8 @@ struct Scene {
   std::uint64_t seed = 1;                     // run.seed
   int threads = 1;                            // run.threads
   double progress_interval_wall_s = 10.0;     // run.progress_interval_wall_s
+  double checkpoint_interval_wall_s = 300.0;  // run.checkpoint_interval_wall_s (0: none periodic)
+  bool allow_huge = false;                    // run.allow_huge: skip the resource guard
 
   std::string given_yaml;  // the scene text as read (plus the --set overrides as comments)
 };

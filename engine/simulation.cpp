@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "dashpot_implicit.hpp"
 #include "integrator.hpp"
 #include "resolve.hpp"
 #include "stability.hpp"
@@ -45,8 +46,10 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
   threads_ = scene_.threads;
   gravity_ = scene_.gravity ? Vec3(0.0, 0.0, -scene_.gravity_m_s2) : Vec3::Zero();
   laws_ = make_laws(scene_);
-  pair_flags_ = law_flags(scene_.particle, scene_.dashpot_clip);
-  floor_flags_ = law_flags(scene_.floor_forces, scene_.dashpot_clip, scene_.floor);
+  implicit_dashpot_ = scene_.scheme == "implicit_dashpot";
+  pair_flags_ = law_flags(scene_.particle, scene_.dashpot_clip, true, implicit_dashpot_);
+  floor_flags_ = law_flags(scene_.floor_forces, scene_.dashpot_clip, scene_.floor, implicit_dashpot_);
+  dashpot_ = ImplicitDashpot{laws_.hertz, scene_.particle.normal, scene_.floor && scene_.floor_forces.normal};
   pair_kernel_ = pair_kernel(pair_flags_);
   sum_kernel_ = sum_kernel(floor_flags_);
   const std::size_t n = p_.size();
@@ -95,14 +98,26 @@ void Simulation::evaluate_forces(double dt_history) {
 }
 
 void Simulation::step() {
-  const FirstHalfResult drift =
-      first_half(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(), w_pred_.data(), threads_);
+  // Implicit dashpot: half of it after each half kick, so that the velocity of the drift is
+  // damped too (overdamped contacts then creep at the force-balance speed f/c; a full-step
+  // impulse after the second kick alone lets the undamped half kick drive the drift).
+  FirstHalfResult drift;
+  if (implicit_dashpot_) {
+    kick_half(p_, dt_, threads_);
+    dashpot_.apply(list_, p_, 0.5 * dt_);
+    drift = drift_and_predict(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(),
+                              w_pred_.data(), threads_);
+  } else {
+    drift = first_half(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(), w_pred_.data(),
+                       threads_);
+  }
   ++steps_;
   if (!drift.finite)
     throw InstabilityError("non-finite position at t = " + num(time_s()) + " s: " + remedy());
   if (4.0 * drift.max_displacement2 > skin_ * skin_) rebuild();
   evaluate_forces(dt_);
   second_half(p_, dt_, threads_);
+  if (implicit_dashpot_) dashpot_.apply(list_, p_, 0.5 * dt_);
   if (stats_.max_overlap_fraction > scene_.max_overlap_fraction)
     throw InstabilityError("an overlap reached " + num(stats_.max_overlap_fraction) +
                            " R at t = " + num(time_s()) + " s (time_step.max_overlap_fraction = " +
@@ -142,7 +157,8 @@ void Simulation::sample() {
   timeseries_.push_back({time_s(), ke, max_speed_m_s(), stats_.contacts});
 }
 
-RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progress) {
+RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progress,
+                           const std::function<void(const Simulation&)>& at_boundary) {
   using clock = std::chrono::steady_clock;
   const auto wall0 = clock::now();
   const double d = scene_.diameter_m, g = scene_.gravity_m_s2;
@@ -153,10 +169,11 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
   };
   const std::int64_t sample_every = per(*scene_.timeseries_interval_s);
   const std::int64_t window_every = per(*scene_.window_s);
-  const std::int64_t max_steps = steps_ + std::max<std::int64_t>(
+  if (!loop_.started) loop_.first_step = steps_;
+  const std::int64_t max_steps = loop_.first_step + std::max<std::int64_t>(
       1, static_cast<std::int64_t>(std::ceil(scene_.max_time_s / dt_ - 1e-9)));
   const auto& snap_times = scene_.snapshot_times_s;
-  std::size_t next_snap = 0;
+  std::size_t& next_snap = loop_.next_snap;
   auto take_snapshots = [&] {
     while (next_snap < snap_times.size() && time_s() >= snap_times[next_snap] - 0.5 * dt_) {
       Snapshot s{time_s(), {}, p_.radius};
@@ -172,16 +189,26 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
     }
   };
 
-  std::vector<Vec3> window_start(p_.size());
-  for (std::size_t i = 0; i < p_.size(); ++i) window_start[i] = unwrapped_position(i);
-  double disp_ratio = std::numeric_limits<double>::infinity();
-  double last_disp = std::numeric_limits<double>::infinity();
-  sample();
-  take_snapshots();
+  // The loop's own state lives in loop_ so that a checkpoint carries it (checkpoint.hpp).
+  std::vector<Vec3>& window_start = loop_.window_start;
+  double& disp_ratio = loop_.disp_ratio;
+  double& last_disp = loop_.last_disp;
+  if (!loop_.started) {
+    loop_.started = true;
+    window_start.resize(p_.size());
+    for (std::size_t i = 0; i < p_.size(); ++i) window_start[i] = unwrapped_position(i);
+    disp_ratio = std::numeric_limits<double>::infinity();
+    last_disp = std::numeric_limits<double>::infinity();
+    next_snap = 0;
+    loop_.wall_s = 0.0;
+    sample();
+    take_snapshots();
+  }
   RunSummary out;
   out.stop_reason = "max_time";
   auto last_report = wall0;
-  const std::int64_t first_step = steps_;
+  const std::int64_t first_step = loop_.first_step, segment_first_step = steps_;
+  const double wall_base = loop_.wall_s;  // earlier parts of a resumed run
 
   while (true) {
     step();
@@ -212,15 +239,20 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
       if (std::chrono::duration<double>(now - last_report).count() >= scene_.progress_interval_wall_s) {
         last_report = now;
         const double wall = std::chrono::duration<double>(now - wall0).count();
-        const double rate = static_cast<double>(steps_ - first_step) / wall;
+        const double rate = static_cast<double>(steps_ - segment_first_step) / wall;
         progress({time_s(), scene_.max_time_s, wall, steps_, rate, rate * static_cast<double>(p_.size()),
                   kinetic_energy_j(), disp_ratio, max_speed_m_s() / speed_tol,
                   static_cast<double>(max_steps - steps_) / rate});
       }
     }
+    if (at_boundary) {
+      loop_.wall_s = wall_base + std::chrono::duration<double>(clock::now() - wall0).count();
+      at_boundary(*this);
+    }
   }
+  loop_.started = false;  // a later run() starts afresh, as before checkpoints existed
   rebuild();  // wrap x, y into [0, L) for the output (history carried, nothing else changes)
-  const double wall = std::chrono::duration<double>(clock::now() - wall0).count();
+  const double wall = wall_base + std::chrono::duration<double>(clock::now() - wall0).count();
   out.steps = steps_ - first_step;
   out.simulated_time_s = time_s();
   out.wall_time_s = wall;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dashpot_implicit.hpp"
 #include "interactions.hpp"
 #include "neighbour_list.hpp"
 #include "particles.hpp"
@@ -28,6 +29,17 @@ struct Snapshot {
   double time_s;
   std::vector<Vec3> position;
   std::vector<double> radius;
+};
+
+// What run() keeps between steps besides the physical state (saved in checkpoints, so
+// that a resumed run continues the same end-criterion window and records).
+struct RunLoopState {
+  bool started = false;            // run() has taken its first sample
+  std::int64_t first_step = 0;     // steps_ when run() started (end.max_time_s counts from it)
+  std::vector<Vec3> window_start;  // unwrapped positions at the current window's start
+  double disp_ratio = 0.0, last_disp = 0.0;  // last window's displacement / tolerance, and in m
+  std::size_t next_snap = 0;       // next output.snapshot_times_s index
+  double wall_s = 0.0;             // wall time of the run so far, s (set before at_boundary)
 };
 
 struct ProgressInfo {
@@ -67,7 +79,11 @@ class Simulation {
 
   void step();     // one velocity Verlet step; throws InstabilityError
   void rebuild();  // wrap positions and rebuild the pair list now (history carried)
-  RunSummary run(const std::function<void(const ProgressInfo&)>& progress = {});
+  // `at_boundary` is called after every step that does not end the run, once the step's
+  // records are taken (a consistent state: checkpoints are written there). It may throw to
+  // stop the run. A run restored from a checkpoint continues where it stopped.
+  RunSummary run(const std::function<void(const ProgressInfo&)>& progress = {},
+                 const std::function<void(const Simulation&)>& at_boundary = {});
 
   double time_s() const { return static_cast<double>(steps_) * dt_; }
   std::int64_t steps() const { return steps_; }
@@ -90,6 +106,8 @@ class Simulation {
   const std::vector<Snapshot>& snapshots() const { return snapshots_; }
 
  private:
+  friend struct CheckpointAccess;  // checkpoint.cpp: saves and restores every member below
+
   void evaluate_forces(double dt_history);
   void sample();
   void check_energy(double ke) const;
@@ -101,6 +119,8 @@ class Simulation {
   std::vector<PairOut> pair_out_;
   std::vector<Vec3> v_pred_, w_pred_;
   Laws laws_;
+  bool implicit_dashpot_ = false;  // integrator.scheme: implicit_dashpot
+  ImplicitDashpot dashpot_;
   unsigned pair_flags_ = 0, floor_flags_ = 0;
   PairKernel pair_kernel_ = nullptr;
   SumKernel sum_kernel_ = nullptr;
@@ -112,6 +132,7 @@ class Simulation {
   ForceStats stats_;
   std::vector<TimeseriesSample> timeseries_;
   std::vector<Snapshot> snapshots_;
+  RunLoopState loop_;
 };
 
 // The FNV-1a 64-bit hash as 16 hex digits.

@@ -85,7 +85,10 @@ TimeStepLimits time_step_limits(const Scene& s) {
   }
   const double elastic = std::min({l.normal_elastic_s, l.tangential_elastic_s, l.vdw_well_s});
   const double by_elastic = s.safety_factor * elastic;
-  if (by_elastic <= l.dashpot_s) {
+  // The implicit dashpot (dashpot_implicit.hpp) is stable at any step: its limit is still
+  // reported, for comparison, but does not bind.
+  l.dashpot_binds = s.scheme != "implicit_dashpot";
+  if (by_elastic <= l.dashpot_s || !l.dashpot_binds) {
     l.automatic_s = by_elastic;
     l.binding = elastic == l.normal_elastic_s ? "normal_elastic"
                 : elastic == l.tangential_elastic_s ? "tangential_elastic" : "vdw_well";
@@ -110,6 +113,7 @@ std::string limits_to_yaml(const TimeStepLimits& l) {
     << "design_overlap_m: " << num(l.design_overlap_m) << "\n"
     << "contacts_per_particle: " << num(l.contacts_per_particle) << "\n"
     << "dashpot_s: " << num(l.dashpot_s) << "\n"
+    << "dashpot_binds: " << (l.dashpot_binds ? "true" : "false") << "\n"
     << "normal_elastic_s: " << num(l.normal_elastic_s) << "\n"
     << "tangential_elastic_s: " << num(l.tangential_elastic_s) << "\n"
     << "vdw_well_s: " << num(l.vdw_well_s) << "\n"

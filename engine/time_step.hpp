@@ -17,6 +17,7 @@ struct TimeStepLimits {
   double design_overlap_m = 0.0;     // max of the two: the stiffest expected contact
   double contacts_per_particle = 12; // Gershgorin count for the damping matrix
   double dashpot_s = 0.0;            // κ m*/(n_c c(ξ)), κ = 1 (predicted) or 2 (half_step)
+  bool dashpot_binds = true;         // false for integrator.scheme: implicit_dashpot
   double normal_elastic_s = 0.0;     // √(m*/k_n(ξ)), k_n = E √R̄ √ξ
   double tangential_elastic_s = 0.0; // √((2/7) m*/k_t), k_t = 2(1−σ)/(2−σ) k_n
   double vdw_well_s = 0.0;           // √(m*/k_v), k_v = |dF_v/dh| at h_min

@@ -16,6 +16,11 @@ packsim_test(test_rest)
 packsim_test(test_guards)
 packsim_test(test_determinism)
 packsim_test(test_bed)
+# Checkpoint/resume, hostile input, resource guard (issue 6).
+packsim_test(test_checkpoint)
+packsim_test(test_checkpoint_kill)
+packsim_test(test_scene_hostile)
+packsim_test(test_implicit_dashpot)
 # Force-law helper: add test_force_* here.
 packsim_test(test_force_hertz)
 packsim_test(test_force_tangential)

@@ -70,38 +70,13 @@ TEST(Collision, UndampedHertzDurationAndEnergy) {
   EXPECT_NEAR(c.ke_after / c.ke_before, 1.0, 1e-6);
 }
 
-// Restitution of the damped Eq. 5 contact against RK4 of the same ODE at 1e-4 of the step:
-//   m* ξ'' = −(2/3) E √R̄ ξ^{3/2} − γ_n E √R̄ √ξ ξ',  ξ(0) = 0, ξ'(0) = v,
-// until ξ returns to 0 (with the dashpot allowed to pull, as printed).
-double restitution_rk4(double E, double Rbar, double mstar, double gamma, double v) {
-  auto acc = [&](double x, double u) {
-    const double xp = std::max(x, 0.0);
-    return (-(2.0 / 3.0) * E * std::sqrt(Rbar) * xp * std::sqrt(xp) - gamma * E * std::sqrt(Rbar * xp) * u) / mstar;
-  };
-  const double xi_max = std::pow(15.0 * mstar * v * v / (8.0 * E * std::sqrt(Rbar)), 0.4);
-  const double h = 1e-6 * xi_max / v;
-  double x = 0.0, u = v;
-  for (long k = 0; k < 100000000; ++k) {
-    const double k1x = u, k1u = acc(x, u);
-    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
-    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
-    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
-    const double xn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    const double un = u + h / 6 * (k1u + 2 * k2u + 2 * k3u + k4u);
-    if (k > 10 && xn <= 0.0) return -un / v;
-    x = xn;
-    u = un;
-  }
-  return NAN;
-}
-
 TEST(Collision, DampedRestitutionMatchesDirectIntegration) {
   const double d = 1e-3;
   for (const double v : {0.01, 0.1, 1.0}) {
     Scene s = testing::resolved_scene(testing::isolated_yaml(d), {{"forces.particle.normal", "true"},
                                                                   {"time_step.value_s", "2e-8"}});
     const Material& m = s.material;
-    const double e_ref = restitution_rk4(m.contact_modulus_pa(), d / 4, 0.5 * testing::sphere_mass(s),
+    const double e_ref = testing::restitution_rk4(m.contact_modulus_pa(), d / 4, 0.5 * testing::sphere_mass(s),
                                          m.normal_damping_s, v);
     const Collision c = collide(s, v);
     // dt = 2e-8 s against contacts of 3e-5 … 1.3e-4 s (> 1500 steps): the predicted-velocity

@@ -48,4 +48,26 @@ int run_command(const std::string& command) {
   return WEXITSTATUS(status);
 }
 
+double restitution_rk4(double E, double Rbar, double mstar, double gamma, double v) {
+  auto acc = [&](double x, double u) {
+    const double xp = std::max(x, 0.0);
+    return (-(2.0 / 3.0) * E * std::sqrt(Rbar) * xp * std::sqrt(xp) - gamma * E * std::sqrt(Rbar * xp) * u) / mstar;
+  };
+  const double xi_max = std::pow(15.0 * mstar * v * v / (8.0 * E * std::sqrt(Rbar)), 0.4);
+  const double h = 1e-6 * xi_max / v;
+  double x = 0.0, u = v;
+  for (long k = 0; k < 100000000; ++k) {
+    const double k1x = u, k1u = acc(x, u);
+    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
+    const double xn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double un = u + h / 6 * (k1u + 2 * k2u + 2 * k3u + k4u);
+    if (k > 10 && xn <= 0.0) return -un / v;
+    x = xn;
+    u = un;
+  }
+  return NAN;
+}
+
 }  // namespace packsim::testing

@@ -23,6 +23,10 @@ double sphere_mass(const Scene& s);
 // Solid fraction of the slab [z0, z1] of a periodic L×L box: exact sphere–slab volumes.
 double slab_solid_fraction(const Particles& p, double box_length_m, double z0, double z1);
 
+// Restitution of the damped Eq. 5 contact by RK4 at 1e-6 of the contact time (dashpot may pull):
+//   m* ξ'' = −(2/3) E √R̄ ξ^{3/2} − γ_n E √R̄ √ξ ξ',  ξ(0) = 0, ξ'(0) = v, until ξ returns to 0.
+double restitution_rk4(double E, double Rbar, double mstar, double gamma, double v);
+
 // Runs `command` through the shell; returns its exit status (or -1).
 int run_command(const std::string& command);
 

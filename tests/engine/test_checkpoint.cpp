@@ -1,0 +1,238 @@
+// Checkpoints in the library: a run restored from a checkpoint gives the same bits as one
+// that never stopped (state, time series, snapshots, summary), with 1 or 2 threads; a
+// checkpoint of another scene or build, or a damaged one, is refused naming the file; a
+// failed write leaves the previous checkpoint intact.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "checkpoint.hpp"
+#include "initial_state.hpp"
+#include "random.hpp"
+#include "test_support.hpp"
+
+namespace packsim {
+namespace {
+
+// A dense 1 mm column (porosity 0.7) with every law on and random velocities up to 0.9 m/s
+// (as test_determinism): contacts with tangential history form and break all the time, and
+// the list is rebuilt every few hundred steps. 0.006 s = 10 900 steps.
+Scene dense_scene(int threads) {
+  return testing::resolved_scene(
+      "particles: {count: 300}\ninitial: {porosity: 0.7}\nend: {max_time_s: 0.006}\n"
+      "output: {snapshot_times_s: [0.001, 0.004]}\n",
+      {{"run.threads", std::to_string(threads)}, {"run.seed", "11"}});
+}
+
+Simulation dense_simulation(const Scene& s) {
+  Particles p = initial_column(s);
+  std::mt19937_64 rng(3);
+  for (auto& v : p.velocity) v = Vec3(uniform01(rng) - 0.5, uniform01(rng) - 0.5, uniform01(rng) - 0.5);
+  return Simulation(s, p);
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+// Everything the output file is made of, compared bit for bit.
+void expect_same_records(const Simulation& a, const Simulation& b) {
+  EXPECT_EQ(a.state_hash(), b.state_hash());
+  EXPECT_EQ(a.steps(), b.steps());
+  ASSERT_EQ(a.timeseries().size(), b.timeseries().size());
+  for (std::size_t k = 0; k < a.timeseries().size(); ++k) {
+    const TimeseriesSample &x = a.timeseries()[k], &y = b.timeseries()[k];
+    EXPECT_EQ(std::memcmp(&x.time_s, &y.time_s, sizeof(double)), 0) << k;
+    EXPECT_EQ(std::memcmp(&x.kinetic_energy_j, &y.kinetic_energy_j, sizeof(double)), 0) << k;
+    EXPECT_EQ(std::memcmp(&x.max_speed_m_s, &y.max_speed_m_s, sizeof(double)), 0) << k;
+    EXPECT_EQ(x.contacts, y.contacts) << k;
+  }
+  ASSERT_EQ(a.snapshots().size(), b.snapshots().size());
+  for (std::size_t k = 0; k < a.snapshots().size(); ++k) {
+    EXPECT_EQ(a.snapshots()[k].time_s, b.snapshots()[k].time_s);
+    EXPECT_EQ(std::memcmp(a.snapshots()[k].position.data(), b.snapshots()[k].position.data(),
+                          a.snapshots()[k].position.size() * sizeof(Vec3)), 0);
+  }
+  ASSERT_EQ(a.pairs().size(), b.pairs().size());
+  EXPECT_EQ(std::memcmp(a.pairs().history.data(), b.pairs().history.data(), a.pairs().size() * sizeof(Vec3)), 0);
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    EXPECT_EQ(a.floor_history(static_cast<std::int32_t>(i)), b.floor_history(static_cast<std::int32_t>(i)));
+}
+
+struct Reference {
+  Simulation sim;
+  RunSummary summary;
+  std::int64_t history_pairs_at_checkpoint = 0;  // pairs with ξ_s ≠ 0 in the checkpoint
+  std::int64_t builds_at_checkpoint = 0;
+};
+
+// Runs the dense scene to its end, writing checkpoints at the given steps (files ckpt-<step>).
+Reference reference_run(const std::vector<std::int64_t>& at_steps) {
+  const Scene s = dense_scene(1);
+  Reference r{dense_simulation(s), {}, 0, 0};
+  r.summary = r.sim.run({}, [&](const Simulation& sim) {
+    for (std::int64_t k : at_steps)
+      if (sim.steps() == k) {
+        write_checkpoint(temp("ckpt-" + std::to_string(k)), sim);
+        for (const Vec3& h : sim.pairs().history) r.history_pairs_at_checkpoint += h != Vec3::Zero();
+        r.builds_at_checkpoint = sim.pairs().builds;
+      }
+  });
+  return r;
+}
+
+TEST(Checkpoint, ResumedRunGivesTheSameBits) {
+  // 3001: mid-window, mid-list; 7000: after the first snapshot and many rebuilds.
+  const Reference ref = reference_run({3001, 7000});
+  ASSERT_GT(ref.history_pairs_at_checkpoint, 20);  // tangential history is really carried
+  ASSERT_GT(ref.builds_at_checkpoint, 5);
+  for (std::int64_t k : {3001, 7000}) {
+    Simulation b = read_checkpoint(temp("ckpt-" + std::to_string(k)), dense_scene(1));
+    EXPECT_EQ(b.steps(), k);
+    const RunSummary sb = b.run();
+    expect_same_records(ref.sim, b);
+    EXPECT_EQ(ref.summary.steps, sb.steps);
+    EXPECT_EQ(ref.summary.stop_reason, sb.stop_reason);
+    EXPECT_EQ(ref.summary.list_builds, sb.list_builds);  // rebuilt at the same steps
+    EXPECT_EQ(ref.summary.last_window_displacement_d, sb.last_window_displacement_d);
+  }
+}
+
+// The force sums have a fixed order (engine/README.md), so a checkpoint written with one
+// thread continues with two to the same bits (the last 1 600 steps: two threads are slow
+// on a loaded two-core machine).
+TEST(Checkpoint, ResumedWithTwoThreadsGivesTheSameBits) {
+  const Reference ref = reference_run({9321});
+  Simulation b = read_checkpoint(temp("ckpt-9321"), dense_scene(2));
+  EXPECT_EQ(b.threads(), 2);
+  b.run();
+  expect_same_records(ref.sim, b);
+}
+
+std::string refusal(const std::string& path, const Scene& s) {
+  try {
+    read_checkpoint(path, s);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+std::string small_checkpoint(const std::string& name) {
+  const Scene s = dense_scene(1);
+  Simulation sim = dense_simulation(s);
+  for (int k = 0; k < 50; ++k) sim.step();
+  const std::string path = temp(name);
+  write_checkpoint(path, sim);
+  return path;
+}
+
+TEST(Checkpoint, AnotherSceneIsRefusedNamingTheKey) {
+  const std::string path = small_checkpoint("other-scene.ckpt");
+  const std::string m = refusal(path, testing::resolved_scene(
+      "particles: {count: 300}\ninitial: {porosity: 0.7}\nend: {max_time_s: 0.006}\n"
+      "output: {snapshot_times_s: [0.001, 0.004]}\n", {{"run.seed", "12"}}));
+  EXPECT_NE(m.find(path + ": written for a different scene"), std::string::npos) << m;
+  EXPECT_NE(m.find("seed: 11"), std::string::npos) << m;
+  EXPECT_NE(m.find("seed: 12"), std::string::npos) << m;
+  // Keys that cannot change the bits may differ.
+  EXPECT_EQ(refusal(path, testing::resolved_scene(
+                "particles: {count: 300}\ninitial: {porosity: 0.7}\nend: {max_time_s: 0.006}\n"
+                "output: {snapshot_times_s: [0.001, 0.004]}\n",
+                {{"run.seed", "11"}, {"run.threads", "2"}, {"run.checkpoint_interval_wall_s", "1.0"},
+                 {"run.progress_interval_wall_s", "3.0"}})),
+            "(accepted)");
+}
+
+void overwrite_string_attribute(const std::string& path, const char* name, const std::string& value) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  H5Adelete(f, name);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const char* p = value.c_str();
+  H5Awrite(a, type, &p);
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Fclose(f);
+}
+
+TEST(Checkpoint, AnotherBuildIsRefused) {
+  const std::string path = small_checkpoint("other-build.ckpt");
+  overwrite_string_attribute(path, "build", "packsim 0.0 deadbeef; gcc 1; Debug; -O0");
+  const std::string m = refusal(path, dense_scene(1));
+  EXPECT_NE(m.find(path + ": written by another build of packsim"), std::string::npos) << m;
+}
+
+TEST(Checkpoint, DamagedFilesAreRefusedNamingTheFileAndDataset) {
+  const std::string path = small_checkpoint("damaged.ckpt");
+  const Scene s = dense_scene(1);
+  // 1. truncated to half its size
+  const std::string cut = temp("truncated.ckpt");
+  std::filesystem::copy_file(path, cut, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::resize_file(cut, std::filesystem::file_size(cut) / 2);
+  std::string m = refusal(cut, s);
+  EXPECT_EQ(m.rfind(cut + ": ", 0), 0u) << m;
+  // 2. not HDF5 at all
+  const std::string text = temp("text.ckpt");
+  std::ofstream(text) << "particles: {count: 300}\n";
+  m = refusal(text, s);
+  EXPECT_NE(m.find(text + ": cannot open as an HDF5 checkpoint"), std::string::npos) << m;
+  // 3. a pair index out of range
+  const std::string bad = temp("bad-pair.ckpt");
+  std::filesystem::copy_file(path, bad, std::filesystem::copy_options::overwrite_existing);
+  {
+    const hid_t f = H5Fopen(bad.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(f, "/pairs/j", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(set);
+    std::vector<std::int32_t> j(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    ASSERT_FALSE(j.empty());
+    H5Dread(set, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, j.data());
+    j.back() = 1000000;
+    H5Dwrite(set, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, j.data());
+    H5Sclose(space);
+    H5Dclose(set);
+    H5Fclose(f);
+  }
+  m = refusal(bad, s);
+  EXPECT_NE(m.find(bad + ": damaged checkpoint: /pairs: pair"), std::string::npos) << m;
+  // 4. a dataset missing
+  const std::string gone = temp("missing.ckpt");
+  std::filesystem::copy_file(path, gone, std::filesystem::copy_options::overwrite_existing);
+  {
+    const hid_t f = H5Fopen(gone.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "/particles/torque", H5P_DEFAULT);
+    H5Fclose(f);
+  }
+  m = refusal(gone, s);
+  EXPECT_NE(m.find(gone + ": damaged checkpoint: no dataset /particles/torque"), std::string::npos) << m;
+}
+
+TEST(Checkpoint, FailedWriteLeavesThePreviousOneIntact) {
+  const std::string path = small_checkpoint("atomic.ckpt");
+  const Scene s = dense_scene(1);
+  const std::uint64_t before = read_checkpoint(path, s).state_hash();
+  // A directory where the temporary file must go: the write fails before the rename.
+  std::filesystem::remove_all(path + ".tmp");
+  std::filesystem::create_directory(path + ".tmp");
+  Simulation sim = dense_simulation(s);
+  for (int k = 0; k < 80; ++k) sim.step();
+  EXPECT_THROW(write_checkpoint(path, sim), std::runtime_error);
+  EXPECT_EQ(read_checkpoint(path, s).state_hash(), before);
+  std::filesystem::remove_all(path + ".tmp");
+  // A stale temporary file (a writer killed mid-write) is simply overwritten.
+  std::ofstream(path + ".tmp") << "half a checkpoint";
+  write_checkpoint(path, sim);
+  EXPECT_EQ(read_checkpoint(path, s).state_hash(), sim.state_hash());
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
+}  // namespace
+}  // namespace packsim
