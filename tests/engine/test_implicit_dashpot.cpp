@@ -135,20 +135,21 @@ TEST(ImplicitDashpot, UnderdampedRestitutionUnchanged) {
   }
 }
 
-// Both schemes at the extremes: a 27-sphere cluster with every law on, dropped onto the floor,
+// Both schemes at the extremes: a k×k×k cluster with every law on, dropped onto the floor,
 // at the automatic step: no NaN, the kinetic energy never exceeds what gravity and van der
 // Waals supply (the guard in Simulation throws otherwise), and the cluster comes to rest.
-void settle_cluster(double d, const std::string& scheme, double max_time_s) {
+void settle_cluster(double d, const std::string& scheme, double max_time_s, int k = 3,
+                    const std::string& window = "auto") {
   const Scene s = testing::resolved_scene(
-      "particles: {count: 27, diameter_m: " + format_double(d) + "}\n"
+      "particles: {count: " + std::to_string(k * k * k) + ", diameter_m: " + format_double(d) + "}\n"
       "box: {width_diameters: 6}\n"
       "integrator: {scheme: " + scheme + "}\n"
-      "end: {max_time_s: " + format_double(max_time_s) + "}\n");
+      "end: {max_time_s: " + format_double(max_time_s) + ", window_s: " + window + "}\n");
   const double R = 0.5 * d, L = s.width_diameters * d;
   Particles p;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      for (int c = 0; c < 3; ++c)  // a loose 3×3×3 block 1.2 d apart, 2 d above the floor
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b)
+      for (int c = 0; c < k; ++c)  // a loose block, centres 1.2 d apart, 2 d above the floor
         p.add(Vec3(0.3 * L + 1.2 * d * a, 0.3 * L + 1.2 * d * b, 2.0 * d + 1.2 * d * c), R,
               s.material.density_kg_m3);
   Simulation sim(s, p);
@@ -168,7 +169,10 @@ TEST(ImplicitDashpot, OneMillimetreClusterSettlesInBothSchemes) {
 TEST(ImplicitDashpot, OneMicronClusterSettlesImplicitly) {
   // The explicit scheme needs 5.5e-12 s steps at 1 µm (1e8 steps here): only the implicit one
   // is run to rest; the explicit one is checked at its step for a short while below.
-  settle_cluster(1e-6, "implicit_dashpot", 0.01);
+  // 2×2×2: at 1 µm the van der Waals reach (2.8 d) lists every pair of a small cluster.
+  // The at-rest window is shortened from 5 √(d/g) = 1.6 ms (3e6 steps) to 0.2 ms: the
+  // cluster's contacts relax in ~1.5 γ_n = 3e-5 s, so 0.2 ms still spans several of them.
+  settle_cluster(1e-6, "implicit_dashpot", 0.01, 2, "2.0e-4");
 }
 
 TEST(ImplicitDashpot, AutomaticStepIsLimitedByElasticScalesOnly) {
