@@ -3,6 +3,8 @@
 #   ./run.sh quick   the quick study end to end (engine -> packstat -> figures -> report -> check)
 #   ./run.sh test    the unit and end-to-end tests (ctest), the workflow lint and dry run
 #   ./run.sh full    the full reproduction (studies/table2.yaml; hours)
+#   ./run.sh study studies/NAME.yaml   any study
+#   ./run.sh fuzz [SECONDS]            the fuzz targets, SECONDS each (default 30)
 #   ./run.sh setup | build
 # Each command does its own set-up. Environment: JOBS (default: nproc), BUILD_DIR (build).
 set -euo pipefail
@@ -46,10 +48,15 @@ case "${1:-}" in
   test)
     setup; build
     (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS")
-    PATH="/usr/bin:$PATH" snakemake --lint --config study=studies/quick.yaml || true
+    PATH="/usr/bin:$PATH" snakemake --lint --config study=studies/quick.yaml
     PATH="/usr/bin:$PATH" snakemake -n --quiet --config study=studies/table2.yaml >/dev/null
     ;;
   quick) setup; build; run_study studies/quick.yaml ;;
   full) setup; build; run_study studies/table2.yaml ;;
-  *) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  study) setup; build; run_study "${2:?usage: ./run.sh study studies/NAME.yaml}" ;;
+  fuzz)
+    PACKAGES+=(clang libclang-rt-14-dev); setup
+    bash fuzz/run.sh "${2:-30}"
+    ;;
+  *) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac

@@ -98,3 +98,35 @@ def test_table_survives_a_csv_round_trip(tmp_path):
     md = checklib.to_markdown(back)
     assert "| 0.41 |" in md and "0.36–0.4" in md and "max_time" in md
     assert not checklib.passed(back)
+
+
+def _known_fixture(value, measured=5.18, tol=0.05):
+    import pandas as pd
+    by_size = pd.DataFrame({"d_um": [100.0], "n_seeds": [1], "coordination_mean_mean": [value],
+                            "coordination_mean_std": [float("nan")]})
+    table2 = pd.DataFrame({"d_um": [100.0], "coordination_mean": [5.57]})
+    coarse = pd.DataFrame({"name": ["random_dense", "random_loose"], "porosity": [0.36, 0.40]})
+    checks = [{"quantity": "coordination_mean",
+               "tolerance": {"abs": 0.3, "source": "a test tolerance source"},
+               "known_disagreements": [{"d_um": 100, "measured": measured, "tolerance": tol,
+                                        "reason": "recorded in a test"}]}]
+    return checklib.compare(by_size, table2, coarse, checks)
+
+
+def test_known_disagreement_is_reported_not_failed():
+    t = _known_fixture(5.19)
+    assert t.loc[0, "verdict"] == checklib.KNOWN
+    assert checklib.passed(t)
+    assert "recorded in a test" in t.loc[0, "tolerance_source"]
+    assert "known disagreement" in checklib.statement(t)
+
+
+def test_known_disagreement_that_moves_fails():
+    t = _known_fixture(5.05)
+    assert t.loc[0, "verdict"].startswith("FAIL (moved")
+    assert not checklib.passed(t)
+
+
+def test_known_disagreement_that_resolves_passes():
+    t = _known_fixture(5.50)
+    assert t.loc[0, "verdict"] == "pass"

@@ -5,6 +5,10 @@ Each check of the study names a quantity (porosity, coordination_mean), what to 
 and a tolerance with its source. A row passes when |mean - reference| <= tolerance
 (for the coarse limits: when the mean lies within [dense - tol, loose + tol]).
 A missing value or reference is a failure, never a silent pass.
+
+A check may list known disagreements (size, the value we measured, how far it may move, why):
+such a row outside the paper's tolerance is reported as "known disagreement" and does not fail
+the check, as long as our value stays within its own tolerance of the recorded one.
 """
 import math
 
@@ -12,6 +16,9 @@ import pandas as pd
 
 COLUMNS = ["quantity", "against", "d_um", "value", "seed_std", "n_seeds", "reference",
            "difference", "tolerance", "verdict", "tolerance_source"]
+
+
+KNOWN = "known disagreement"
 
 
 def _size_key(d):
@@ -58,16 +65,27 @@ def compare(by_size, table2, coarse, checks):
                 reference = f"{lo:g}–{hi:g}"
                 diff = 0.0 if lo <= value <= hi else (value - lo if value < lo else value - hi)
                 ok = lo - tol <= value <= hi + tol
+            known = {_size_key(k["d_um"]): k for k in check.get("known_disagreements", [])}
             if not math.isfinite(value):
                 verdict = "FAIL (no value)"
             elif against == "table2" and not math.isfinite(reference):
                 verdict = "FAIL (no reference)"
+            elif ok:
+                verdict = "pass"
+            elif key in known:
+                k = known[key]
+                moved = abs(value - float(k["measured"]))
+                verdict = (KNOWN if moved <= float(k["tolerance"]) else
+                           f"FAIL (moved {moved:.3g} from the recorded known disagreement {k['measured']:g})")
             else:
-                verdict = "pass" if ok else "FAIL"
+                verdict = "FAIL"
             rows.append({"quantity": q, "against": against, "d_um": float(key), "value": value,
                          "seed_std": std, "n_seeds": n, "reference": reference,
                          "difference": diff, "tolerance": tol, "verdict": verdict,
-                         "tolerance_source": check["tolerance"]["source"]})
+                         "tolerance_source": check["tolerance"]["source"] + (
+                             f" Known disagreement at {known[key]['d_um']:g} µm (recorded "
+                             f"{known[key]['measured']:g}, may move {known[key]['tolerance']:g}): "
+                             f"{known[key]['reason']}" if verdict != "pass" and key in known else "")})
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
@@ -87,7 +105,7 @@ def settled_rows(runs):
 
 
 def passed(table):
-    return bool(len(table)) and bool((table["verdict"] == "pass").all())
+    return bool(len(table)) and bool(table["verdict"].isin(["pass", KNOWN]).all())
 
 
 def _fmt(v, digits=4):
@@ -134,10 +152,13 @@ def statement(table):
         return f"{what} at {_fmt(r['d_um'])} µm ({_fmt(r['value'])} against {ref}, tolerance {_fmt(r['tolerance'], 3)})"
     good = [item(r) for _, r in table.iterrows() if r["verdict"] == "pass"]
     bad = [item(r) + f": {r['verdict']}" for _, r in table.iterrows() if r["verdict"] != "pass"]
+    n_known = int((table["verdict"] == KNOWN).sum())
     out = []
     if bad:
-        out.append(f"The study DISAGREES with the paper on {len(bad)} of {len(table)} checked values: "
-                   + "; ".join(bad) + ".")
+        known_note = (f" ({n_known} of them recorded as known disagreements, see the check's sources)"
+                      if n_known else "")
+        out.append(f"The study DISAGREES with the paper on {len(bad)} of {len(table)} checked values"
+                   + known_note + ": " + "; ".join(bad) + ".")
     if good:
         out.append(f"{'It' if bad else 'The study'} agrees within tolerance on {len(good)} of {len(table)}: " + "; ".join(good) + ".")
     return " ".join(out) + "\n"
