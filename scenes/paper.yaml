@@ -67,3 +67,5 @@ run:
   seed: 1                      # initial positions; same seed, build and threads -> same bits
   threads: 1                   # OpenMP threads (packsim --threads overrides)
   progress_interval_wall_s: 10.0
+  checkpoint_interval_wall_s: 300.0  # OUT.h5.ckpt every 300 s of wall time (0: only on SIGINT/SIGTERM)
+  allow_huge: false            # true: skip the guard against absurd step counts or memory

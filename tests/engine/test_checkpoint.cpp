@@ -23,11 +23,11 @@ namespace {
 // A dense 1 mm column (porosity 0.7) with every law on and random velocities up to 0.9 m/s
 // (as test_determinism): contacts with tangential history form and break all the time, and
 // the list is rebuilt every few hundred steps. 0.006 s = 10 900 steps.
-Scene dense_scene(int threads) {
+Scene dense_scene(int threads, const std::string& scheme = "explicit") {
   return testing::resolved_scene(
       "particles: {count: 300}\ninitial: {porosity: 0.7}\nend: {max_time_s: 0.006}\n"
       "output: {snapshot_times_s: [0.001, 0.004]}\n",
-      {{"run.threads", std::to_string(threads)}, {"run.seed", "11"}});
+      {{"run.threads", std::to_string(threads)}, {"run.seed", "11"}, {"integrator.scheme", scheme}});
 }
 
 Simulation dense_simulation(const Scene& s) {
@@ -71,8 +71,8 @@ struct Reference {
 };
 
 // Runs the dense scene to its end, writing checkpoints at the given steps (files ckpt-<step>).
-Reference reference_run(const std::vector<std::int64_t>& at_steps) {
-  const Scene s = dense_scene(1);
+Reference reference_run(const std::vector<std::int64_t>& at_steps, const std::string& scheme = "explicit") {
+  const Scene s = dense_scene(1, scheme);
   Reference r{dense_simulation(s), {}, 0, 0};
   r.summary = r.sim.run({}, [&](const Simulation& sim) {
     for (std::int64_t k : at_steps)
@@ -109,6 +109,15 @@ TEST(Checkpoint, ResumedWithTwoThreadsGivesTheSameBits) {
   const Reference ref = reference_run({9321});
   Simulation b = read_checkpoint(temp("ckpt-9321"), dense_scene(2));
   EXPECT_EQ(b.threads(), 2);
+  b.run();
+  expect_same_records(ref.sim, b);
+}
+
+// The implicit-dashpot stage reads per-pair coefficients the pair kernel leaves in the list:
+// the checkpoint must carry whatever that integrator needs too.
+TEST(Checkpoint, ResumedImplicitDashpotRunGivesTheSameBits) {
+  const Reference ref = reference_run({5003}, "implicit_dashpot");
+  Simulation b = read_checkpoint(temp("ckpt-5003"), dense_scene(1, "implicit_dashpot"));
   b.run();
   expect_same_records(ref.sim, b);
 }

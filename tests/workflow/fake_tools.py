@@ -3,7 +3,7 @@
 docs/interfaces.md, with synthetic (not simulated!) numbers, so that the workflow can be
 exercised end to end before, or without, the real tools.
 
-    fake_tools.py packsim run SCENE.yaml -o OUT.h5 [--set k=v ...] [--threads N]
+    fake_tools.py packsim run SCENE.yaml -o OUT.h5 [--set k=v ...] [--threads N] [--resume]
     fake_tools.py packstat PACKING.h5 -o OUTDIR [--critical-separations 1.001,1.005 ...]
     fake_tools.py install DIR      # writes DIR/packsim and DIR/packstat wrapper scripts
 
@@ -139,7 +139,10 @@ def packsim(argv):
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--quiet", action="store_true")
+    ap.add_argument("--resume", action="store_true")  # real packsim: continue from OUT.h5.ckpt
     a = ap.parse_args(argv)
+    if a.resume and Path(a.o + ".ckpt").exists():
+        print(f"fake packsim: resuming from {a.o}.ckpt", file=sys.stderr)
     scene = yaml.safe_load(Path(a.scene).read_text())
     for item in a.set:
         key, _, value = item.partition("=")
@@ -149,6 +152,7 @@ def packsim(argv):
         _set_path(scene, key, yaml.safe_load(value))
     print(f"fake packsim: writing {a.o}", file=sys.stderr)
     write_packing(a.o, scene, a.threads, " ".join(["packsim", *argv]))
+    Path(a.o + ".ckpt").unlink(missing_ok=True)  # as the real one, once the output is complete
     return 0
 
 

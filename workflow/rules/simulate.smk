@@ -1,5 +1,11 @@
 # One DEM packing per grid point: packsim writes packing.h5 and packing.vtp beside it.
 # Threads come from the profile (set-threads), never from the study.
+# A killed run resumes: packsim keeps packing.h5.ckpt (every run.checkpoint_interval_wall_s,
+# and on SIGTERM/SIGINT, exit 4) and `--resume` continues from it when it exists, with the
+# same bits as an uninterrupted run; it removes it once packing.h5 is complete. The
+# checkpoint is deliberately not an output: Snakemake deletes the outputs of a failed job,
+# and must leave the checkpoint. A checkpoint from another scene or packsim build is refused
+# (exit 2, the message names it): delete it to start over.
 
 
 rule simulate_packing:
@@ -23,4 +29,4 @@ rule simulate_packing:
         "../envs/build.yaml"
     shell:
         "{input.packsim} run {input.scene} -o {output.packing} {params.sets}"
-        " --threads {threads} > {log} 2>&1"
+        " --threads {threads} --resume > {log} 2>&1"
