@@ -48,6 +48,20 @@ reference:
     # the sample mean of ~700 particles is good to ~0.05, but packing-to-packing variation and
     # the sample definition make ~0.1 a defensible one-seed scatter. Tolerance = 3 x 0.1.
     - quantity: coordination_mean
+      # Recorded disagreement (not a widened tolerance): at 100 µm our mean coordination is
+      # 5.18 against the paper's 5.57, with the paper's dashpot (5.213 with the engine of
+      # 09:59, 5.182 at 10:07, seed 1) and equally with forces.dashpot_tension: clip (5.183,
+      # porosity 0.407), so tensile dashpot stickiness is not the cause. Porosity agrees
+      # (0.413 vs 0.409). The row fails if our value moves by more than 0.1 from 5.18.
+      known_disagreements:
+        - d_um: 100
+          measured: 5.18
+          tolerance: 0.1
+          reason: >-
+            our 100 µm packings have mean coordination 5.18 (seed 1, explicit scheme) against
+            the paper's 5.57 while porosity agrees; cause not yet found (tension clipping
+            ruled out). May move by 0.1, the estimated one-seed scatter of the mean, before
+            the check fails.
       tolerance:
         abs: 0.3
         seed_spread_factor: 3

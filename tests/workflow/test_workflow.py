@@ -3,6 +3,7 @@ lint, a run, a second run that does nothing, and a check that fails honestly on 
 import shutil
 import subprocess
 
+import h5py
 import pandas as pd
 import pytest
 import yaml
@@ -71,3 +72,45 @@ def test_breach_fails_the_workflow_but_leaves_the_report(repo):
     assert (table["verdict"] == "FAIL").any()
     assert "DISAGREES" in (dest / "paper/generated/strict/report.md").read_text()
     assert not (dest / "results/strict/check/passed.txt").exists()
+
+
+def test_tradeoff_study_runs_variants_and_reports_them(repo):
+    dest, _ = repo
+    r = snakemake(repo, study="studies/tradeoff_ci.yaml")
+    assert r.returncode == 0, r.stdout + r.stderr
+    runs = dest / "results/tradeoff_ci/runs"
+    assert (runs / "variant~implicit_sf0.2/d_um~100/seed~1/packing.h5").is_file()
+    assert (runs / "variant~explicit_sf0.2/d_um~1000/seed~1/analysis/summary.csv").is_file()
+    assert not (runs / "variant~explicit_sf0.2/d_um~100").exists()   # left out, with its note
+    assert not (runs / "d_um~100").exists()                          # variants only
+    assert (dest / "results/tradeoff_ci/logs/runs/variant~implicit/d_um~100/seed~1/simulate.log").is_file()
+    assert (dest / "results/tradeoff_ci/benchmarks/runs/variant~explicit/d_um~1000/seed~1/simulate.tsv").is_file()
+    # the packing's scene records the variant's settings
+    with h5py.File(runs / "variant~implicit_sf0.2/d_um~100/seed~1/packing.h5", "r") as f:
+        scene = yaml.safe_load(f["scene"].attrs["resolved"])
+    assert scene["integrator"]["scheme"] == "implicit_dashpot"
+    assert scene["time_step"]["safety_factor"] == 0.2 and scene["particles"]["count"] == 256
+    table = pd.read_csv(dest / "results/tradeoff_ci/tradeoff/tradeoff.csv")
+    assert set(table["variant"]) == {"explicit", "explicit_sf0.2", "implicit", "implicit_sf0.2"}
+    assert set(table.loc[table["variant"] == "explicit", "status"]) == {"reference"}
+    assert table.loc[(table["variant"] == "explicit_sf0.2") & (table["d_um"] == 100), "status"].item() == "not run"
+    # Table II and the aggregate come from the reference variant only
+    agg = pd.read_csv(dest / "results/tradeoff_ci/aggregate/runs.csv")
+    assert len(agg) == 2
+    assert (dest / "results/tradeoff_ci/figures/fig_tradeoff.png").stat().st_size > 1000
+    assert (dest / "results/tradeoff_ci/figures/fig_tradeoff.pdf").is_file()
+    report = (dest / "paper/generated/tradeoff_ci/report.md").read_text()
+    assert "## Speed against accuracy" in report and "Recommended settings" in report
+    assert "figures/fig_tradeoff.png" in report and "{{" not in report
+    assert not (dest / "results/tradeoff_ci/check/passed.txt").exists()  # it checks nothing
+    again = snakemake(repo, "-n", study="studies/tradeoff_ci.yaml")
+    assert "Nothing to be done" in again.stdout + again.stderr
+
+
+def test_report_without_variants_has_no_tradeoff_section(repo):
+    dest, _ = repo
+    r = snakemake(repo)  # the quick study (already run above, or now)
+    assert r.returncode == 0, r.stdout + r.stderr
+    report = (dest / "paper/generated/quick/report.md").read_text()
+    assert "Speed against accuracy" not in report and "{{" not in report
+    assert not (dest / "results/quick/tradeoff").exists()

@@ -31,21 +31,28 @@ LOGS = f"{RESULTS}/logs"
 BENCHMARKS = f"{RESULTS}/benchmarks"
 REPORT_DIR = f"paper/generated/{STUDY['name']}"
 
-# The full grid of runs: d_um~<size>/seed~<seed>.
-RUNS = Paramspace(
-    pd.DataFrame(
-        [
-            (studylib.format_size(d), str(s))
-            for d in STUDY["grid"]["diameters_um"]
-            for s in STUDY["grid"]["seeds"]
-        ],
-        columns=["d_um", "seed"],
-    )
-)
+# The full grid of runs: d_um~<size>/seed~<seed>, or with variants (studies/tradeoff*.yaml)
+# variant~<name>/d_um~<size>/seed~<seed>. A study without variants keeps the old paths, so
+# adding variants to the format reran nothing. A variant may run at some sizes only.
+HAS_VARIANTS = studylib.has_variants(STUDY)
+REFERENCE_VARIANT = studylib.reference_variant(STUDY)  # None without variants
+
+
+def _paramspace(rows):
+    if HAS_VARIANTS:
+        return Paramspace(pd.DataFrame(rows, columns=["variant", "d_um", "seed"]))
+    return Paramspace(pd.DataFrame([r[1:] for r in rows], columns=["d_um", "seed"]))
+
+
+RUNS = _paramspace(studylib.run_grid(STUDY))
+# The runs of the reference variant (all runs without variants): Table II, Figs. 2-12, the
+# fits and the check are made from these.
+REFERENCE_RUNS = _paramspace([r for r in studylib.run_grid(STUDY) if r[0] == REFERENCE_VARIANT])
 RUN = RUNS.wildcard_pattern
 
 
 wildcard_constraints:
+    variant="[A-Za-z0-9_.+-]+",
     d_um="[0-9.]+",
     seed="[0-9]+",
 
@@ -67,17 +74,24 @@ def packstat_build_order():
 
 
 def run_file(name):
-    """One file per run, all runs: e.g. run_file('packing.h5')."""
+    """One file per run of the reference variant (all runs without variants):
+    e.g. run_file('packing.h5'). What Table II, the figures and the check read."""
+    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=REFERENCE_RUNS.instance_patterns)
+
+
+def variant_run_file(name):
+    """One file per run of every variant (the trade-off comparison reads them all)."""
     return expand(f"{RESULTS}/runs/{{run}}/{name}", run=RUNS.instance_patterns)
 
 
 def run_path(d_um, seed, name):
-    return f"{RESULTS}/runs/d_um~{studylib.format_size(d_um)}/seed~{seed}/{name}"
+    """A file of one run of the reference variant."""
+    return f"{RESULTS}/runs/{studylib.run_subdir(d_um, seed, REFERENCE_VARIANT)}/{name}"
 
 
 def simulate_sets(wildcards):
-    """packsim --set options of one run: size, seed, then the study's overrides."""
-    args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed)
+    """packsim --set options of one run: size, seed, the study's overrides, the variant's."""
+    args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
     return " ".join(f"--set {shlex.quote(a)}" for a in args)
 
 
@@ -93,10 +107,17 @@ def wanted_figures():
     return list(STUDY["figures"]["wanted"])
 
 
+def reference_sizes():
+    """Sizes the reference variant runs at (every size of the grid without variants)."""
+    if not HAS_VARIANTS:
+        return list(STUDY["grid"]["diameters_um"])
+    return studylib.variant_sizes(STUDY, REFERENCE_VARIANT)
+
+
 def snapshot_packing():
     """The run Fig. 2 shows: the study's choice, else the largest size and first seed."""
     snap = STUDY["figures"].get("snapshots", {})
-    d_um = snap.get("d_um", max(STUDY["grid"]["diameters_um"]))
+    d_um = snap.get("d_um", max(reference_sizes()))
     seed = snap.get("seed", STUDY["grid"]["seeds"][0])
     return run_path(d_um, seed, "packing.h5")
 
@@ -104,7 +125,7 @@ def snapshot_packing():
 def network_analyses():
     """The analysis folders whose contact networks Fig. 3 shows."""
     net = STUDY["figures"].get("contact_network", {})
-    sizes = net.get("diameters_um", sorted(STUDY["grid"]["diameters_um"], reverse=True))
+    sizes = net.get("diameters_um", sorted(reference_sizes(), reverse=True))
     seed = net.get("seed", STUDY["grid"]["seeds"][0])
     return [run_path(d, seed, "analysis") for d in sizes]
 
@@ -117,11 +138,48 @@ def report_figures():
     return [f"{RESULTS}/figures/{name}.png" for name in wanted_figures()]
 
 
+def tradeoff_settings(wildcards):
+    """What compare_variants needs to know of the variants (params: a change reruns it)."""
+    t = STUDY["tradeoff"]
+    variants = [{k: v.get(k) for k in ("name", "knob", "value", "default", "candidate", "note",
+                                       "diameters_um", "set")} for v in STUDY["variants"]]
+    return {"reference": t["reference"], "baseline": t.get("baseline"),
+            "thresholds": t["thresholds"], "rdf_range_d": t["rdf_range_d"],
+            "contact_separation": STUDY["analysis"]["contact_separation"],
+            "sizes": STUDY["grid"]["diameters_um"], "seeds": STUDY["grid"]["seeds"],
+            "overrides": STUDY["overrides"], "variants": variants}
+
+
+def tradeoff_outputs():
+    """The trade-off table, its Markdown and figure (studies with variants only)."""
+    if not HAS_VARIANTS:
+        return []
+    return [f"{RESULTS}/tradeoff/tradeoff.csv", f"{RESULTS}/tradeoff/tradeoff.md",
+            *figure_files("fig_tradeoff")]
+
+
+def tradeoff_report_files():
+    """The trade-off parts the report quotes: [markdown, figure PNG], or none."""
+    if not HAS_VARIANTS:
+        return []
+    return [f"{RESULTS}/tradeoff/tradeoff.md", f"{RESULTS}/figures/fig_tradeoff.png"]
+
+
+def check_required():
+    """The check's passed.txt is asked for unless a study with variants checks nothing
+    against the paper (a trade-off study compares its variants, not the paper; an empty
+    check list in a study without variants still fails, as before)."""
+    return not HAS_VARIANTS or bool(STUDY["reference"]["checks"])
+
+
 def final_outputs():
     """Everything `rule all` asks for."""
     out = [f"{RESULTS}/aggregate/summary_by_size.csv", f"{RESULTS}/tables/table2.md"]
     out += [f"{RESULTS}/fits/eq10.csv", f"{RESULTS}/fits/eq13.csv"]
     for name in wanted_figures():
         out += figure_files(name)
-    out += [f"{REPORT_DIR}/report.md", f"{RESULTS}/check/passed.txt"]
+    out += tradeoff_outputs()
+    out += [f"{REPORT_DIR}/report.md"]
+    if check_required():
+        out += [f"{RESULTS}/check/passed.txt"]
     return out

@@ -17,6 +17,7 @@ rule render_report:
         runs=f"{RESULTS}/aggregate/runs.csv",
         provenance=f"{RESULTS}/aggregate/provenance.yaml",
         figures=report_figures(),
+        tradeoff=tradeoff_report_files(),
     output:
         report=f"{REPORT_DIR}/report.md",
         figures=directory(f"{REPORT_DIR}/figures"),

@@ -7,6 +7,9 @@ description: >
 type: object
 additionalProperties: false
 required: [name, description, scene, grid, reference]
+dependencies:
+  variants: [tradeoff]
+  tradeoff: [variants]
 
 properties:
   name:
@@ -65,6 +68,88 @@ properties:
               - required: [particles.diameter_m]
               - required: [run.seed]
               - required: [run.threads]
+
+  variants:
+    description: >
+      Named settings compared with each other (the speed/accuracy trade-off study). Each
+      variant's `set` is applied after `overrides` and `overrides_by_size`; its runs go under
+      results/<name>/runs/variant~<variant>/d_um~<d>/seed~<s>/. Without `variants` a study
+      has one unnamed variant and its runs stay at runs/d_um~<d>/seed~<s>/.
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, set]
+      properties:
+        name:
+          type: string
+          pattern: "^[A-Za-z0-9_.+-]+$"
+          description: the variant's folder name (variant~<name>)
+        description: {type: string}
+        knob:
+          type: string
+          description: the knob this variant sweeps (one curve per knob in the trade-off figure)
+        value:
+          description: the knob's value in this variant (label in the figure and table)
+          type: [number, string, boolean]
+        default:
+          type: boolean
+          default: false
+          description: this variant is the knob's default setting (marked in the figure)
+        candidate:
+          type: boolean
+          default: true
+          description: may be recommended (false e.g. for a variant that changes what is reproduced)
+        set:
+          type: object
+          propertyNames: {pattern: "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)+$"}
+          not:
+            anyOf:
+              - required: [particles.diameter_m]
+              - required: [run.seed]
+              - required: [run.threads]
+        diameters_um:
+          description: run this variant at these sizes only (default every size of the grid)
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items: {type: number, exclusiveMinimum: 0}
+        note:
+          type: string
+          description: why the variant is left out at the other sizes (quoted in the table)
+
+  tradeoff:
+    description: how the variants are compared (required with `variants`)
+    type: object
+    additionalProperties: false
+    required: [reference]
+    properties:
+      reference:
+        type: string
+        description: >
+          the variant every other is compared with (the most accurate, paper-faithful
+          settings); it also feeds Table II, the figures, the fits and the check
+      baseline:
+        type: string
+        description: optional second variant that speed-ups are also quoted against (e.g. the defaults)
+      thresholds:
+        description: >
+          a variant is within tolerance at a size when |difference of seed means| <= threshold
+          and, with two or more reference seeds, <= the reference's seed std
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          porosity: {type: number, exclusiveMinimum: 0, default: 0.01}
+          coordination_mean: {type: number, exclusiveMinimum: 0, default: 0.1}
+      rdf_range_d:
+        description: r range (in d) of the g(r) distance (RMS and L1 of the difference)
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, minimum: 0}
+        default: [0.8, 3.0]
 
   analysis:
     type: object
@@ -150,6 +235,23 @@ properties:
               description: sizes to check (default every size of the grid that has a reference)
               type: array
               items: {type: number, exclusiveMinimum: 0}
+            known_disagreements:
+              description: >
+                sizes where this code is known to disagree with the paper beyond the tolerance,
+                each with the value we measured when it was recorded and why. The row is then
+                reported as a known disagreement instead of failing, but it fails if our value
+                moves from the recorded one by more than `tolerance` (so CI still catches a
+                change that moves the number). Never a way to hide a new disagreement.
+              type: array
+              items:
+                type: object
+                additionalProperties: false
+                required: [d_um, measured, tolerance, reason]
+                properties:
+                  d_um: {type: number, exclusiveMinimum: 0}
+                  measured: {type: number}
+                  tolerance: {type: number, exclusiveMinimum: 0}
+                  reason: {type: string, minLength: 10}
             tolerance:
               type: object
               additionalProperties: false

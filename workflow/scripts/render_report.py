@@ -65,6 +65,21 @@ def figures_part():
     return "\n".join(parts) if parts else "No figures were requested by this study.\n"
 
 
+def tradeoff_part():
+    """The speed/accuracy section: only for a study with variants (inputs [md, png])."""
+    if not inp.tradeoff:
+        return ""
+    md, png = inp.tradeoff
+    Path(out.figures).mkdir(parents=True, exist_ok=True)
+    shutil.copy2(png, Path(out.figures) / Path(png).name)
+    rel = os.path.relpath(Path(out.figures) / Path(png).name, Path(out.report).parent)
+    caption = ("Speed against accuracy: error of each variant against the reference variant, "
+               "against its wall time, one column per size, one curve per knob, the default "
+               "setting ringed.")
+    return ("## Speed against accuracy\n\n" + open(md).read() + "\n"
+            f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
+
+
 def flatten(tree, prefix=""):
     if isinstance(tree, dict):
         out_ = {}
@@ -111,9 +126,12 @@ parts = {
     "table2": open(inp.table2).read(),
     "fits": fits_part(),
     "figures": figures_part(),
+    "tradeoff": tradeoff_part(),
     "settings": settings_part(),
 }
 text = open(inp.template).read()
+if not parts["tradeoff"]:  # a study without variants: no trade-off section at all
+    text = text.replace("{{tradeoff}}\n\n", "")
 for key, value in parts.items():
     text = text.replace("{{" + key + "}}", value.strip() if "\n" not in value else value.rstrip())
 with open(out.report, "w") as fh:

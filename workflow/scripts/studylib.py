@@ -91,6 +91,39 @@ def consistency_errors(study, root="."):
                 messages.append(f"reference.checks.{i}.d_um.{j}: {d} is not in grid.diameters_um")
         if check.get("against") == "coarse_limits" and check["quantity"] != "porosity":
             messages.append(f"reference.checks.{i}.against: coarse_limits applies to porosity only")
+    messages += _variant_errors(study, in_grid)
+    return messages
+
+
+def _variant_errors(study, in_grid):
+    """Variants: unique names, sizes in the grid, the reference and baseline named."""
+    messages = []
+    variants = study.get("variants", [])
+    names = [v["name"] for v in variants]
+    for i, name in enumerate(names):
+        if name in names[:i]:
+            messages.append(f"variants.{i}.name: {name} is used twice")
+    for i, v in enumerate(variants):
+        for j, d in enumerate(v.get("diameters_um", [])):
+            if not in_grid(d):
+                messages.append(f"variants.{i}.diameters_um.{j}: {d} is not in grid.diameters_um")
+    tradeoff = study.get("tradeoff", {})
+    for key in ("reference", "baseline"):
+        if key in tradeoff and tradeoff[key] not in names:
+            messages.append(f"tradeoff.{key}: {tradeoff[key]} is not the name of a variant")
+    lo, hi = tradeoff.get("rdf_range_d", [0.0, 1.0])
+    if not lo < hi:
+        messages.append("tradeoff.rdf_range_d: the lower end must be below the upper end")
+    if "reference" in tradeoff and tradeoff["reference"] in names:
+        # Table II, the figures and the check use the reference variant's runs.
+        ref_sizes = variant_sizes(study, tradeoff["reference"])
+        figs = study.get("figures", {})
+        snap = figs.get("snapshots", {})
+        if "d_um" in snap and not any(_same_size(snap["d_um"], d) for d in ref_sizes):
+            messages.append(f"figures.snapshots.d_um: {snap['d_um']} is not a size of the reference variant")
+        for i, d in enumerate(figs.get("contact_network", {}).get("diameters_um", [])):
+            if not any(_same_size(d, r) for r in ref_sizes):
+                messages.append(f"figures.contact_network.diameters_um.{i}: {d} is not a size of the reference variant")
     return messages
 
 
@@ -131,19 +164,64 @@ def yaml_value(value):
     return yaml.safe_dump(value, default_flow_style=True).strip()
 
 
-def scene_settings(study, d_um):
-    """Ordered {key.path: value} of the study's overrides for one size (size-specific last)."""
+def has_variants(study):
+    return bool(study.get("variants"))
+
+
+def variant(study, name):
+    """The variant called `name` (KeyError if there is none)."""
+    for v in study.get("variants", []):
+        if v["name"] == name:
+            return v
+    raise KeyError(f"no variant {name!r} in study {study.get('name')}")
+
+
+def variant_sizes(study, name):
+    """Sizes (as in grid.diameters_um, grid order) at which a variant runs."""
+    wanted = variant(study, name).get("diameters_um")
+    sizes = study["grid"]["diameters_um"]
+    if not wanted:
+        return list(sizes)
+    return [d for d in sizes if any(_same_size(d, w) for w in wanted)]
+
+
+def reference_variant(study):
+    """The variant Table II, the figures and the check use; None for a study without variants."""
+    return study["tradeoff"]["reference"] if has_variants(study) else None
+
+
+def run_grid(study):
+    """Rows (variant, d_um, seed) of every run, as wildcard strings; without variants the
+    variant is None and the run folders are d_um~<d>/seed~<s> exactly as before variants."""
+    seeds = [str(s) for s in study["grid"]["seeds"]]
+    if not has_variants(study):
+        return [(None, format_size(d), s) for d in study["grid"]["diameters_um"] for s in seeds]
+    return [(v["name"], format_size(d), s) for v in study["variants"]
+            for d in variant_sizes(study, v["name"]) for s in seeds]
+
+
+def run_subdir(d_um, seed, variant_name=None):
+    """The run folder below results/<study>/runs/ (the Paramspace spelling)."""
+    sub = f"d_um~{format_size(d_um)}/seed~{int(seed)}"
+    return sub if variant_name is None else f"variant~{variant_name}/{sub}"
+
+
+def scene_settings(study, d_um, variant_name=None):
+    """Ordered {key.path: value} for one run: the study's overrides, then its size-specific
+    ones, then the variant's `set` (the variant is what is being measured, so it wins)."""
     settings = dict(study.get("overrides", {}))
     for entry in study.get("overrides_by_size", []):
         if _same_size(entry["d_um"], d_um):
             settings.update(entry["set"])
+    if variant_name is not None:
+        settings.update(variant(study, variant_name)["set"])
     return settings
 
 
-def set_arguments(study, d_um, seed):
+def set_arguments(study, d_um, seed, variant_name=None):
     """The packsim --set key=value strings for one run (diameter and seed first)."""
     args = [f"particles.diameter_m={float(d_um) * 1e-6:.6e}", f"run.seed={int(seed)}"]
-    args += [f"{k}={yaml_value(v)}" for k, v in scene_settings(study, d_um).items()]
+    args += [f"{k}={yaml_value(v)}" for k, v in scene_settings(study, d_um, variant_name).items()]
     return args
 
 
