@@ -89,8 +89,11 @@ HertzDashpot kernel_hertz(const Laws& laws) {
 // flatten: inline the force laws and the geometry into the loop (GCC otherwise keeps
 // PartialSlipTangential::force out of line, half of the run time).
 template <unsigned F>
-[[gnu::flatten]] void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairOut* out,
+[[gnu::flatten]] void pair_kernel_impl(const Laws& laws_in, const ForceInputs& in, PairList& list, PairOut* out,
                       ForceStats& stats, int threads) {
+  // A local copy: the stores through out/hist cannot alias it, so the compiler may hoist
+  // the laws' per-run constants (e.g. the factor of ξ_s,max) out of the pair loop.
+  const Laws laws = laws_in;
   const HertzDashpot hertz = kernel_hertz<F>(laws);
   const Particles& p = *in.particles;
   const Vec3* x = p.position.data();
@@ -131,6 +134,19 @@ template <unsigned F>
     ContactGeometry g;
     g.normal = r * (1.0 / dist);
     g.overlap_m = rsum - dist;  // from the difference vector: no cancellation of positions
+    if constexpr ((F & kVanDerWaals) != 0u) {
+      if (!(g.overlap_m > 0.0)) {  // in van der Waals range, not touching: Eq. 8 alone
+        out[k].force = -laws.vdw.pair(R[a], R[b], -g.overlap_m) * g.normal;
+        out[k].n_cross_fs.setZero();
+        out[k].rolling = 0.0;
+        hist[k].setZero();  // separated: the history is erased
+        if constexpr ((F & kImplicitDashpot) != 0u) {
+          dashpot_c[k] = 0.0;
+          contact_normal[k] = g.normal;
+        }
+        continue;
+      }
+    }
     g.gap_m = -g.overlap_m;
     g.radius_i_m = R[a];
     g.radius_j_m = R[b];
@@ -151,7 +167,9 @@ template <unsigned F>
       dashpot_c[k] = f.dashpot_coefficient;  // 0 unless touching
       contact_normal[k] = g.normal;
     }
-    out[k].force = f.normal + f.tangential + f.vdw;
+    // (A zero term is left out rather than added: the sums it enters never differ.)
+    if constexpr ((F & kVanDerWaals) != 0u) out[k].force = f.normal + f.tangential + f.vdw;
+    else out[k].force = f.normal + f.tangential;
     out[k].n_cross_fs = g.normal.cross(f.tangential);
     out[k].rolling = (F & kRolling) != 0u ? f.normal_abs : 0.0;
   }
@@ -160,8 +178,9 @@ template <unsigned F>
 }
 
 template <unsigned F>
-[[gnu::flatten]] void sum_kernel_impl(const Laws& laws, const ForceInputs& in, const PairList& list, const PairOut* out,
+[[gnu::flatten]] void sum_kernel_impl(const Laws& laws_in, const ForceInputs& in, const PairList& list, const PairOut* out,
                      std::vector<Vec3>& floor_history, Particles& p, ForceStats& stats, int threads) {
+  const Laws laws = laws_in;  // local copy, as in pair_kernel_impl
   const HertzDashpot hertz = kernel_hertz<F>(laws);
   const Vec3* x = p.position.data();
   const double* R = p.radius.data();

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_state.hpp"
 #include "build_info.hpp"
 #include "checkpoint.hpp"
 #include "initial_state.hpp"
@@ -30,14 +31,15 @@ usage:
   packsim --help
   packsim run SCENE.yaml -o OUT.h5 [--set key.path=value ...] [--threads N] [--quiet] [--resume]
   packsim check SCENE.yaml [--set key.path=value ...]
-  packsim bench SCENE.yaml [--set ...] [--threads N] [--steps N] [--from PACKING.h5]
+  packsim bench SCENE.yaml [--set ...] [--threads N] [--steps N] [--from PACKING.h5 [--tile K]]
 
 run     settle the scene; write OUT.h5 (docs/interfaces.md) and OUT.vtp (ParaView), each
         under a temporary name first. Progress on stderr every run.progress_interval_wall_s,
         a summary line on stdout.
 check   validate the scene, print it resolved (autos filled in) and the time-step limits.
 bench   run the scene for N steps (default: to its end) and print ns per particle-step;
-        --from starts from the particles of a packing file (e.g. a settled bed).
+        --from starts from the particles of a packing file (e.g. a settled bed), scaled to
+        the scene's diameter if it differs; --tile K stacks K copies of it (bench/README.md).
 
 --set key.path=value   override any scene key; the value is YAML (auto, true, 1e-5, [0.1, 0.2])
 --threads N            OpenMP threads (overrides run.threads)
@@ -60,6 +62,7 @@ struct Args {
   long long steps = 0;
   bool quiet = false;
   bool resume = false;
+  int tile = 1;  // bench --tile
 };
 
 long long parse_count(const std::string& flag, const char* text, long long lo, long long hi) {
@@ -87,6 +90,7 @@ Args parse_args(int argc, char** argv) {
     else if (s.rfind("--set=", 0) == 0) a.sets.push_back(packsim::parse_override(s.substr(6)));
     else if (s == "--threads") a.threads = static_cast<int>(parse_count("--threads", value("--threads"), 1, 1024));
     else if (s == "--from") a.from = value("--from");
+    else if (s == "--tile") a.tile = static_cast<int>(parse_count("--tile", value("--tile"), 1, 10000));
     else if (s == "--steps") a.steps = parse_count("--steps", value("--steps"), 1, 1000000000000LL);
     else if (s == "--quiet") a.quiet = true;
     else if (s == "--resume") a.resume = true;
@@ -188,8 +192,10 @@ int command_bench(const Args& a) {
   if (a.steps > 0) scene.max_time_s = 0.0;  // replaced below
   packsim::resolve_scene(scene);
   if (a.steps > 0) scene.max_time_s = static_cast<double>(a.steps) * *scene.time_step_s;
+  if (a.tile > 1 && a.from.empty()) throw packsim::SceneError("--tile: needs --from PACKING.h5");
   packsim::Simulation sim(scene, a.from.empty() ? packsim::initial_column(scene)
-                                                : packsim::read_particles_hdf5(a.from, scene.material.density_kg_m3));
+                                                : packsim::bench_state(packsim::read_particles_hdf5(a.from, scene.material.density_kg_m3),
+                                                                       scene.diameter_m, scene.material.density_kg_m3, a.tile));
   const packsim::RunSummary s = sim.run();
   const double n = static_cast<double>(sim.particles().size());
   std::printf("bench: N = %zu, d = %g m, threads = %d, dt = %.4g s, %lld steps (%s), %.3f s wall, "
@@ -198,6 +204,12 @@ int command_bench(const Args& a) {
               static_cast<long long>(s.steps), s.stop_reason.c_str(), s.wall_time_s,
               1e9 / s.particle_steps_per_s, static_cast<double>(sim.pairs().size()) / n,
               static_cast<double>(sim.last_stats().contacts) / n);
+  // Machine-readable (bench/run_bench.sh): the last line of stdout.
+  std::printf("bench_ns_per_particle_step=%.2f bench_wall_s=%.3f bench_steps=%lld bench_particles=%zu "
+              "bench_threads=%d bench_diameter_m=%g bench_stop=%s bench_state_hash=%s\n",
+              1e9 / s.particle_steps_per_s, s.wall_time_s, static_cast<long long>(s.steps),
+              sim.particles().size(), sim.threads(), scene.diameter_m, s.stop_reason.c_str(),
+              packsim::hash_hex(sim.state_hash()).c_str());
   return 0;
 }
 

@@ -32,47 +32,27 @@ struct PartialSlipTangential {
 
   // Advances the history `xi_s` (m) over dt (s) and returns the force on i (N).
   // `normal_force_abs` is |F_n| of Eq. 5 at this step.
-  //
-  // Arithmetic (the hot loop: one call per touching pair per step, so it is written for
-  // few square roots and divisions; mathematically the same as the description above):
-  // - rotation: ξ' = ξ − (ξ·n̂)n̂, rescaled by √(|ξ|²/|ξ'|²): one sqrt and one division,
-  //   and none at all when the history is zero (a new contact) or already in the plane;
-  // - one square root for s = |ξ_s|, one division 1/(s s_max) that gives both 1/s and
-  //   1/s_max, one square root for u^{3/2}.
   Vec3 force(const ContactGeometry& g, double normal_force_abs, double dt_s, Vec3& xi_s) const {
     // Keep the spring in the tangent plane as the contact rotates, magnitude preserved.
-    const double along = xi_s.dot(g.normal);
-    if (along != 0.0) {
-      const double before2 = xi_s.squaredNorm();
-      xi_s -= along * g.normal;
-      const double after2 = xi_s.squaredNorm();
-      if (after2 > 0.0) xi_s *= std::sqrt(before2 / after2);
-    }
+    const double before = xi_s.norm();
+    xi_s -= xi_s.dot(g.normal) * g.normal;
+    const double after = xi_s.norm();
+    if (after > 0.0) xi_s *= before / after;
     xi_s += g.tangential_velocity * dt_s;
 
-    const double s2 = xi_s.squaredNorm();
-    if (s2 == 0.0) return Vec3::Zero();
-    const double s = std::sqrt(s2);
+    const double s = xi_s.norm();
+    if (s == 0.0) return Vec3::Zero();
     const double s_max = slip_displacement(g.overlap_m);
     const double limit = sliding_friction * normal_force_abs;
+    const Vec3 direction = xi_s / s;
     if (s >= s_max) {
       // Gross sliding: the spring is detached and held at its saturation length
       // (zero when ξ_n → 0), the force is Coulomb's along the accumulated slip.
-      const Vec3 direction = xi_s * (1.0 / s);
       xi_s = direction * s_max;
       return -limit * direction;
     }
-    // 0 < s < s_max: one division for both 1/s and 1/s_max. (s s_max ≥ s² underflows only
-    // for s < 1e-154 m; then the two divisions are done separately.)
-    double inv_s = 1.0 / (s * s_max), u;
-    if (inv_s <= 1e300) {
-      u = 1.0 - s * s * inv_s;  // 1 − s/s_max
-      inv_s *= s_max;
-    } else {
-      u = 1.0 - s / s_max;
-      inv_s = 1.0 / s;
-    }
-    return (-limit * (1.0 - u * std::sqrt(u)) * inv_s) * xi_s;
+    const double u = 1.0 - s / s_max;
+    return -limit * (1.0 - u * std::sqrt(u)) * direction;
   }
 };
 

@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# packsim benchmark (issue 2): ns per particle-step for the 1000 µm scene without van der Waals
+# and the 1 µm scene with it, N = 1024 and 8192, 1 and 2 threads, plus LIGGGHTS on the coarse
+# scene in the same run and the wall-time ratios. Definitions: bench/README.md.
+#
+#   bench/run_bench.sh [--quick] [-b PACKSIM] [-o OUTDIR] [-p PACKING.h5]
+#
+# --quick    CI mode (< 3 min): N = 1024 only, fewer steps, a partially settled state
+#            (t = 0.2 s) instead of the settled bed, a 2e4-step LIGGGHTS run (free fall only:
+#            a smoke test of the comparison, not the target measurement).
+# -b PACKSIM the binary (default: build-engine/engine/packsim under the repository root)
+# -o OUTDIR  where packings and logs go (default results/bench/packsim, ignored by git)
+# -p FILE    use this packing as the representative state instead of making one (skips the
+#            whole settling run, so no settling ratio is printed)
+# The table goes to stdout (and OUTDIR/table.md); the last line is key=value pairs.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+repo=$(cd "$here/.." && pwd)
+packsim="$repo/build-engine/engine/packsim"
+out="$repo/results/bench/packsim"
+quick=0
+packing=""
+while (( $# )); do
+  case $1 in
+    --quick) quick=1 ;;
+    -b) packsim=$2; shift ;;
+    -o) out=$2; shift ;;
+    -p) packing=$2; shift ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    *) echo "run_bench.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+[[ -x $packsim ]] || { echo "run_bench.sh: $packsim not found (build it, or pass -b)" >&2; exit 1; }
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+scene="$repo/scenes/paper.yaml"
+novdw=(--set forces.particle.van_der_waals=false --set forces.floor.van_der_waals=false)
+log="$out/bench.log"
+: > "$log"
+
+# key=value from the last line of a packsim bench output
+kv() { sed -n "s/.*\b$1=\([^ ]*\).*/\1/p" <<< "$2" | tail -n 1; }
+
+say() { echo "$*" >&2; echo "$*" >> "$log"; }
+
+# ---- 1. the whole settling run (coarse, N = 1024, 1 thread) = the representative state --------
+settle_wall="" settle_steps="" settle_ns=""
+if [[ -z $packing ]]; then
+  packing="$out/coarse_1024.h5"
+  if (( quick )); then
+    say "run_bench: partially settled coarse state (t = 0.2 s) -> $packing"
+    line=$("$packsim" run "$scene" "${novdw[@]}" --set end.max_time_s=0.2 --threads 1 --quiet -o "$packing")
+  else
+    say "run_bench: whole settling run, 1000 um, N = 1024, 1 thread -> $packing"
+    line=$("$packsim" run "$scene" "${novdw[@]}" --threads 1 --quiet -o "$packing")
+    settle_wall=$(sed -n 's/.* \([0-9.]*\) s wall.*/\1/p' <<< "$line")
+    settle_steps=$(sed -n 's/.* after \([0-9]*\) steps.*/\1/p' <<< "$line")
+    settle_ns=$(sed -n 's/.*(\([0-9.]*\) ns per particle-step).*/\1/p' <<< "$line")
+  fi
+  say "$line"
+fi
+
+# ---- 2. the table -------------------------------------------------------------------------------
+# Steps per configuration: about 1e7 particle-steps coarse, 2e6 fine (full); a fifth (quick).
+if (( quick )); then sizes=(1024); coarse_ps=2000000; fine_ps=400000
+else sizes=(1024 8192); coarse_ps=10000000; fine_ps=2000000; fi
+declare -A ns
+for d in 1000 1; do
+  for n in "${sizes[@]}"; do
+    for t in 1 2; do
+      if [[ $d == 1000 ]]; then extra=("${novdw[@]}"); ps=$coarse_ps
+      else extra=(--set particles.diameter_m=1e-6); ps=$fine_ps; fi
+      steps=$(( ps / n ))
+      res=$("$packsim" bench "$scene" "${extra[@]}" --set particles.count=$n --threads $t \
+              --from "$packing" --tile $(( n / 1024 )) --steps $steps)
+      say "$res"
+      ns[$d,$n,$t]=$(kv bench_ns_per_particle_step "$res")
+    done
+  done
+done
+
+# ---- 3. LIGGGHTS on the coarse scene, and packsim for the same steps and dt ------------------
+if (( quick )); then lsteps=20000; lchunk=10000; else lsteps=400000; lchunk=50000; fi
+say "run_bench: LIGGGHTS, $lsteps steps"
+lres=$("$here/liggghts/run_liggghts.sh" -o "$out/liggghts" -n $lsteps -c $lchunk 2>> "$log" | tail -n 1) || lres=""
+say "$lres"
+lg_loop=$(kv liggghts_loop_s "$lres"); lg_wall=$(kv liggghts_wall_s "$lres")
+lg_ns=$(kv liggghts_ns_per_particle_step "$lres")
+say "run_bench: packsim, the same $lsteps steps of dt = 7e-7 s from its initial column, 1 thread"
+pres=$("$packsim" bench "$scene" "${novdw[@]}" --set time_step.value_s=7e-7 --threads 1 --steps $lsteps)
+say "$pres"
+same_wall=$(kv bench_wall_s "$pres"); same_ns=$(kv bench_ns_per_particle_step "$pres")
+
+# ---- report ---------------------------------------------------------------------------------------
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0) print "n/a"; else printf "%.3f", a / b }'; }
+{
+  echo "| scene | N | ns/particle-step, 1 thread | ns/particle-step, 2 threads |"
+  echo "|---|---|---|---|"
+  for d in 1000 1; do
+    for n in "${sizes[@]}"; do
+      label=$([[ $d == 1000 ]] && echo "1000 µm, no vdW" || echo "1 µm, vdW")
+      echo "| $label | $n | ${ns[$d,$n,1]} | ${ns[$d,$n,2]} |"
+    done
+  done
+  echo
+  for n in "${sizes[@]}"; do
+    echo "1 µm / 1000 µm cost per particle-step, N = $n: 1 thread $(ratio "${ns[1,$n,1]}" "${ns[1000,$n,1]}"), 2 threads $(ratio "${ns[1,$n,2]}" "${ns[1000,$n,2]}") (target <= 2)"
+  done
+  echo
+  echo "LIGGGHTS, $lsteps steps: loop ${lg_loop:-n/a} s, wall ${lg_wall:-n/a} s, ${lg_ns:-n/a} ns/particle-step"
+  echo "packsim, the same $lsteps steps (dt 7e-7 s): ${same_wall} s, ${same_ns} ns/particle-step; ratio packsim/LIGGGHTS loop $(ratio "$same_wall" "$lg_loop")"
+  if [[ -n $settle_wall ]]; then
+    echo "packsim whole settling run: ${settle_steps} steps, ${settle_wall} s, ${settle_ns} ns/particle-step; ratio to the LIGGGHTS run $(ratio "$settle_wall" "$lg_loop") (target <= 0.333)"
+  fi
+  (( quick )) && echo "(--quick: N = 1024 only, partially settled state, LIGGGHTS in free fall only)"
+} | tee "$out/table.md"
+printf 'bench_quick=%d' "$quick"
+for d in 1000 1; do for n in "${sizes[@]}"; do for t in 1 2; do
+  printf ' ns_%sum_N%s_t%s=%s' "$d" "$n" "$t" "${ns[$d,$n,$t]}"; done; done; done
+printf ' liggghts_loop_s=%s packsim_same_steps_s=%s ratio_same_steps=%s' "${lg_loop:-}" "$same_wall" "$(ratio "$same_wall" "$lg_loop")"
+printf ' packsim_settle_s=%s packsim_settle_steps=%s ratio_settle=%s\n' "${settle_wall:-}" "${settle_steps:-}" "$(ratio "$settle_wall" "$lg_loop")"
