@@ -13,7 +13,7 @@ cd "$(dirname "$0")"
 # Debian packages only (no PyPI): the Python side runs on /usr/bin/python3.
 PACKAGES=(cmake ninja-build g++ libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev
   libbenchmark-dev snakemake python3-pandas python3-matplotlib python3-h5py python3-yaml
-  python3-jsonschema python3-numpy python3-scipy python3-pytest hdf5-tools git)
+  python3-jsonschema python3-numpy python3-scipy python3-pytest python3-vtk9 hdf5-tools git)
 BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 PY=/usr/bin/python3
