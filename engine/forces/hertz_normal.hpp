@@ -25,11 +25,11 @@ struct HertzDashpot {
 
   // Requires g.overlap_m > 0.
   Result force(const ContactGeometry& g) const {
-    const double sqrt_xi = std::sqrt(g.overlap_m);
-    const double e_sqrt_r = contact_modulus_pa * std::sqrt(g.effective_radius_m);
+    // One square root: both terms are multiples of the stiffness k = E √(R̄ ξ).
+    const double k = contact_modulus_pa * std::sqrt(g.effective_radius_m * g.overlap_m);
     Result r;
-    r.elastic_n = (2.0 / 3.0) * e_sqrt_r * g.overlap_m * sqrt_xi;
-    r.damping_n = -damping_s * e_sqrt_r * sqrt_xi * g.normal_velocity;
+    r.elastic_n = (2.0 / 3.0) * k * g.overlap_m;
+    r.damping_n = -damping_s * k * g.normal_velocity;
     r.total_n = r.elastic_n + r.damping_n;
     if (clip_tension && r.total_n < 0.0) r.total_n = 0.0;
     return r;

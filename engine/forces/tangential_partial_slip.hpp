@@ -34,17 +34,22 @@ struct PartialSlipTangential {
   // `normal_force_abs` is |F_n| of Eq. 5 at this step.
   Vec3 force(const ContactGeometry& g, double normal_force_abs, double dt_s, Vec3& xi_s) const {
     // Keep the spring in the tangent plane as the contact rotates, magnitude preserved.
-    const double before = xi_s.norm();
-    xi_s -= xi_s.dot(g.normal) * g.normal;
-    const double after = xi_s.norm();
-    if (after > 0.0) xi_s *= before / after;
+    // (Squared norms: one square root and one division for the rescaling; a fresh
+    // contact, ξ_s = 0, skips it.)
+    const double before2 = xi_s.squaredNorm();
+    if (before2 > 0.0) {
+      xi_s -= xi_s.dot(g.normal) * g.normal;
+      const double after2 = xi_s.squaredNorm();
+      if (after2 > 0.0) xi_s *= std::sqrt(before2 / after2);
+    }
     xi_s += g.tangential_velocity * dt_s;
 
-    const double s = xi_s.norm();
-    if (s == 0.0) return Vec3::Zero();
+    const double s2 = xi_s.squaredNorm();
+    if (s2 == 0.0) return Vec3::Zero();
+    const double s = std::sqrt(s2);
     const double s_max = slip_displacement(g.overlap_m);
     const double limit = sliding_friction * normal_force_abs;
-    const Vec3 direction = xi_s / s;
+    const Vec3 direction = xi_s * (1.0 / s);
     if (s >= s_max) {
       // Gross sliding: the spring is detached and held at its saturation length
       // (zero when ξ_n → 0), the force is Coulomb's along the accumulated slip.

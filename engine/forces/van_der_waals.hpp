@@ -24,7 +24,8 @@ struct VanDerWaals {
     const double a = h * (h + 2.0 * ri + 2.0 * rj);
     const double b = a + 4.0 * ri * rj;
     const double r3 = ri * ri * ri * rj * rj * rj;
-    return (hamaker_j / 6.0) * 64.0 * r3 * (h + ri + rj) / (a * a * b * b);
+    // H_a/6 · 64 written as one constant factor: no division by 6 per pair.
+    return (hamaker_j * (64.0 / 6.0)) * r3 * (h + ri + rj) / (a * a * b * b);
   }
 
   // |F_v| between a sphere of radius Ri and the flat floor at gap h, N; no cut-off applied.
