@@ -10,6 +10,7 @@ add_library(packsim_core STATIC
   dashpot_implicit.cpp
   simulation.cpp
   checkpoint.cpp
+  hdf5_write.cpp
   resources.cpp
   output_hdf5.cpp
   input_hdf5.cpp

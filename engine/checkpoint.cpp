@@ -27,67 +27,15 @@
 #include <vector>
 
 #include "build_info.hpp"
+#include "hdf5_write.hpp"
 
 namespace packsim {
 
 // ---- HDF5 helpers (errors become exceptions with our messages) ----
 namespace {
 
-hid_t made(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("cannot create " + what);
-  return id;
-}
-void wrote(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("cannot write " + what);
-}
-
-void put(hid_t parent, const char* name, hid_t type, const void* data, hsize_t rows, hsize_t cols = 0) {
-  const hsize_t dims[2] = {rows, cols};
-  const hid_t space = made(H5Screate_simple(cols ? 2 : 1, dims, nullptr), name);
-  const hid_t set = H5Dcreate2(parent, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) {
-    H5Sclose(space);
-    throw std::runtime_error(std::string("cannot create ") + name);
-  }
-  const herr_t st = rows > 0 ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
-  H5Dclose(set);
-  H5Sclose(space);
-  wrote(st, name);
-}
-void put(hid_t g, const char* name, const std::vector<Vec3>& v) {
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-  put(g, name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 3);
-}
-void put(hid_t g, const char* name, const std::vector<double>& v) {
-  put(g, name, H5T_NATIVE_DOUBLE, v.data(), v.size());
-}
-void put(hid_t g, const char* name, const std::vector<std::int32_t>& v) {
-  put(g, name, H5T_NATIVE_INT32, v.data(), v.size());
-}
-
-void put_attr(hid_t obj, const char* name, hid_t type, const void* value) {
-  const hid_t space = made(H5Screate(H5S_SCALAR), name);
-  const hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t st = a >= 0 ? H5Awrite(a, type, value) : -1;
-  if (a >= 0) H5Aclose(a);
-  H5Sclose(space);
-  wrote(st, name);
-}
-void put_attr(hid_t o, const char* name, double v) { put_attr(o, name, H5T_NATIVE_DOUBLE, &v); }
-void put_attr(hid_t o, const char* name, std::int64_t v) { put_attr(o, name, H5T_NATIVE_INT64, &v); }
-void put_attr(hid_t o, const char* name, const std::string& v) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  const char* p = v.c_str();
-  try {
-    put_attr(o, name, type, &p);
-  } catch (...) {
-    H5Tclose(type);
-    throw;
-  }
-  H5Tclose(type);
-}
+using h5::write_attr;
+using h5::write_dataset;
 
 // A group handle closed on scope exit.
 struct Group {
@@ -240,77 +188,62 @@ struct CheckpointAccess {
     const std::size_t n = p.size();
     {
       Group g(file, "particles", true);
-      put(g.id, "position", p.position);
-      put(g.id, "velocity", p.velocity);
-      put(g.id, "angular_velocity", p.angular_velocity);
-      put(g.id, "force", p.force);
-      put(g.id, "torque", p.torque);
-      put(g.id, "rolling_torque", p.rolling_torque);
-      put(g.id, "radius", p.radius);
-      put(g.id, "mass", p.mass);
-      put(g.id, "inv_mass", p.inv_mass);
-      put(g.id, "inv_inertia", p.inv_inertia);
-      put(g.id, "image_x", p.image_x);
-      put(g.id, "image_y", p.image_y);
+      write_dataset(g.id, "position", p.position);
+      write_dataset(g.id, "velocity", p.velocity);
+      write_dataset(g.id, "angular_velocity", p.angular_velocity);
+      write_dataset(g.id, "force", p.force);
+      write_dataset(g.id, "torque", p.torque);
+      write_dataset(g.id, "rolling_torque", p.rolling_torque);
+      write_dataset(g.id, "radius", p.radius);
+      write_dataset(g.id, "mass", p.mass);
+      write_dataset(g.id, "inv_mass", p.inv_mass);
+      write_dataset(g.id, "inv_inertia", p.inv_inertia);
+      write_dataset(g.id, "image_x", p.image_x);
+      write_dataset(g.id, "image_y", p.image_y);
     }
     {
       const PairList& l = s.list_;
       Group g(file, "pairs", true);
-      put(g.id, "i", l.i);
-      put(g.id, "j", l.j);
-      put(g.id, "shift_x", l.shift_x);
-      put(g.id, "shift_y", l.shift_y);
-      put(g.id, "history", l.history);
-      put(g.id, "start", l.start);
-      put(g.id, "middle", l.middle);
-      put(g.id, "entry", l.entry);
-      put(g.id, "reference_position", l.reference_position);
-      put(g.id, "dashpot_coefficient", l.dashpot_coefficient);
-      put(g.id, "contact_normal", l.contact_normal);
-      put_attr(g.id, "reach_m", l.reach_m);
-      put_attr(g.id, "builds", l.builds);
+      write_dataset(g.id, "i", l.i);
+      write_dataset(g.id, "j", l.j);
+      write_dataset(g.id, "shift_x", l.shift_x);
+      write_dataset(g.id, "shift_y", l.shift_y);
+      write_dataset(g.id, "history", l.history);
+      write_dataset(g.id, "start", l.start);
+      write_dataset(g.id, "middle", l.middle);
+      write_dataset(g.id, "entry", l.entry);
+      write_dataset(g.id, "reference_position", l.reference_position);
+      write_dataset(g.id, "dashpot_coefficient", l.dashpot_coefficient);
+      write_dataset(g.id, "contact_normal", l.contact_normal);
+      write_attr(g.id, "reach_m", l.reach_m);
+      write_attr(g.id, "builds", l.builds);
     }
-    put(file, "floor_history", s.floor_history_);
+    write_dataset(file, "floor_history", s.floor_history_);
     {
       Group g(file, "run", true);
-      put_attr(g.id, "steps", s.steps_);
-      put_attr(g.id, "energy_bound_j", s.energy_bound_j_);
-      put_attr(g.id, "max_overlap_fraction", s.stats_.max_overlap_fraction);
-      put_attr(g.id, "contacts", s.stats_.contacts);
+      write_attr(g.id, "steps", s.steps_);
+      write_attr(g.id, "energy_bound_j", s.energy_bound_j_);
+      write_attr(g.id, "max_overlap_fraction", s.stats_.max_overlap_fraction);
+      write_attr(g.id, "contacts", s.stats_.contacts);
       const RunLoopState& r = s.loop_;
-      put_attr(g.id, "started", std::int64_t{r.started ? 1 : 0});
-      put_attr(g.id, "first_step", r.first_step);
-      put_attr(g.id, "disp_ratio", r.disp_ratio);
-      put_attr(g.id, "last_disp", r.last_disp);
-      put_attr(g.id, "next_snap", static_cast<std::int64_t>(r.next_snap));
-      put_attr(g.id, "wall_s", r.wall_s);
-      put(g.id, "window_start", r.window_start);
+      write_attr(g.id, "started", std::int64_t{r.started ? 1 : 0});
+      write_attr(g.id, "first_step", r.first_step);
+      write_attr(g.id, "disp_ratio", r.disp_ratio);
+      write_attr(g.id, "last_disp", r.last_disp);
+      write_attr(g.id, "next_snap", static_cast<std::int64_t>(r.next_snap));
+      write_attr(g.id, "wall_s", r.wall_s);
+      write_dataset(g.id, "window_start", r.window_start);
     }
-    {
-      const auto& ts = s.timeseries_;
-      std::vector<double> t(ts.size()), ke(ts.size()), vmax(ts.size());
-      std::vector<std::int64_t> nc(ts.size());
-      for (std::size_t k = 0; k < ts.size(); ++k) {
-        t[k] = ts[k].time_s;
-        ke[k] = ts[k].kinetic_energy_j;
-        vmax[k] = ts[k].max_speed_m_s;
-        nc[k] = ts[k].contacts;
-      }
-      Group g(file, "timeseries", true);
-      put(g.id, "time", t);
-      put(g.id, "kinetic_energy", ke);
-      put(g.id, "max_speed", vmax);
-      put(g.id, "contacts", H5T_NATIVE_INT64, nc.data(), nc.size());
-    }
+    h5::write_timeseries(file, s.timeseries_);
     {
       Group g(file, "snapshots", true);
       for (std::size_t k = 0; k < s.snapshots_.size(); ++k) {
         char name[32];
         std::snprintf(name, sizeof name, "%04zu", k);
         Group one(g.id, name, true);
-        put(one.id, "position", s.snapshots_[k].position);
-        put(one.id, "radius", s.snapshots_[k].radius);
-        put_attr(one.id, "time", s.snapshots_[k].time_s);
+        write_dataset(one.id, "position", s.snapshots_[k].position);
+        write_dataset(one.id, "radius", s.snapshots_[k].radius);
+        write_attr(one.id, "time", s.snapshots_[k].time_s);
       }
     }
     (void)n;
@@ -476,12 +409,12 @@ void write_checkpoint(const std::string& path, const Simulation& sim) {
   if (file < 0) throw std::runtime_error(path + ": cannot create the checkpoint file " + tmp);
   try {
     const Scene& scene = CheckpointAccess::scene(sim);
-    put_attr(file, "format", std::string("packsim-checkpoint"));
-    put_attr(file, "format_version", std::int64_t{1});
-    put_attr(file, "build", build_identity());
-    put_attr(file, "scene_identity", scene_identity(scene));
-    put_attr(file, "scene_resolved", scene_to_yaml(scene));
-    put_attr(file, "scene_given", scene.given_yaml);
+    write_attr(file, "format", std::string("packsim-checkpoint"));
+    write_attr(file, "format_version", std::int64_t{1});
+    write_attr(file, "build", build_identity());
+    write_attr(file, "scene_identity", scene_identity(scene));
+    write_attr(file, "scene_resolved", scene_to_yaml(scene));
+    write_attr(file, "scene_given", scene.given_yaml);
     CheckpointAccess::save(file, sim);
   } catch (const std::exception& e) {
     H5Fclose(file);
