@@ -16,42 +16,58 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
   const Vec3* nrm = list.contact_normal.data();
   const std::size_t np = list.size(), n = p.size();
   const double e = hertz.contact_modulus_pa;
-  double removed = 0.0;
-  {
-    if (pairs) {
-      for (std::size_t k = 0; k < np; ++k) {
-        if (c[k] == 0.0) continue;
-        const std::int32_t a = list.i[k], b = list.j[k];
-        const double mstar = m[a] * m[b] / (m[a] + m[b]);
-        const double lambda = c[k] * dt / mstar;
-        const double u = (v[a] - v[b]).dot(nrm[k]);
-        double impulse = -mstar * u * lambda / (1.0 + lambda);
-        if (hertz.clip_tension) {
-          // F_el from the overlap the kernel saw: ξ = (c/(γ E √R̄))², F_el = (2/3) E √R̄ ξ^{3/2}.
-          const double rbar = R[a] * R[b] / (R[a] + R[b]);
-          const double s = c[k] / (hertz.damping_s * e * std::sqrt(rbar));  // √ξ
-          const double f_el = (2.0 / 3.0) * e * std::sqrt(rbar) * s * s * s;
-          impulse = std::max(impulse, -f_el * dt);
-        }
-        removed += -impulse * u - 0.5 * impulse * impulse / mstar;
-        v[a] += (impulse * im[a]) * nrm[k];
-        v[b] -= (impulse * im[b]) * nrm[k];
-      }
+  const Vec3 up = Vec3::UnitZ();
+
+  // The contacts of this step, in the fixed order: pairs, then the floor.
+  contacts_.clear();
+  if (pairs) {
+    for (std::size_t k = 0; k < np; ++k) {
+      if (c[k] == 0.0) continue;
+      const std::int32_t a = list.i[k], b = list.j[k];
+      const double mstar = m[a] * m[b] / (m[a] + m[b]);
+      contacts_.push_back({a, b, static_cast<std::int32_t>(k), c[k] * dt / mstar, c[k] * dt, mstar, 0.0});
     }
-    if (floor) {
-      for (std::size_t a = 0; a < n; ++a) {
-        const double overlap = R[a] - x[a].z();
-        if (!(overlap > 0.0)) continue;
-        const double cf = hertz.damping_coefficient(overlap, R[a]);
-        const double lambda = cf * dt * im[a];
-        const double u = v[a].z();
-        double impulse = -m[a] * u * lambda / (1.0 + lambda);
-        if (hertz.clip_tension)
-          impulse = std::max(impulse, -(2.0 / 3.0) * e * std::sqrt(R[a]) * overlap * std::sqrt(overlap) * dt);
-        removed += -impulse * u - 0.5 * impulse * impulse * im[a];
-        v[a].z() += impulse * im[a];
-      }
+  }
+  if (floor) {
+    for (std::size_t a = 0; a < n; ++a) {
+      const double overlap = R[a] - x[a].z();
+      if (!(overlap > 0.0)) continue;
+      const double cf = hertz.damping_coefficient(overlap, R[a]);
+      contacts_.push_back({static_cast<std::int32_t>(a), -1, -1, cf * dt * im[a], cf * dt, m[a], 0.0});
     }
+  }
+
+  // Lower bound of the accumulated impulse with clip_tension: J ≥ −F_el dt.
+  const auto floor_of_impulse = [&](const Contact& q) {
+    if (q.b < 0) {
+      const double overlap = R[q.a] - x[q.a].z();
+      return -(2.0 / 3.0) * e * std::sqrt(R[q.a]) * overlap * std::sqrt(overlap) * dt;
+    }
+    // F_el from the overlap the kernel saw: ξ = (c/(γ E √R̄))², F_el = (2/3) E √R̄ ξ^{3/2}.
+    const double rbar = R[q.a] * R[q.b] / (R[q.a] + R[q.b]);
+    const double s = c[q.k] / (hertz.damping_s * e * std::sqrt(rbar));  // √ξ
+    return -(2.0 / 3.0) * e * std::sqrt(rbar) * s * s * s * dt;
+  };
+
+  double removed = 0.0, first = 0.0;
+  last_sweeps = 0;
+  for (int sweep = 0; sweep < std::max(1, max_sweeps); ++sweep) {
+    double largest = 0.0;  // largest velocity correction |δ|/m* of this sweep, m/s
+    for (Contact& q : contacts_) {
+      const Vec3& nk = q.b < 0 ? up : nrm[q.k];
+      const double u = q.b < 0 ? v[q.a].z() : (v[q.a] - v[q.b]).dot(nk);
+      double delta = -(q.c_dt * u + q.impulse) / (1.0 + q.lambda);
+      if (hertz.clip_tension) delta = std::max(q.impulse + delta, floor_of_impulse(q)) - q.impulse;
+      if (delta == 0.0) continue;
+      q.impulse += delta;
+      removed += -delta * u - 0.5 * delta * delta / q.mass;
+      v[q.a] += (delta * im[q.a]) * nk;
+      if (q.b >= 0) v[q.b] -= (delta * im[q.b]) * nk;
+      largest = std::max(largest, std::abs(delta) / q.mass);
+    }
+    last_sweeps = sweep + 1;
+    if (sweep == 0) first = largest;
+    if (!(largest > tolerance * first)) break;  // converged (or nothing to do)
   }
   return removed;
 }

@@ -21,17 +21,30 @@
 // (−c û); λ ≫ 1 gives u⁺ → f/c, the overdamped creep velocity of force balance, which an
 // exponential decay e^{−λ} of û would wrongly drive to zero. The step is then limited by the
 // elastic, tangential and van der Waals time scales, not by the dashpot.
-// Several contacts: the contacts are visited in the fixed pair order (then the floor), each
-// seeing the velocities the previous ones left: one Gauss–Seidel sweep of the backward-Euler
-// system (M + dt C) v⁺ = M v̂, exact for a single contact; for a particle with several
-// contacts an approximation whose effect the trade-off study measures. Every update is a pair-wise contraction
-// of a relative velocity, so the stage never adds kinetic energy, conserves momentum, and
-// its result does not depend on the thread count (it is serial: a few ns per contact).
+// Several contacts: (M + dt C) v⁺ = M v̂ couples every contact of a cluster. It is solved by
+// Gauss–Seidel sweeps over the contacts in the fixed pair order (then the floor), each
+// contact k correcting its accumulated impulse J_k so that its own equation holds with the
+// velocities the others left:
+//
+//     δ = −(dt c u + J_k)/(1 + λ),   J_k ← J_k + δ       (u: current relative normal velocity)
+//
+// (the first sweep, J = 0, is the single-contact formula above). One sweep is exact for an
+// isolated contact, but not for a closed loop of contacts: there the impulse of one contact
+// re-introduces a relative velocity of the order of the elastic kick in the others and, at
+// c dt/m* ≫ 1 (1 µm at safety factor ≥ 0.1), the overlaps ratchet up (measured, engine/
+// README.md). So sweeps repeat until the largest velocity correction of a sweep is below
+// `tolerance` times the largest of the first sweep, at most `max_sweeps`. A is symmetric
+// positive definite, so Gauss–Seidel converges; stiff (large-λ) errors, the ones that
+// matter here, are those it removes fastest. Momentum is conserved by every update; the
+// result does not depend on the thread count (serial, fixed order).
 // clip_tension: the total F_n = F_el + J/dt is kept ≥ 0 (J ≥ −F_el dt).
 #pragma once
 #include "forces/hertz_normal.hpp"
 #include "neighbour_list.hpp"
 #include "particles.hpp"
+
+#include <cstdint>
+#include <vector>
 
 namespace packsim {
 
@@ -39,11 +52,25 @@ struct ImplicitDashpot {
   HertzDashpot hertz;        // E, γ_n, clip_tension
   bool pairs = true;         // particle–particle normal law on
   bool floor = true;         // particle–floor normal law on
+  double tolerance = 1e-6;   // stop when a sweep's largest velocity correction < this × the first's
+  int max_sweeps = 50;       // cap on Gauss–Seidel sweeps per application
+
+  // Sweeps used by the last apply() (diagnostics, mutable scratch below).
+  mutable int last_sweeps = 0;
 
   // Applies the dashpot impulses of one step of length dt to p.velocity. Pair coefficients
   // and normals come from the pair kernel (list.dashpot_coefficient, list.contact_normal);
   // floor contacts are found from the positions. Returns the energy removed, J.
   double apply(const PairList& list, Particles& p, double dt) const;
+
+  // Scratch of apply(), kept to avoid an allocation per step: touching pairs (index) and
+  // floor contacts (particle), with λ, c and the accumulated impulse of each.
+  struct Contact {
+    std::int32_t a, b;  // b < 0: the floor
+    std::int32_t k;     // pair index (floor: −1)
+    double lambda, c_dt, mass, impulse;
+  };
+  mutable std::vector<Contact> contacts_{};
 };
 
 }  // namespace packsim

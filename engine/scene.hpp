@@ -49,6 +49,8 @@ struct Scene {
   double max_overlap_fraction = 0.3;          // time_step.max_overlap_fraction (guard)
   std::string scheme = "explicit";            // integrator.scheme: explicit | implicit_dashpot
   std::string contact_velocity = "predicted"; // integrator.contact_velocity: predicted | half_step
+  double dashpot_tolerance = 1e-6;            // integrator.dashpot_tolerance: implicit dashpot
+                                              // sweeps stop below this × the first correction
   double skin_diameters = 0.1;                // neighbour.skin_diameters
   std::optional<double> window_s;             // end.window_s (auto: empty)
   double displacement_tolerance_diameters = 1.0e-3;  // end.displacement_tolerance_diameters

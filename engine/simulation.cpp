@@ -50,6 +50,7 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
   pair_flags_ = law_flags(scene_.particle, scene_.dashpot_clip, true, implicit_dashpot_);
   floor_flags_ = law_flags(scene_.floor_forces, scene_.dashpot_clip, scene_.floor, implicit_dashpot_);
   dashpot_ = ImplicitDashpot{laws_.hertz, scene_.particle.normal, scene_.floor && scene_.floor_forces.normal};
+  dashpot_.tolerance = scene_.dashpot_tolerance;
   pair_kernel_ = pair_kernel(pair_flags_);
   sum_kernel_ = sum_kernel(floor_flags_);
   const std::size_t n = p_.size();
