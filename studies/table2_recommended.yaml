@@ -1,0 +1,71 @@
+# Table II and Figs. 2-12 in the recommended speed settings of the trade-off study (issue 5):
+# the implicit dashpot at time-step safety factor 0.2 for d <= 200 µm, the paper's explicit
+# scheme at factor 0.2 for 1000 µm; every other key as table2.yaml. What each setting costs in
+# accuracy is measured in studies/tradeoff_ci.yaml / tradeoff.yaml and in docs/workflow.md
+# ("Recommended settings"); the run time of this study is measured there too.
+name: table2_recommended
+description: >
+  Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
+  N = 1024; implicit dashpot at safety factor 0.2 up to 200 µm, explicit at 0.2 at 1000 µm.
+scene: scenes/paper.yaml
+
+grid:
+  diameters_um: [1, 2, 5, 10, 20, 50, 100, 200, 1000]
+  seeds: [1, 2, 3]
+
+overrides:
+  integrator.scheme: implicit_dashpot
+  time_step.safety_factor: 0.2
+
+overrides_by_size:
+  - d_um: 1000
+    set:
+      integrator.scheme: explicit
+      output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]
+  - d_um: 1
+    set:
+      output.snapshot_times_s: [0.0, 0.002, 0.004, 0.008]
+
+analysis:
+  sample: slab
+  floor_margin_d: 2.0
+  surface_margin_d: 2.0
+  contact_separation: 1.005
+  critical_separations: [1.001, 1.002, 1.005, 1.01, 1.02, 1.05]   # packstat's default sweep
+
+figures:
+  snapshots: {d_um: 1000, seed: 1}
+  contact_network: {diameters_um: [1000, 100, 10, 1], seed: 1}
+  force_ratio_statistic: mean
+
+reference:
+  checks:
+    # Three seeds give a measured spread s per size; the difference of our 3-seed mean from
+    # the paper's single packing then has a standard deviation s sqrt(1 + 1/3). Tolerance =
+    # 3 of those, with a floor of 0.01: the one-seed scatter expected for N = 1024, which also
+    # covers a spread that three seeds happen to underestimate.
+    - quantity: porosity
+      tolerance:
+        abs: 0.01
+        seed_spread_factor: 3
+        source: >-
+          measured: 3 x seed std x sqrt(1 + 1/n) over this study's seeds, floor 0.01
+          (expected one-seed scatter for N = 1024; the paper gives no uncertainty)
+    - quantity: coordination_mean
+      tolerance:
+        abs: 0.1
+        seed_spread_factor: 3
+        source: >-
+          measured: 3 x seed std x sqrt(1 + 1/n) over this study's seeds, floor 0.1
+          (expected one-seed scatter for N = 1024; the paper gives no uncertainty)
+    # The coarse limit: a poured packing of 1000 µm spheres should lie between random dense
+    # (0.36) and random loose (0.40) packing, as the paper's 0.378 does.
+    - quantity: porosity
+      against: coarse_limits
+      d_um: [1000]
+      tolerance:
+        abs: 0.01
+        seed_spread_factor: 3
+        source: >-
+          measured: 3 x seed std x sqrt(1 + 1/n), floor 0.01 (expected one-seed scatter);
+          the limits themselves are the literature values the paper quotes
