@@ -31,8 +31,9 @@
 #   - 1 µm, van der Waals cut-off: the reference tolerance 1e-5 puts the cut-off at 17 d, which
 #     needs a box > 37 d wide (the box must exceed twice the list reach); at 1 µm every run
 #     uses the default 1e-3 (cut-off 1.7 d, fits the 10 d box) and the cut-off is not swept.
-#   - Implicit safety factors 0.1 and 0.2 at 1 µm: measured unstable (see the variants' note);
-#     at 1 µm only the default 0.05 runs.
+#   - (Implicit safety factors 0.1 and 0.2 at 1 µm were unstable while the implicit dashpot
+#     was a single Gauss-Seidel sweep; with the converged sweeps factor 0.2 settles a 512-
+#     particle 1 µm bed: engine/README.md, "Why the sweeps repeat".)
 #   - Time-step safety factors above 0.2 in the implicit scheme: a run past stability stops
 #     with exit status 3 and would stop the workflow; measure them by hand first
 #     (`packsim run ... --set time_step.safety_factor=0.4`) before adding them here.
@@ -122,18 +123,10 @@ variants:
     knob: time_step.safety_factor (implicit)
     value: 0.1
     set: {integrator.scheme: implicit_dashpot, time_step.safety_factor: 0.1}
-    diameters_um: [1000, 100, 10]
-    note: &implicit_1um_note >-
-      not at 1 µm: measured unstable there (overlap guard 0.3 R; N = 512, 10 d box: factor 0.2
-      at t = 0.26 ms, 0.1 at 0.89 ms; N = 256, 6 d box: 0.13 ms and 1.42 ms). The implicit
-      dashpot is one sequential sweep of per-contact impulses, not the coupled solve, and in
-      closed contact loops at c dt/m* >> 1 the overlaps ratchet up (engine/README.md)
   - name: implicit_sf0.2
     knob: time_step.safety_factor (implicit)
     value: 0.2
     set: {integrator.scheme: implicit_dashpot, time_step.safety_factor: 0.2}
-    diameters_um: [1000, 100, 10]
-    note: *implicit_1um_note
 
   # --- van der Waals cut-off tolerance (default 1e-3) --------------------------------------
   - name: cutoff_tol1e-4
@@ -248,8 +241,6 @@ variants:
       <<: *defaults
       integrator.scheme: implicit_dashpot
       time_step.safety_factor: 0.2
-    diameters_um: [1000, 100, 10]
-    note: *implicit_1um_note
 
 tradeoff:
   reference: reference
