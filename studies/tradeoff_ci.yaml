@@ -8,8 +8,9 @@
 #   - one seed (no seed spread: the thresholds 0.01 / 0.1 alone decide "within tolerance");
 #   - the reference is the explicit scheme at the default settings (not the tightest ones of
 #     tradeoff.yaml, which cost 2-3x more steps).
-# Missing here, by design (see tradeoff.yaml for them): 1 and 10 µm, the cut-off, skin, end
-# tolerance and N knobs, seed spreads; explicit_sf0.2 at 100 µm (the explicit step there is
+# One step of each other knob (cut-off tolerance at 100 µm, skin and N at 1000 µm, end
+# tolerance at both). Missing here, by design (see tradeoff.yaml for them): 1 and 10 µm,
+# full sweeps, seed spreads; explicit_sf0.2 at 100 µm (the explicit step there is
 # bound by the dashpot, which the safety factor does not scale: it would repeat `explicit`).
 name: tradeoff_ci
 description: >
@@ -52,6 +53,36 @@ variants:
     knob: time_step.safety_factor (implicit)
     value: 0.2
     set: {integrator.scheme: implicit_dashpot, time_step.safety_factor: 0.2}
+
+  # --- the other knobs, one step from the default each (explicit scheme) -------------------
+  - name: cutoff_tol1e-2
+    description: van der Waals cut-off where |F_v| = 1e-2 m g (default 1e-3)
+    knob: van_der_waals.cutoff_force_tolerance
+    value: 1.0e-2
+    set: {integrator.scheme: explicit, van_der_waals.cutoff_force_tolerance: 1.0e-2}
+    diameters_um: [100]
+    note: "at 1000 µm van der Waals is ~1e-3 m g at contact, the cut-off changes nothing"
+  - name: skin0.4
+    description: neighbour skin 0.4 d (default 0.1 d)
+    knob: neighbour.skin_diameters
+    value: 0.4
+    set: {integrator.scheme: explicit, neighbour.skin_diameters: 0.4}
+    diameters_um: [1000]
+    note: "the skin changes only the wall time (and rounding), one size shows its price"
+  - name: end_tol1e-2
+    description: end-of-run tolerances 1e-2 (displacement in d, speed in sqrt(g d); default 1e-3)
+    knob: end.{displacement,speed}_tolerance
+    value: 1.0e-2
+    set: {integrator.scheme: explicit, end.displacement_tolerance_diameters: 1.0e-2,
+          end.speed_tolerance: 1.0e-2}
+  - name: n512
+    description: N = 512 in the same 5 d box (a bed twice as deep)
+    knob: particles.count
+    value: 512
+    candidate: false
+    set: {integrator.scheme: explicit, particles.count: 512}
+    diameters_um: [1000]
+    note: "N is part of what is reproduced, not a recommendable speed setting"
 
 tradeoff:
   reference: explicit
