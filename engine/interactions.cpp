@@ -131,22 +131,23 @@ template <unsigned F>
       continue;
     }
     const double dist = std::sqrt(dist2);
-    ContactGeometry g;
-    g.normal = r * (1.0 / dist);
-    g.overlap_m = rsum - dist;  // from the difference vector: no cancellation of positions
     if constexpr ((F & kVanDerWaals) != 0u) {
-      if (!(g.overlap_m > 0.0)) {  // in van der Waals range, not touching: Eq. 8 alone
-        out[k].force = -laws.vdw.pair(R[a], R[b], -g.overlap_m) * g.normal;
+      const double gap = dist - rsum;
+      if (!(gap < 0.0)) {  // in van der Waals range, not touching: Eq. 8 alone
+        // −|F_v| r/|r| with one division; beyond the cut-off the force is zero.
+        const double f_over_r = gap > cutoff ? 0.0 : laws.vdw.pair_magnitude_over(R[a], R[b], gap, dist);
+        out[k].force = -f_over_r * r;
         out[k].n_cross_fs.setZero();
         out[k].rolling = 0.0;
         hist[k].setZero();  // separated: the history is erased
-        if constexpr ((F & kImplicitDashpot) != 0u) {
-          dashpot_c[k] = 0.0;
-          contact_normal[k] = g.normal;
-        }
+        // (contact_normal is read only where dashpot_c != 0.)
+        if constexpr ((F & kImplicitDashpot) != 0u) dashpot_c[k] = 0.0;
         continue;
       }
     }
+    ContactGeometry g;
+    g.normal = r * (1.0 / dist);
+    g.overlap_m = rsum - dist;  // from the difference vector: no cancellation of positions
     g.gap_m = -g.overlap_m;
     g.radius_i_m = R[a];
     g.radius_j_m = R[b];

@@ -20,12 +20,18 @@ struct VanDerWaals {
 
   // |F_v| between spheres of radii Ri, Rj (m) at surface gap h (m), N; no cut-off applied.
   double pair_magnitude(double ri, double rj, double gap_m) const {
+    return pair_magnitude_over(ri, rj, gap_m, 1.0);
+  }
+
+  // |F_v| / divisor with a single division: the pair kernel passes the centre distance, so
+  // that −(|F_v|/|r|) r is the force without a second division for n̂ = r/|r|.
+  double pair_magnitude_over(double ri, double rj, double gap_m, double divisor) const {
     const double h = std::max(gap_m, min_separation_m);
     const double a = h * (h + 2.0 * ri + 2.0 * rj);
     const double b = a + 4.0 * ri * rj;
     const double r3 = ri * ri * ri * rj * rj * rj;
     // H_a/6 · 64 written as one constant factor: no division by 6 per pair.
-    return (hamaker_j * (64.0 / 6.0)) * r3 * (h + ri + rj) / (a * a * b * b);
+    return (hamaker_j * (64.0 / 6.0)) * r3 * (h + ri + rj) / (a * a * b * b * divisor);
   }
 
   // |F_v| between a sphere of radius Ri and the flat floor at gap h, N; no cut-off applied.
