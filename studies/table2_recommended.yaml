@@ -1,12 +1,14 @@
 # Table II and Figs. 2-12 in the recommended speed settings of the trade-off study (issue 5):
-# the implicit dashpot at time-step safety factor 0.2 for d <= 200 µm, the paper's explicit
-# scheme at factor 0.2 for 1000 µm; every other key as table2.yaml. What each setting costs in
-# accuracy is measured in studies/tradeoff_ci.yaml / tradeoff.yaml and in docs/workflow.md
-# ("Recommended settings"); the run time of this study is measured there too.
+# the implicit dashpot at time-step safety factor 0.2 for d <= 100 µm (measured: at 100 µm
+# against the explicit reference in tradeoff_ci, at 10 and 1 µm against factor 0.05; see
+# docs/workflow.md, "Measured"), the paper's explicit scheme at its default factor for 200 and
+# 1000 µm (cheap there, and factor 0.2 or the implicit scheme was not within tolerance at
+# 1000 µm in tradeoff_ci). Every other key as table2.yaml. Run time: docs/workflow.md.
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
-  N = 1024; implicit dashpot at safety factor 0.2 up to 200 µm, explicit at 0.2 at 1000 µm.
+  N = 1024; implicit dashpot at safety factor 0.2 up to 100 µm, explicit (the paper's scheme,
+  default factor 0.05) at 200 and 1000 µm.
 scene: scenes/paper.yaml
 
 grid:
@@ -21,7 +23,12 @@ overrides_by_size:
   - d_um: 1000
     set:
       integrator.scheme: explicit
+      time_step.safety_factor: 0.05
       output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]
+  - d_um: 200
+    set:
+      integrator.scheme: explicit
+      time_step.safety_factor: 0.05
   - d_um: 1
     set:
       output.snapshot_times_s: [0.0, 0.002, 0.004, 0.008]
