@@ -11,7 +11,8 @@
 //                attributes reach_m, builds
 //   /floor_history (N,3)
 //   /run         attributes steps, energy_bound_j, max_overlap_fraction, contacts, started,
-//                first_step, disp_ratio, last_disp, next_snap, wall_s; window_start (N,3)
+//                first_step, disp_ratio, last_disp, next_snap, wall_s, dashpot_max_sweeps,
+//                dashpot_capped; window_start (N,3)
 //   /timeseries  time, kinetic_energy, max_speed, contacts (T)
 //   /snapshots/NNNN  position (N,3), radius (N), attribute time
 #include "checkpoint.hpp"
@@ -232,6 +233,8 @@ struct CheckpointAccess {
       write_attr(g.id, "last_disp", r.last_disp);
       write_attr(g.id, "next_snap", static_cast<std::int64_t>(r.next_snap));
       write_attr(g.id, "wall_s", r.wall_s);
+      write_attr(g.id, "dashpot_max_sweeps", r.dashpot_max_sweeps);
+      write_attr(g.id, "dashpot_capped", r.dashpot_capped);
       write_dataset(g.id, "window_start", r.window_start);
     }
     h5::write_timeseries(file, s.timeseries_);
@@ -322,6 +325,8 @@ struct CheckpointAccess {
     loop.last_disp = attr_double(gr.id, "/run", "last_disp");
     const std::int64_t next_snap = attr_int(gr.id, "/run", "next_snap");
     loop.wall_s = attr_double(gr.id, "/run", "wall_s");
+    loop.dashpot_max_sweeps = attr_int(gr.id, "/run", "dashpot_max_sweeps");
+    loop.dashpot_capped = attr_int(gr.id, "/run", "dashpot_capped");
     loop.window_start = get_vec3(gr.id, "/run", "window_start", loop.started ? n : 0);
     if (next_snap < 0 || next_snap > static_cast<std::int64_t>(scene.snapshot_times_s.size()))
       fail("/run@next_snap is out of range");

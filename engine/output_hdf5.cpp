@@ -114,6 +114,8 @@ void write_all(hid_t file, const RunRecord& r) {
   write_attr(gv, "last_window_displacement_d", sum.last_window_displacement_d);
   write_attr(gv, "final_speed_ratio", sum.final_speed_ratio);
   write_attr(gv, "list_builds", sum.list_builds);
+  write_attr(gv, "dashpot_max_sweeps", sum.dashpot_max_sweeps);
+  write_attr(gv, "dashpot_sweep_cap_hits", sum.dashpot_capped);
   H5Gclose(gv);
 }
 

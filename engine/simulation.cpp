@@ -106,6 +106,7 @@ void Simulation::step() {
   if (implicit_dashpot_) {
     kick_half(p_, dt_, threads_);
     dashpot_.apply(list_, p_, 0.5 * dt_);
+    note_dashpot_sweeps();
     drift = drift_and_predict(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(),
                               w_pred_.data(), threads_);
   } else {
@@ -118,11 +119,20 @@ void Simulation::step() {
   if (4.0 * drift.max_displacement2 > skin_ * skin_) rebuild();
   evaluate_forces(dt_);
   second_half(p_, dt_, threads_);
-  if (implicit_dashpot_) dashpot_.apply(list_, p_, 0.5 * dt_);
+  if (implicit_dashpot_) {
+    dashpot_.apply(list_, p_, 0.5 * dt_);
+    note_dashpot_sweeps();
+  }
   if (stats_.max_overlap_fraction > scene_.max_overlap_fraction)
     throw InstabilityError("an overlap reached " + num(stats_.max_overlap_fraction) +
                            " R at t = " + num(time_s()) + " s (time_step.max_overlap_fraction = " +
                            num(scene_.max_overlap_fraction) + "): " + remedy());
+}
+
+void Simulation::note_dashpot_sweeps() {
+  const std::int64_t used = dashpot_.last_sweeps;
+  loop_.dashpot_max_sweeps = std::max(loop_.dashpot_max_sweeps, used);
+  if (used >= dashpot_.max_sweeps) ++loop_.dashpot_capped;
 }
 
 double Simulation::kinetic_energy_j() const {
@@ -264,6 +274,8 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
   out.last_window_displacement_d = last_disp / d;
   out.final_speed_ratio = max_speed_m_s() / std::sqrt(g * d);
   out.list_builds = list_.builds;
+  out.dashpot_max_sweeps = loop_.dashpot_max_sweeps;
+  out.dashpot_capped = loop_.dashpot_capped;
   return out;
 }
 

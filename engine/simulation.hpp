@@ -40,6 +40,9 @@ struct RunLoopState {
   double disp_ratio = 0.0, last_disp = 0.0;  // last window's displacement / tolerance, and in m
   std::size_t next_snap = 0;       // next output.snapshot_times_s index
   double wall_s = 0.0;             // wall time of the run so far, s (set before at_boundary)
+  // implicit_dashpot only: the most Gauss–Seidel sweeps one application needed, and how
+  // many applications stopped at the cap (dashpot_implicit.hpp) without converging.
+  std::int64_t dashpot_max_sweeps = 0, dashpot_capped = 0;
 };
 
 struct ProgressInfo {
@@ -59,6 +62,7 @@ struct RunSummary {
   double last_window_displacement_d = 0.0;             // max displacement over the last window, d
   double final_speed_ratio = 0.0;                      // max speed / √(g d) at the end
   std::int64_t list_builds = 0;
+  std::int64_t dashpot_max_sweeps = 0, dashpot_capped = 0;  // see RunLoopState
 };
 
 struct ContactRecord {
@@ -110,6 +114,7 @@ class Simulation {
 
   void evaluate_forces(double dt_history);
   void sample();
+  void note_dashpot_sweeps();  // loop_.dashpot_max_sweeps, dashpot_capped after an apply()
   void check_energy(double ke) const;
 
   Scene scene_;

@@ -138,12 +138,13 @@ TEST(ImplicitDashpot, UnderdampedRestitutionUnchanged) {
 // Both schemes at the extremes: a k×k×k cluster with every law on, dropped onto the floor,
 // at the automatic step: no NaN, the kinetic energy never exceeds what gravity and van der
 // Waals supply (the guard in Simulation throws otherwise), and the cluster comes to rest.
-void settle_cluster(double d, const std::string& scheme, double max_time_s, int k = 3,
-                    const std::string& window = "auto") {
+RunSummary settle_cluster(double d, const std::string& scheme, double max_time_s, int k = 3,
+                          const std::string& window = "auto", double safety = 0.05) {
   const Scene s = testing::resolved_scene(
       "particles: {count: " + std::to_string(k * k * k) + ", diameter_m: " + format_double(d) + "}\n"
       "box: {width_diameters: 6}\n"
       "integrator: {scheme: " + scheme + "}\n"
+      "time_step: {safety_factor: " + format_double(safety) + "}\n"
       "end: {max_time_s: " + format_double(max_time_s) + ", window_s: " + window + "}\n");
   const double R = 0.5 * d, L = s.width_diameters * d;
   Particles p;
@@ -156,14 +157,17 @@ void settle_cluster(double d, const std::string& scheme, double max_time_s, int 
   const RunSummary r = sim.run();
   EXPECT_EQ(r.stop_reason, "settled") << "d = " << d << " " << scheme;
   for (std::size_t i = 0; i < sim.particles().size(); ++i) {
-    ASSERT_TRUE(sim.particles().position[i].allFinite());
+    EXPECT_TRUE(sim.particles().position[i].allFinite());
     EXPECT_GT(sim.particles().position[i].z(), 0.0);
   }
+  return r;
 }
 
 TEST(ImplicitDashpot, OneMillimetreClusterSettlesInBothSchemes) {
-  settle_cluster(1e-3, "explicit", 1.0);
-  settle_cluster(1e-3, "implicit_dashpot", 1.0);
+  EXPECT_EQ(settle_cluster(1e-3, "explicit", 1.0).dashpot_max_sweeps, 0);  // no dashpot stage
+  const RunSummary r = settle_cluster(1e-3, "implicit_dashpot", 1.0);
+  EXPECT_GE(r.dashpot_max_sweeps, 1);
+  EXPECT_EQ(r.dashpot_capped, 0);
 }
 
 TEST(ImplicitDashpot, OneMicronClusterSettlesImplicitly) {
@@ -172,7 +176,18 @@ TEST(ImplicitDashpot, OneMicronClusterSettlesImplicitly) {
   // 2×2×2: at 1 µm the van der Waals reach (2.8 d) lists every pair of a small cluster.
   // The at-rest window is shortened from 5 √(d/g) = 1.6 ms (3e6 steps) to 0.2 ms: the
   // cluster's contacts relax in ~1.5 γ_n = 3e-5 s, so 0.2 ms still spans several of them.
-  settle_cluster(1e-6, "implicit_dashpot", 0.01, 2, "2.0e-4");
+  const RunSummary r = settle_cluster(1e-6, "implicit_dashpot", 0.01, 2, "2.0e-4");
+  EXPECT_EQ(r.dashpot_capped, 0);  // every application converged within the cap
+  std::printf("1 µm cluster, factor 0.05: at most %lld sweeps per application\n",
+              static_cast<long long>(r.dashpot_max_sweeps));
+}
+
+TEST(ImplicitDashpot, OneMicronClusterSettlesAtFactorPointTwo) {
+  // The setting of studies/table2_recommended.yaml at 1 µm (c dt/m* ≈ 30 per contact): with a
+  // single sweep contact loops ratcheted there (engine/README.md); converged sweeps settle.
+  const RunSummary r = settle_cluster(1e-6, "implicit_dashpot", 0.01, 2, "2.0e-4", 0.2);
+  std::printf("1 µm cluster, factor 0.2: at most %lld sweeps per application, %lld capped\n",
+              static_cast<long long>(r.dashpot_max_sweeps), static_cast<long long>(r.dashpot_capped));
 }
 
 TEST(ImplicitDashpot, AutomaticStepIsLimitedByElasticScalesOnly) {
