@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace packsim {
 
@@ -18,6 +19,20 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
   const double e = hertz.contact_modulus_pa;
   const Vec3 up = Vec3::UnitZ();
 
+  // Lower bound of the accumulated impulse: with clip_tension J ≥ −F_el dt, F_el from the
+  // overlap the kernel saw (pairs: ξ = (c/(γ E √R̄))², F_el = (2/3) E √R̄ ξ^{3/2}).
+  constexpr double unbounded = -std::numeric_limits<double>::infinity();
+  const auto pair_bound = [&](std::int32_t a, std::int32_t b, double ck) {
+    if (!hertz.clip_tension) return unbounded;
+    const double rbar = R[a] * R[b] / (R[a] + R[b]);
+    const double s = ck / (hertz.damping_s * e * std::sqrt(rbar));  // √ξ
+    return -(2.0 / 3.0) * e * std::sqrt(rbar) * s * s * s * dt;
+  };
+  const auto floor_bound = [&](std::int32_t a, double overlap) {
+    if (!hertz.clip_tension) return unbounded;
+    return -(2.0 / 3.0) * e * std::sqrt(R[a]) * overlap * std::sqrt(overlap) * dt;
+  };
+
   // The contacts of this step, in the fixed order: pairs, then the floor.
   contacts_.clear();
   if (pairs) {
@@ -25,7 +40,8 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
       if (c[k] == 0.0) continue;
       const std::int32_t a = list.i[k], b = list.j[k];
       const double mstar = m[a] * m[b] / (m[a] + m[b]);
-      contacts_.push_back({a, b, static_cast<std::int32_t>(k), c[k] * dt / mstar, c[k] * dt, mstar, 0.0});
+      contacts_.push_back({a, b, static_cast<std::int32_t>(k), c[k] * dt / mstar, c[k] * dt, mstar, 0.0,
+                           pair_bound(a, b, c[k])});
     }
   }
   if (floor) {
@@ -33,31 +49,21 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
       const double overlap = R[a] - x[a].z();
       if (!(overlap > 0.0)) continue;
       const double cf = hertz.damping_coefficient(overlap, R[a]);
-      contacts_.push_back({static_cast<std::int32_t>(a), -1, -1, cf * dt * im[a], cf * dt, m[a], 0.0});
+      const auto ia = static_cast<std::int32_t>(a);
+      contacts_.push_back({ia, -1, -1, cf * dt * im[a], cf * dt, m[a], 0.0, floor_bound(ia, overlap)});
     }
   }
 
-  // Lower bound of the accumulated impulse with clip_tension: J ≥ −F_el dt.
-  const auto floor_of_impulse = [&](const Contact& q) {
-    if (q.b < 0) {
-      const double overlap = R[q.a] - x[q.a].z();
-      return -(2.0 / 3.0) * e * std::sqrt(R[q.a]) * overlap * std::sqrt(overlap) * dt;
-    }
-    // F_el from the overlap the kernel saw: ξ = (c/(γ E √R̄))², F_el = (2/3) E √R̄ ξ^{3/2}.
-    const double rbar = R[q.a] * R[q.b] / (R[q.a] + R[q.b]);
-    const double s = c[q.k] / (hertz.damping_s * e * std::sqrt(rbar));  // √ξ
-    return -(2.0 / 3.0) * e * std::sqrt(rbar) * s * s * s * dt;
-  };
-
   double removed = 0.0, first = 0.0;
   last_sweeps = 0;
+  last_converged = false;
   for (int sweep = 0; sweep < std::max(1, max_sweeps); ++sweep) {
     double largest = 0.0;  // largest velocity correction |δ|/m* of this sweep, m/s
     for (Contact& q : contacts_) {
       const Vec3& nk = q.b < 0 ? up : nrm[q.k];
       const double u = q.b < 0 ? v[q.a].z() : (v[q.a] - v[q.b]).dot(nk);
       double delta = -(q.c_dt * u + q.impulse) / (1.0 + q.lambda);
-      if (hertz.clip_tension) delta = std::max(q.impulse + delta, floor_of_impulse(q)) - q.impulse;
+      if (hertz.clip_tension) delta = std::max(q.impulse + delta, q.min_impulse) - q.impulse;
       if (delta == 0.0) continue;
       q.impulse += delta;
       removed += -delta * u - 0.5 * delta * delta / q.mass;
@@ -67,7 +73,10 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
     }
     last_sweeps = sweep + 1;
     if (sweep == 0) first = largest;
-    if (!(largest > tolerance * first)) break;  // converged (or nothing to do)
+    if (!(largest > tolerance * first)) {  // converged (or nothing to do)
+      last_converged = true;
+      break;
+    }
   }
   return removed;
 }

@@ -55,8 +55,9 @@ struct ImplicitDashpot {
   double tolerance = 1e-6;   // stop when a sweep's largest velocity correction < this × the first's
   int max_sweeps = 50;       // cap on Gauss–Seidel sweeps per application
 
-  // Sweeps used by the last apply() (diagnostics, mutable scratch below).
+  // Sweeps used by the last apply(), and whether they met the tolerance (diagnostics).
   mutable int last_sweeps = 0;
+  mutable bool last_converged = true;
 
   // Applies the dashpot impulses of one step of length dt to p.velocity. Pair coefficients
   // and normals come from the pair kernel (list.dashpot_coefficient, list.contact_normal);
@@ -64,11 +65,12 @@ struct ImplicitDashpot {
   double apply(const PairList& list, Particles& p, double dt) const;
 
   // Scratch of apply(), kept to avoid an allocation per step: touching pairs (index) and
-  // floor contacts (particle), with λ, c and the accumulated impulse of each.
+  // floor contacts (particle), with λ, c dt, m*, the accumulated impulse of each and its
+  // lower bound (−F_el dt with clip_tension, else −∞).
   struct Contact {
     std::int32_t a, b;  // b < 0: the floor
     std::int32_t k;     // pair index (floor: −1)
-    double lambda, c_dt, mass, impulse;
+    double lambda, c_dt, mass, impulse, min_impulse;
   };
   mutable std::vector<Contact> contacts_{};
 };

@@ -134,9 +134,8 @@ template <unsigned F>
     if constexpr ((F & kVanDerWaals) != 0u) {
       const double gap = dist - rsum;
       if (!(gap < 0.0)) {  // in van der Waals range, not touching: Eq. 8 alone
-        // −|F_v| r/|r| with one division; beyond the cut-off the force is zero.
-        const double f_over_r = gap > cutoff ? 0.0 : laws.vdw.pair_magnitude_over(R[a], R[b], gap, dist);
-        out[k].force = -f_over_r * r;
+        // −|F_v| r/|r| with one division (zero beyond the cut-off).
+        out[k].force = -laws.vdw.pair_over(R[a], R[b], gap, dist) * r;
         out[k].n_cross_fs.setZero();
         out[k].rolling = 0.0;
         hist[k].setZero();  // separated: the history is erased

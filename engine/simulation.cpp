@@ -132,7 +132,7 @@ void Simulation::step() {
 void Simulation::note_dashpot_sweeps() {
   const std::int64_t used = dashpot_.last_sweeps;
   loop_.dashpot_max_sweeps = std::max(loop_.dashpot_max_sweeps, used);
-  if (used >= dashpot_.max_sweeps) ++loop_.dashpot_capped;
+  if (!dashpot_.last_converged) ++loop_.dashpot_capped;
 }
 
 double Simulation::kinetic_energy_j() const {

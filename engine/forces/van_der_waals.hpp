@@ -42,8 +42,9 @@ struct VanDerWaals {
   }
 
   // The same with the cut-off: zero beyond cutoff_gap_m.
-  double pair(double ri, double rj, double gap_m) const {
-    return gap_m > cutoff_gap_m ? 0.0 : pair_magnitude(ri, rj, gap_m);
+  double pair(double ri, double rj, double gap_m) const { return pair_over(ri, rj, gap_m, 1.0); }
+  double pair_over(double ri, double rj, double gap_m, double divisor) const {
+    return gap_m > cutoff_gap_m ? 0.0 : pair_magnitude_over(ri, rj, gap_m, divisor);
   }
   double floor(double ri, double gap_m) const {
     return gap_m > cutoff_gap_m ? 0.0 : floor_magnitude(ri, gap_m);
