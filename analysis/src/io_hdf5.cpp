@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -97,7 +98,14 @@ struct Reader {
         fail(m.str());
       }
     }
-    std::vector<double> v(static_cast<std::size_t>(elements));
+    std::vector<double> v;
+    try {
+      v.resize(static_cast<std::size_t>(elements));
+    } catch (const std::bad_alloc&) {  // a compressed dataset may still declare any shape
+      std::ostringstream m;
+      m << "dataset " << path << " declares " << dims[0] << " rows, more than memory holds";
+      fail(m.str());
+    }
     if (!v.empty() &&
         H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
       fail("cannot read dataset " + path);
@@ -124,6 +132,7 @@ struct Reader {
     if (!has_attribute(object, name)) fail("missing attribute " + where);
     Handle a(H5Aopen_by_name(fid, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
              H5Aclose);
+    if (!a.valid()) fail("cannot open attribute " + where);
     Handle type(H5Aget_type(a.get()), H5Tclose);
     const H5T_class_t cls = H5Tget_class(type.get());
     if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail("attribute " + where + " is not numeric");
@@ -135,12 +144,18 @@ struct Reader {
     return v;
   }
 
+  // A scalar string attribute. The checks matter for hostile files: H5Aread writes every
+  // element of the attribute's dataspace, so an array of strings would overrun one buffer, and
+  // a corrupt fixed-length type may claim any size.
   std::string string_attribute(const std::string& object, const std::string& name) const {
     const std::string where = (object == "/" ? "" : object) + "@" + name;
     Handle a(H5Aopen_by_name(fid, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
              H5Aclose);
+    if (!a.valid()) fail("cannot open attribute " + where);
     Handle type(H5Aget_type(a.get()), H5Tclose);
     if (H5Tget_class(type.get()) != H5T_STRING) fail("attribute " + where + " is not a string");
+    Handle space(H5Aget_space(a.get()), H5Sclose);
+    if (H5Sget_simple_extent_npoints(space.get()) != 1) fail("attribute " + where + " is not a scalar");
     if (H5Tis_variable_str(type.get()) > 0) {
       Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
       H5Tset_size(mem.get(), H5T_VARIABLE);
@@ -152,6 +167,12 @@ struct Reader {
       return out;
     }
     const std::size_t size = H5Tget_size(type.get());
+    if (size == 0 || size > kMaxStringBytes) {
+      std::ostringstream m;
+      m << "attribute " << where << " is a string of " << size << " bytes (at most "
+        << kMaxStringBytes << " expected)";
+      fail(m.str());
+    }
     std::string out(size, '\0');
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mem.get(), size);
@@ -161,6 +182,9 @@ struct Reader {
     while (!out.empty() && out.back() == ' ') out.pop_back();
     return out;
   }
+
+  // The string attributes packstat reads are short names ("finepack-packing").
+  static constexpr std::size_t kMaxStringBytes = 1 << 16;
 };
 
 }  // namespace

@@ -24,13 +24,21 @@ Packing in_diameter_units(const Packing& p) {
   return q;
 }
 
+namespace {
+// x mod L in [0, L). fmod is exact, where x - floor(x / L) * L is not: for |x| >> L the product
+// rounds by far more than L (fuzz/fuzz_packing_reader: x = 6.99e286 m in a 4e-5 m box gave
+// -8.5e270 m). Adding L to a tiny negative remainder can round to L itself, hence the last test.
+double wrap(double x, double length) {
+  double r = std::fmod(x, length);
+  if (r < 0.0) r += length;
+  return r >= length ? 0.0 : r;
+}
+}  // namespace
+
 void wrap_lateral(Packing& p) {
   for (auto& x : p.position) {
-    x.x() -= std::floor(x.x() / p.lx) * p.lx;
-    x.y() -= std::floor(x.y() / p.ly) * p.ly;
-    // floor() of a tiny negative number can leave x == L exactly.
-    if (x.x() >= p.lx) x.x() = 0.0;
-    if (x.y() >= p.ly) x.y() = 0.0;
+    x.x() = wrap(x.x(), p.lx);
+    x.y() = wrap(x.y(), p.ly);
   }
 }
 

@@ -1,5 +1,5 @@
 // Exact intersection volumes against closed forms and Monte Carlo; the cell list against a
-// brute-force search over periodic images.
+// brute-force search over periodic images; the lateral periodic wrap.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 
 #include "packstat/cell_list.hpp"
 #include "packstat/geometry.hpp"
+#include "packstat/packing.hpp"
 
 using namespace packstat;
 
@@ -104,4 +105,25 @@ TEST(CellList, FindsEveryImageLikeBruteForce) {
       EXPECT_NEAR(fast_sum, brute_sum, 1e-9 * brute_sum);
     }
   }
+}
+
+// The lateral wrap must land every finite x in [0, L): far images (found by fuzzing: x - floor(x/L) L
+// is 8.5e270 m off at x = 6.99e286 m, L = 4e-5 m), tiny negatives that round to L, exact multiples.
+TEST(WrapLateral, EveryFiniteCoordinateLandsInTheBox) {
+  Packing p;
+  p.lx = 4e-5;
+  p.ly = 1.0;
+  const double xs[] = {6.9854410833715201e+286, -6.9854410833715201e+286, -1e-300, -1e-20,
+                       4e-5, 8e-5, -4e-5, 1.5e-5, -1.5e-5, 3e300, 0.0, -0.0};
+  for (double x : xs) p.position.emplace_back(x, -1e-17, 0.0);
+  p.radius.assign(p.position.size(), 1e-6);
+  wrap_lateral(p);
+  for (std::size_t i = 0; i < p.position.size(); ++i) {
+    const auto& x = p.position[i];
+    EXPECT_TRUE(x.x() >= 0.0 && x.x() < p.lx) << "x = " << xs[i] << " wrapped to " << x.x();
+    EXPECT_TRUE(x.y() >= 0.0 && x.y() < p.ly) << "y wrapped to " << x.y();
+  }
+  // In-box and one-image values keep their place to round-off.
+  EXPECT_NEAR(p.position[7].x(), 1.5e-5, 1e-20);
+  EXPECT_NEAR(p.position[8].x(), 2.5e-5, 1e-20);
 }
