@@ -24,5 +24,9 @@ target_compile_definitions(packsim_core PRIVATE ${HDF5_C_DEFINITIONS})
 add_executable(packsim main.cpp)
 target_link_libraries(packsim PRIVATE packsim_core)
 # sqrt without the errno check (a NaN test and a branch after every square root in the
-# contact loop). IEEE results are unchanged; this is not -ffast-math.
-target_compile_options(packsim_core PRIVATE -fno-math-errno)
+# contact loop), and no floating-point traps assumed, without which GCC will not vectorise a
+# loop holding sqrt and a division (the far van der Waals kernel). IEEE results are unchanged
+# (no reassociation); this is not -ffast-math. -ffp-contract=off: the AVX-512 clone of that
+# kernel (target_clones) would otherwise fuse multiply-adds and differ in the last bits from
+# the SSE2 and AVX2 ones; without it, a run gives the same numbers on any x86-64.
+target_compile_options(packsim_core PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)

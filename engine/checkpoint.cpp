@@ -1,6 +1,6 @@
 // Checkpoint file (see checkpoint.hpp) through the HDF5 C API.
 //
-// Layout (format = "packsim-checkpoint", format_version = 1):
+// Layout (format = "packsim-checkpoint", format_version = 2; 2 added the far pairs):
 //   /            attributes format, format_version, build, scene_identity, scene_resolved,
 //                scene_given
 //   /particles   position, velocity, angular_velocity, force, torque (N,3); rolling_torque,
@@ -8,6 +8,7 @@
 //   /pairs       i, j (M, i32); shift_x, shift_y (M); history (M,3); start (N+1, i32);
 //                middle (N, i32); entry (2M, i32); reference_position (N,3);
 //                dashpot_coefficient (M or 0); contact_normal (M or 0, 3);
+//                far_start (N+1, i32); far_j (F, i32); far_shift_x, far_shift_y (F);
 //                attributes reach_m, builds
 //   /floor_history (N,3)
 //   /run         attributes steps, energy_bound_j, max_overlap_fraction, contacts, started,
@@ -216,6 +217,10 @@ struct CheckpointAccess {
       write_dataset(g.id, "reference_position", l.reference_position);
       write_dataset(g.id, "dashpot_coefficient", l.dashpot_coefficient);
       write_dataset(g.id, "contact_normal", l.contact_normal);
+      write_dataset(g.id, "far_start", l.far_start);
+      write_dataset(g.id, "far_j", l.far_j);
+      write_dataset(g.id, "far_shift_x", l.far_shift_x);
+      write_dataset(g.id, "far_shift_y", l.far_shift_y);
       write_attr(g.id, "reach_m", l.reach_m);
       write_attr(g.id, "builds", l.builds);
     }
@@ -300,6 +305,11 @@ struct CheckpointAccess {
       const hsize_t mn = rows_of(g.id, "/pairs", "contact_normal");
       if (mn != 0 && mn != m) fail("dataset /pairs/contact_normal has the wrong length");
       l.contact_normal = get_vec3(g.id, "/pairs", "contact_normal", mn);
+      l.far_start = get_ints(g.id, "/pairs", "far_start", n + 1);
+      const hsize_t mf = rows_of(g.id, "/pairs", "far_j");
+      l.far_j = get_ints(g.id, "/pairs", "far_j", mf);
+      l.far_shift_x = get_doubles(g.id, "/pairs", "far_shift_x", mf);
+      l.far_shift_y = get_doubles(g.id, "/pairs", "far_shift_y", mf);
       l.reach_m = attr_double(g.id, "/pairs", "reach_m");
       l.builds = attr_int(g.id, "/pairs", "builds");
       const auto in = [](std::int64_t v, std::int64_t lo, std::int64_t hi) { return v >= lo && v < hi; };
@@ -314,6 +324,12 @@ struct CheckpointAccess {
           fail("/pairs/start or /pairs/middle is not monotonic at particle " + std::to_string(q));
       for (std::int64_t e : l.entry)
         if (!in(e, 0, M)) fail("/pairs/entry holds a pair index out of range");
+      const std::int64_t MF = static_cast<std::int64_t>(mf);
+      if (l.far_start[0] != 0 || l.far_start[N] != MF) fail("/pairs/far_start is inconsistent with /pairs/far_j");
+      for (std::int64_t q = 0; q < N; ++q)
+        if (l.far_start[q + 1] < l.far_start[q]) fail("/pairs/far_start is not monotonic at particle " + std::to_string(q));
+      for (std::int64_t e : l.far_j)
+        if (!in(e, 0, N)) fail("/pairs/far_j holds a particle index out of range");
     }
     Group gr(file, "run", false);
     const std::int64_t steps = attr_int(gr.id, "/run", "steps");
@@ -415,7 +431,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim) {
   try {
     const Scene& scene = CheckpointAccess::scene(sim);
     write_attr(file, "format", std::string("packsim-checkpoint"));
-    write_attr(file, "format_version", std::int64_t{1});
+    write_attr(file, "format_version", std::int64_t{2});
     write_attr(file, "build", build_identity());
     write_attr(file, "scene_identity", scene_identity(scene));
     write_attr(file, "scene_resolved", scene_to_yaml(scene));
@@ -445,7 +461,7 @@ Simulation read_checkpoint(const std::string& path, const Scene& scene) {
   try {
     if (attr_string(file, "", "format") != "packsim-checkpoint")
       throw std::runtime_error("not a packsim checkpoint (format attribute)");
-    if (attr_int(file, "", "format_version") != 1)
+    if (attr_int(file, "", "format_version") != 2)
       throw std::runtime_error("unsupported checkpoint format_version");
     const std::string build = attr_string(file, "", "build");
     if (build != build_identity())

@@ -1,6 +1,7 @@
 // Force kernels: every combination of laws instantiated once (see interactions.hpp).
 #include "interactions.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -279,6 +280,73 @@ PairKernel pair_kernel(unsigned flags) {
 SumKernel sum_kernel(unsigned floor_flags) {
   static constexpr auto table = sum_table(std::make_index_sequence<kAllLaws>{});
   return table.at(floor_flags);
+}
+
+namespace {
+
+// |F_v| / |r| of Eq. 8 (VanDerWaals::pair_over(ra, rb, |r| − ra − rb, |r|), spelled out) for
+// `len` far pairs of one particle with differences (rx, ry, rz) and partner radii rb; zero
+// beyond the cut-off. Branch-free and out of line, so that GCC vectorises it (it does not in
+// the OpenMP loop body): a vector lane does a square root and a division, most of the cost, at
+// the price of a scalar one. `mag` is finite everywhere (h ≥ h_min > 0), so the cut-off is a
+// product rather than a branch.
+[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void far_magnitudes(const double* __restrict rx, const double* __restrict ry,
+                                      const double* __restrict rz, const double* __restrict rb,
+                                      double* __restrict m, int len, double ra, const VanDerWaals vdw) {
+  const double h_min = vdw.min_separation_m, cutoff = vdw.cutoff_gap_m;
+  const double prefactor = vdw.hamaker_j * (64.0 / 6.0);  // as in pair_magnitude_over
+#pragma omp simd
+  for (int t = 0; t < len; ++t) {
+    const double dist = std::sqrt(rx[t] * rx[t] + ry[t] * ry[t] + rz[t] * rz[t]);
+    const double gap = dist - (ra + rb[t]);
+    const double h = std::max(gap, h_min);
+    const double ah = h * (h + 2.0 * ra + 2.0 * rb[t]);
+    const double bh = ah + 4.0 * ra * rb[t];
+    const double r3 = ra * ra * ra * rb[t] * rb[t] * rb[t];
+    const double mag = prefactor * r3 * (h + ra + rb[t]) / (ah * ah * bh * bh * dist);
+    m[t] = mag * static_cast<double>(gap <= cutoff);
+  }
+}
+
+}  // namespace
+
+// The far pairs of one particle go in blocks: gather the differences (indexed loads),
+// evaluate Eq. 8 in a vector loop, then sum in list order, so the bits do not depend on the
+// vector width.
+void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Particles& p, int threads) {
+  const VanDerWaals vdw = vdw_in;  // a local copy: the force stores cannot alias it
+  const Vec3* x = p.position.data();
+  const double* R = p.radius.data();
+  const std::int32_t* start = list.far_start.data();
+  const std::int32_t* nb = list.far_j.data();
+  const double* shx = list.far_shift_x.data();
+  const double* shy = list.far_shift_y.data();
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  Vec3* force = p.force.data();
+  constexpr int kBlock = 64;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (std::int64_t a = 0; a < n; ++a) {
+    const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
+    alignas(64) double rx[kBlock], ry[kBlock], rz[kBlock], rb[kBlock], m[kBlock];
+    double fx = 0.0, fy = 0.0, fz = 0.0;
+    for (std::int32_t q0 = start[a]; q0 < start[a + 1]; q0 += kBlock) {
+      const int len = std::min<std::int32_t>(kBlock, start[a + 1] - q0);
+      for (int t = 0; t < len; ++t) {
+        const std::int32_t b = nb[q0 + t];
+        rx[t] = xa - x[b].x() + shx[q0 + t];
+        ry[t] = ya - x[b].y() + shy[q0 + t];
+        rz[t] = za - x[b].z();
+        rb[t] = R[b];
+      }
+      far_magnitudes(rx, ry, rz, rb, m, len, R[a], vdw);
+      for (int t = 0; t < len; ++t) {
+        fx -= m[t] * rx[t];
+        fy -= m[t] * ry[t];
+        fz -= m[t] * rz[t];
+      }
+    }
+    force[a] += Vec3(fx, fy, fz);
+  }
 }
 
 PairForces pair_forces(unsigned flags, bool floor, const Laws& laws, const ContactGeometry& g,

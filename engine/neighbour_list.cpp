@@ -24,7 +24,7 @@ std::vector<int> periodic_neighbours(int c, int n) {
 
 }  // namespace
 
-void rebuild_pair_list(PairList& list, Particles& p, double L, double reach) {
+void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, double skin) {
   const std::size_t n = p.size();
   double zmin = 0.0, zmax = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -73,36 +73,63 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach) {
   nj.reserve(list.i.size() + n);
   sx.reserve(list.i.size() + n);
   sy.reserve(list.i.size() + n);
+  std::vector<std::int32_t> far_start(n + 1, 0), far_j;
+  std::vector<double> far_sx, far_sy;
+  far_j.reserve(list.far_j.size() + n);
+  far_sx.reserve(list.far_j.size() + n);
+  far_sy.reserve(list.far_j.size() + n);
   struct Candidate { std::int32_t j; double sx, sy; };
-  std::vector<Candidate> found;
+  std::vector<Candidate> near, far;
   const double reach2 = reach * reach;
   for (std::size_t a = 0; a < n; ++a) {
     const Vec3& xa = p.position[a];
     const std::size_t c = static_cast<std::size_t>(cell_of[a]);
     const int ix = static_cast<int>(c % nxy), iy = static_cast<int>((c / nxy) % nxy),
               iz = static_cast<int>(c / (static_cast<std::size_t>(nxy) * nxy));
-    found.clear();
+    near.clear();
+    far.clear();
     for (int jz = std::max(0, iz - 1); jz <= std::min(nz - 1, iz + 1); ++jz)
       for (int jy : periodic_neighbours(iy, nxy))
         for (int jx : periodic_neighbours(ix, nxy)) {
           const std::size_t cc = (static_cast<std::size_t>(jz) * nxy + jy) * nxy + jx;
           for (std::int32_t q = cell_start[cc]; q < cell_start[cc + 1]; ++q) {
             const std::int32_t b = cell_items[q];
-            if (b <= static_cast<std::int32_t>(a)) continue;
+            if (b == static_cast<std::int32_t>(a)) continue;
+            // (b, a) gives exactly the negated r and shift (round is odd), so both directions
+            // classify a pair alike.
             const Vec3 r = xa - p.position[b];
             const double shx = -L * std::round(r.x() / L), shy = -L * std::round(r.y() / L);
             const double dx = r.x() + shx, dy = r.y() + shy, dz = r.z();
-            if (dx * dx + dy * dy + dz * dz < reach2) found.push_back({b, shx, shy});
+            const double d2 = dx * dx + dy * dy + dz * dz;
+            if (!(d2 < reach2)) continue;
+            const double touch = p.radius[a] + p.radius[b] + skin;
+            if (d2 < touch * touch) {
+              if (b > static_cast<std::int32_t>(a)) near.push_back({b, shx, shy});
+            } else {
+              far.push_back({b, shx, shy});
+            }
           }
         }
-    std::sort(found.begin(), found.end(), [](const Candidate& u, const Candidate& v) { return u.j < v.j; });
-    for (const Candidate& f : found) {
+    const auto by_index = [](const Candidate& u, const Candidate& v) { return u.j < v.j; };
+    std::sort(near.begin(), near.end(), by_index);
+    std::sort(far.begin(), far.end(), by_index);
+    for (const Candidate& f : near) {
       ni.push_back(static_cast<std::int32_t>(a));
       nj.push_back(f.j);
       sx.push_back(f.sx);
       sy.push_back(f.sy);
     }
+    for (const Candidate& f : far) {
+      far_j.push_back(f.j);
+      far_sx.push_back(f.sx);
+      far_sy.push_back(f.sy);
+    }
+    far_start[a + 1] = static_cast<std::int32_t>(far_j.size());
   }
+  list.far_start.swap(far_start);
+  list.far_j.swap(far_j);
+  list.far_shift_x.swap(far_sx);
+  list.far_shift_y.swap(far_sy);
 
   std::vector<Vec3> history;
   carry_history(list.i, list.j, list.history, ni, nj, history);

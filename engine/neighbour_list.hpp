@@ -1,14 +1,22 @@
-// Verlet pair list built from a cell list, periodic in x and y, with per-pair contact history.
+// Verlet pair lists built from a cell list, periodic in x and y, with per-pair contact history.
 //
-// Pairs (i < j) whose minimum-image centre distance is below the reach
+// Pairs whose minimum-image centre distance is below the reach
 //   reach = 2R + vdW cut-off + skin
-// are listed, sorted by (i, j): a fixed order, so every reduction over pairs is deterministic.
-// Each pair stores the periodic shift that turns x_i − x_j into the minimum image at build
-// time; positions are wrapped into [0, L) only at a build, so the shift stays valid until the
-// next one. The list is rebuilt when some particle has moved more than skin/2 since the build
-// (two particles approaching each other by at most `skin` cannot then enter the force range
-// unlisted). Contact history (the tangential displacement ξ_s) lives with the pair and is
-// carried to the new list by (i, j) key (contact_history.hpp): rebuilds and wraps keep it.
+// are listed, in two parts decided at the build:
+//  - near pairs, distance < R_i + R_j + skin: the pairs that may touch before the next build.
+//    Listed once (i < j), sorted by (i, j), with the contact history and the per-pair outputs
+//    of the pair kernel; every law acts on them.
+//  - far pairs, the rest: they cannot touch before the next build (below), so only van der
+//    Waals acts on them. Listed per particle in both directions (a full list in CSR form): each
+//    particle sums its own far attraction in list order, with no per-pair store and the same
+//    bits for any thread count. At 1 µm they are ~90 % of the listed pairs (cut-off 1.7 d).
+// The list is rebuilt when some particle has moved more than skin/2 since the build: two
+// particles then approach each other by less than `skin`, so a pair beyond the reach cannot
+// enter the force range unlisted, and a far pair cannot reach contact. Each pair stores the
+// periodic shift that turns x_i − x_j into the minimum image at build time; positions are
+// wrapped into [0, L) only at a build, so the shift stays valid until the next one. Contact
+// history (the tangential displacement ξ_s) lives with the near pair and is carried to the new
+// list by (i, j) key (contact_history.hpp): rebuilds and wraps keep it.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -32,16 +40,23 @@ struct PairList {
   std::vector<double> dashpot_coefficient;
   std::vector<Vec3> contact_normal;
 
+  // Far pairs (van der Waals only): particle p's are far_j[far_start[p] .. far_start[p+1]),
+  // sorted by index, with the shift to add to (x_p − x_j), m.
+  std::vector<std::int32_t> far_start, far_j;
+  std::vector<double> far_shift_x, far_shift_y;
+
   std::vector<Vec3> reference_position;  // positions at the build (displacement check)
   double reach_m = 0.0;
   std::int64_t builds = 0;
 
-  std::size_t size() const { return i.size(); }
+  std::size_t size() const { return i.size(); }            // near pairs
+  std::size_t far_size() const { return far_j.size() / 2; }  // far pairs (each listed twice)
 };
 
 // Wraps x, y into [0, L) (counting images), rebuilds `list` for the current positions and
-// carries the history of pairs that are in both the old and the new list.
+// carries the history of pairs that are in both the old and the new near list.
 // Throws InstabilityError (stability.hpp) if a position is not finite.
-void rebuild_pair_list(PairList& list, Particles& particles, double box_length_m, double reach_m);
+void rebuild_pair_list(PairList& list, Particles& particles, double box_length_m, double reach_m,
+                       double skin_m);
 
 }  // namespace packsim

@@ -76,7 +76,7 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
 }
 
 void Simulation::rebuild() {
-  rebuild_pair_list(list_, p_, box_, reach_);
+  rebuild_pair_list(list_, p_, box_, reach_, skin_);
   pair_out_.resize(list_.size());
 }
 
@@ -89,6 +89,12 @@ const Vec3* Simulation::pair_history(std::int32_t i, std::int32_t j) const {
   return nullptr;
 }
 
+bool Simulation::pair_listed(std::int32_t i, std::int32_t j) const {
+  if (pair_history(i, j) != nullptr) return true;
+  const auto first = list_.far_j.begin() + list_.far_start[i], last = list_.far_j.begin() + list_.far_start[i + 1];
+  return std::binary_search(first, last, j);  // sorted by index
+}
+
 void Simulation::evaluate_forces(double dt_history) {
   const bool at_start = dt_history == 0.0;
   ForceInputs in{&p_, at_start ? p_.velocity.data() : v_pred_.data(),
@@ -96,6 +102,7 @@ void Simulation::evaluate_forces(double dt_history) {
   stats_ = ForceStats{};
   pair_kernel_(laws_, in, list_, pair_out_.data(), stats_, threads_);
   sum_kernel_(laws_, in, list_, pair_out_.data(), floor_history_, p_, stats_, threads_);
+  if ((pair_flags_ & kVanDerWaals) != 0u) add_far_van_der_waals(laws_.vdw, list_, p_, threads_);
 }
 
 void Simulation::step() {
@@ -303,6 +310,19 @@ Diagnostics Simulation::diagnostics() const {
     dg.contact_sum[a] += fc.norm();
     dg.contact_sum[b] += fc.norm();
     if (f.contact) dg.contacts.push_back({a, b, f.normal, f.tangential});
+  }
+  // Far pairs (van der Waals only) are listed from both ends: each entry adds to its own particle.
+  if ((pair_flags_ & kVanDerWaals) != 0u) {
+    for (std::size_t a = 0; a < n; ++a) {
+      for (std::int32_t q = list_.far_start[a]; q < list_.far_start[a + 1]; ++q) {
+        const ContactGeometry g = pair_geometry(p_, v, w, static_cast<std::int32_t>(a), list_.far_j[q],
+                                                list_.far_shift_x[q], list_.far_shift_y[q]);
+        if (g.gap_m > laws_.vdw.cutoff_gap_m) continue;
+        const Vec3 f = -laws_.vdw.pair(g.radius_i_m, g.radius_j_m, g.gap_m) * g.normal;
+        vnet[a] += f;
+        dg.vdw_sum[a] += f.norm();
+      }
+    }
   }
   if (floor_flags_ != 0u) {
     for (std::size_t a = 0; a < n; ++a) {

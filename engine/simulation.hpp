@@ -96,7 +96,8 @@ class Simulation {
   Particles& particles() { return p_; }
   const Particles& particles() const { return p_; }
   const PairList& pairs() const { return list_; }
-  const Vec3* pair_history(std::int32_t i, std::int32_t j) const;  // nullptr if not listed
+  const Vec3* pair_history(std::int32_t i, std::int32_t j) const;  // nullptr if not a near pair
+  bool pair_listed(std::int32_t i, std::int32_t j) const;          // near or far
   const Vec3& floor_history(std::int32_t i) const { return floor_history_[i]; }
   const ForceStats& last_stats() const { return stats_; }
 

@@ -36,7 +36,9 @@ TEST(VanDerWaalsPair, AttractionBeyondTouchingSurvivesRebuilds) {
     Simulation sim(s, pair_at_gap(s, gap));
     for (int k = 0; k < 5; ++k) {
       sim.rebuild();
-      ASSERT_NE(sim.pair_history(0, 1), nullptr) << "pair dropped from the list, gap " << gap;
+      ASSERT_TRUE(sim.pair_listed(0, 1)) << "pair dropped from the list, gap " << gap;
+      // Beyond the skin it is a far pair (van der Waals only), within it a near one.
+      EXPECT_EQ(sim.pair_history(0, 1) != nullptr, gap < s.skin_diameters * s.diameter_m) << gap;
     }
     // The force at construction is F_v(gap) along +x on particle 0, −x on 1. The gap is
     // formed as (2R − |r|) from positions of order 1e-4 m: a few ulp of 1e-4 m (≈1e-20 m)

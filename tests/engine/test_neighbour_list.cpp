@@ -1,0 +1,95 @@
+// The near/far pair lists against a brute-force search over periodic images, and the forces
+// they give against a brute-force sum of Eq. 8 over every pair.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "initial_state.hpp"
+#include "test_support.hpp"
+
+namespace packsim {
+namespace {
+
+// The paper's 1 µm scene (van der Waals on, cut-off 1.7 d) in a dense random column: N = 300
+// at initial porosity 0.7 in a 6 d box gives ~50 listed pairs per particle, most of them far.
+Scene dense_fine_scene() {
+  Scene s = load_scene(std::string(PACKSIM_SOURCE_DIR) + "/scenes/paper.yaml",
+                       {{"particles.diameter_m", "1e-6"}, {"particles.count", "300"},
+                        {"box.width_diameters", "6"}, {"initial.porosity", "0.7"}});
+  resolve_scene(s);
+  return s;
+}
+
+// Minimum-image centre distance of (a, b) in a box periodic in x and y.
+double min_image_distance(const Particles& p, std::size_t a, std::size_t b, double L) {
+  Vec3 r = p.position[a] - p.position[b];
+  r.x() -= L * std::round(r.x() / L);
+  r.y() -= L * std::round(r.y() / L);
+  return r.norm();
+}
+
+TEST(NeighbourList, NearAndFarPairsAreExactlyThePairsWithinReach) {
+  const Scene s = dense_fine_scene();
+  Simulation sim(s, initial_column(s));
+  const Particles& p = sim.particles();
+  const PairList& l = sim.pairs();
+  const double L = s.width_diameters * s.diameter_m, skin = s.skin_diameters * s.diameter_m;
+  const double reach = neighbour_reach_m(s);
+  std::set<std::pair<int, int>> near, far;
+  for (std::size_t k = 0; k < l.size(); ++k) near.insert({l.i[k], l.j[k]});
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (std::int32_t q = l.far_start[a]; q < l.far_start[a + 1]; ++q) far.insert({static_cast<int>(a), l.far_j[q]});
+  std::size_t n_near = 0, n_far = 0;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (std::size_t b = 0; b < p.size(); ++b) {
+      if (a == b) continue;
+      const double dist = min_image_distance(p, a, b, L);
+      const bool is_near = dist < p.radius[a] + p.radius[b] + skin, listed = dist < reach;
+      const int i = static_cast<int>(std::min(a, b)), j = static_cast<int>(std::max(a, b));
+      EXPECT_EQ(near.count({i, j}) == 1, listed && is_near) << a << " " << b << " at " << dist / s.diameter_m << " d";
+      EXPECT_EQ(far.count({static_cast<int>(a), static_cast<int>(b)}) == 1, listed && !is_near)
+          << a << " " << b << " at " << dist / s.diameter_m << " d";
+      if (listed && is_near && a < b) ++n_near;
+      if (listed && !is_near) ++n_far;
+    }
+  EXPECT_EQ(near.size(), n_near);
+  EXPECT_EQ(far.size(), n_far);
+  EXPECT_EQ(l.far_size() * 2, n_far);
+  // The scene is what the split is for: most listed pairs far.
+  EXPECT_GT(n_far / 2, 3 * n_near) << n_near << " near, " << n_far / 2 << " far pairs";
+}
+
+TEST(NeighbourList, SplitListsGiveTheBruteForceVanDerWaalsSum) {
+  const Scene s = dense_fine_scene();
+  Simulation sim(s, initial_column(s));  // forces evaluated at construction: no contact yet
+  const Particles& p = sim.particles();
+  const double L = s.width_diameters * s.diameter_m, cutoff = *s.vdw_cutoff_gap_m;
+  const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, cutoff};
+  ASSERT_EQ(sim.last_stats().contacts, 0);
+  double scale = 0.0;  // the largest pair force, for the tolerance
+  std::vector<Vec3> expected(p.size(), Vec3::Zero());
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    expected[a] = p.mass[a] * Vec3(0.0, 0.0, -s.gravity_m_s2);
+    expected[a].z() -= vdw.floor(p.radius[a], p.position[a].z() - p.radius[a]);
+    for (std::size_t b = 0; b < p.size(); ++b) {
+      if (a == b) continue;
+      Vec3 r = p.position[a] - p.position[b];
+      r.x() -= L * std::round(r.x() / L);
+      r.y() -= L * std::round(r.y() / L);
+      const double f = vdw.pair(p.radius[a], p.radius[b], r.norm() - p.radius[a] - p.radius[b]);
+      expected[a] -= f * r.normalized();
+      scale = std::max(scale, f);
+    }
+  }
+  ASSERT_GT(scale, 0.0);
+  // Sums of ≤ 60 terms in another order: a few ulp of the largest term.
+  for (std::size_t a = 0; a < p.size(); ++a)
+    EXPECT_LT((p.force[a] - expected[a]).norm(), 1e-12 * scale)
+        << "particle " << a << ": " << p.force[a].transpose() << " N, expected " << expected[a].transpose();
+}
+
+}  // namespace
+}  // namespace packsim
