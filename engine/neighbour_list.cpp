@@ -24,7 +24,7 @@ std::vector<int> periodic_neighbours(int c, int n) {
 
 }  // namespace
 
-void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, double skin) {
+void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, double skin, bool list_far) {
   const std::size_t n = p.size();
   double zmin = 0.0, zmax = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -94,7 +94,7 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
           const std::size_t cc = (static_cast<std::size_t>(jz) * nxy + jy) * nxy + jx;
           for (std::int32_t q = cell_start[cc]; q < cell_start[cc + 1]; ++q) {
             const std::int32_t b = cell_items[q];
-            if (b == static_cast<std::int32_t>(a)) continue;
+            if (b == static_cast<std::int32_t>(a) || (!list_far && b < static_cast<std::int32_t>(a))) continue;
             // (b, a) gives exactly the negated r and shift (round is odd), so both directions
             // classify a pair alike.
             const Vec3 r = xa - p.position[b];
@@ -105,7 +105,7 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
             const double touch = p.radius[a] + p.radius[b] + skin;
             if (d2 < touch * touch) {
               if (b > static_cast<std::int32_t>(a)) near.push_back({b, shx, shy});
-            } else {
+            } else if (list_far) {
               far.push_back({b, shx, shy});
             }
           }

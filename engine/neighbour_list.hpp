@@ -56,7 +56,9 @@ struct PairList {
 // Wraps x, y into [0, L) (counting images), rebuilds `list` for the current positions and
 // carries the history of pairs that are in both the old and the new near list.
 // Throws InstabilityError (stability.hpp) if a position is not finite.
+// Far pairs are listed only if `list_far` (the scene has particle van der Waals: otherwise
+// they carry no force, and a build looks at each pair from one end only).
 void rebuild_pair_list(PairList& list, Particles& particles, double box_length_m, double reach_m,
-                       double skin_m);
+                       double skin_m, bool list_far);
 
 }  // namespace packsim

@@ -76,7 +76,7 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
 }
 
 void Simulation::rebuild() {
-  rebuild_pair_list(list_, p_, box_, reach_, skin_);
+  rebuild_pair_list(list_, p_, box_, reach_, skin_, (pair_flags_ & kVanDerWaals) != 0u);
   pair_out_.resize(list_.size());
 }
 
