@@ -55,7 +55,7 @@ case "${1:-}" in
   full) setup; build; run_study studies/table2.yaml ;;
   study) setup; build; run_study "${2:?usage: ./run.sh study studies/NAME.yaml}" ;;
   fuzz)
-    PACKAGES+=(clang libclang-rt-14-dev gdb); setup
+    PACKAGES+=(clang libclang-rt-14-dev); setup
     bash fuzz/run.sh "${2:-30}"
     ;;
   *) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;

@@ -35,11 +35,10 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # reported but not failing the run (fuzz/README.md, "Known upstream faults"); "ours": fails it.
 # "not-reproducible": passes alone (e.g. a job's RSS grown by libhdf5's leaks): reported only.
 # A timeout's report has no stack when the alarm lands in uninstrumented code ("<empty stack>":
-# libhdf5 has no frame pointers), so a hang is replayed under gdb, stopped at libFuzzer's first
-# SIGALRM (timeout/2 + 1 s into the input), and its backtrace triaged the same way.
-first_frame() {  # reads a sanitizer or gdb report on stdin
+# libhdf5 has no frame pointers), so a hang is triaged from a second replay (below).
+first_frame() {  # reads a sanitizer report on stdin
   awk '
-    /ERROR: |ALARM: |out-of-memory|deadly signal|runtime error|received signal SIGALRM/ { armed = 1 }
+    /ERROR: |ALARM: |out-of-memory|deadly signal|runtime error/ { armed = 1 }
     armed && /^ *#[0-9]+ / {
       if ($0 ~ /__sanitizer|__interceptor_|__asan|__ubsan|__lsan|fuzzer::|libc\.so|sysdeps\/| in __mem|libstdc\+\+|libgcc_s|libclang_rt| in (malloc|calloc|realloc|free|abort|raise)[ (]|operator new/) next
       if ($0 ~ /libhdf5/) print "libhdf5"; else if ($0 ~ /libyaml-cpp/) print "yaml-cpp"; else print "ours"
@@ -51,10 +50,11 @@ triage() {  # target artifact
   local out
   out=$(ASAN_OPTIONS=$ASAN_OPTIONS:fast_unwind_on_malloc=0 timeout 120 "$build/$1" -timeout=10 \
     -rss_limit_mb=2048 "$2" 2>&1) && { echo "not-reproducible"; return; }
-  if grep -q 'libFuzzer: timeout' <<<"$out" && command -v gdb >/dev/null; then
-    out=$(ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 timeout 120 gdb -q -batch \
-      -ex 'handle SIGALRM stop nopass' -ex run -ex 'bt 80' -ex kill \
-      --args "$build/$1" -timeout=10 -rss_limit_mb=2048 "$2" 2>&1)
+  if grep -q 'libFuzzer: timeout' <<<"$out"; then
+    # Replayed without the time limit and stopped mid-hang by SIGABRT: ASan's handler prints
+    # the stack with the slow (DWARF) unwinder, which walks libhdf5's frames (no ptrace needed).
+    out=$(ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0:handle_abort=1:fast_unwind_on_fatal=0 \
+      timeout -s ABRT 8 "$build/$1" -timeout=0 -rss_limit_mb=2048 "$2" 2>&1)
   fi
   first_frame <<<"$out"
 }
