@@ -284,27 +284,20 @@ SumKernel sum_kernel(unsigned floor_flags) {
 
 namespace {
 
-// |F_v| / |r| of Eq. 8 (VanDerWaals::pair_over(ra, rb, |r| − ra − rb, |r|), spelled out) for
-// `len` far pairs of one particle with differences (rx, ry, rz) and partner radii rb; zero
-// beyond the cut-off. Branch-free and out of line, so that GCC vectorises it (it does not in
-// the OpenMP loop body): a vector lane does a square root and a division, most of the cost, at
-// the price of a scalar one. `mag` is finite everywhere (h ≥ h_min > 0), so the cut-off is a
-// product rather than a branch.
-[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void far_magnitudes(const double* __restrict rx, const double* __restrict ry,
-                                      const double* __restrict rz, const double* __restrict rb,
-                                      double* __restrict m, int len, double ra, const VanDerWaals vdw) {
-  const double h_min = vdw.min_separation_m, cutoff = vdw.cutoff_gap_m;
-  const double prefactor = vdw.hamaker_j * (64.0 / 6.0);  // as in pair_magnitude_over
+// |F_v| / |r| of Eq. 8 (VanDerWaals::pair_magnitude_over, inlined) for `len` far pairs of one
+// particle with differences (rx, ry, rz) and partner radii rb; zero beyond the cut-off.
+// Branch-free and out of line, so that GCC vectorises it (it does not in the OpenMP loop
+// body): a vector lane does a square root and a division, most of the cost, at the price of a
+// scalar one. The magnitude is finite everywhere (h ≥ h_min > 0), so the cut-off is a product
+// rather than a branch.
+[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void far_magnitudes(
+    const double* __restrict rx, const double* __restrict ry, const double* __restrict rz,
+    const double* __restrict rb, double* __restrict m, int len, double ra, const VanDerWaals vdw) {
 #pragma omp simd
   for (int t = 0; t < len; ++t) {
     const double dist = std::sqrt(rx[t] * rx[t] + ry[t] * ry[t] + rz[t] * rz[t]);
     const double gap = dist - (ra + rb[t]);
-    const double h = std::max(gap, h_min);
-    const double ah = h * (h + 2.0 * ra + 2.0 * rb[t]);
-    const double bh = ah + 4.0 * ra * rb[t];
-    const double r3 = ra * ra * ra * rb[t] * rb[t] * rb[t];
-    const double mag = prefactor * r3 * (h + ra + rb[t]) / (ah * ah * bh * bh * dist);
-    m[t] = mag * static_cast<double>(gap <= cutoff);
+    m[t] = vdw.pair_magnitude_over(ra, rb[t], gap, dist) * static_cast<double>(gap <= vdw.cutoff_gap_m);
   }
 }
 
