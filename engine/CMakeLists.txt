@@ -6,6 +6,7 @@ add_library(packsim_core STATIC
   initial_state.cpp
   neighbour_list.cpp
   interactions.cpp
+  pair_kernel.cpp
   integrator.cpp
   dashpot_implicit.cpp
   simulation.cpp

@@ -87,101 +87,12 @@ HertzDashpot kernel_hertz(const Laws& laws) {
   return HertzDashpot{laws.hertz.contact_modulus_pa, laws.hertz.damping_s, (F & kClipTension) != 0u};
 }
 
-// flatten: inline the force laws and the geometry into the loop (GCC otherwise keeps
-// PartialSlipTangential::force out of line, half of the run time).
-template <unsigned F>
-[[gnu::flatten]] void pair_kernel_impl(const Laws& laws_in, const ForceInputs& in, PairList& list, PairOut* out,
-                      ForceStats& stats, int threads) {
-  // A local copy: the stores through out/hist cannot alias it, so the compiler may hoist
-  // the laws' per-run constants (e.g. the factor of ξ_s,max) out of the pair loop.
-  const Laws laws = laws_in;
-  const HertzDashpot hertz = kernel_hertz<F>(laws);
-  const Particles& p = *in.particles;
-  const Vec3* x = p.position.data();
-  const double* R = p.radius.data();
-  const double* mass = p.mass.data();
-  double* dashpot_c = list.dashpot_coefficient.data();
-  Vec3* contact_normal = list.contact_normal.data();
-  const Vec3* v = in.velocity;
-  const Vec3* w = in.angular_velocity;
-  const std::int32_t* pi = list.i.data();
-  const std::int32_t* pj = list.j.data();
-  const double* shx = list.shift_x.data();
-  const double* shy = list.shift_y.data();
-  Vec3* hist = list.history.data();
-  const double cutoff = (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
-  const double dt = in.dt_history;
-  const std::int64_t np = static_cast<std::int64_t>(list.size());
-  double max_ov = 0.0;
-  std::int64_t contacts = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_ov) reduction(+ : contacts) \
-    num_threads(threads) if (threads > 1)
-  for (std::int64_t k = 0; k < np; ++k) {
-    const std::int32_t a = pi[k], b = pj[k];
-    Vec3 r = x[a] - x[b];
-    r.x() += shx[k];
-    r.y() += shy[k];
-    const double dist2 = r.squaredNorm();
-    const double rsum = R[a] + R[b], range = rsum + cutoff;
-    if (!(dist2 <= range * range)) {  // beyond every law's range (or not finite)
-      out[k].force.setZero();
-      out[k].n_cross_fs.setZero();
-      out[k].rolling = 0.0;
-      hist[k].setZero();
-      if constexpr ((F & kImplicitDashpot) != 0u) dashpot_c[k] = 0.0;
-      continue;
-    }
-    const double dist = std::sqrt(dist2);
-    if constexpr ((F & kVanDerWaals) != 0u) {
-      const double gap = dist - rsum;
-      if (!(gap < 0.0)) {  // in van der Waals range, not touching: Eq. 8 alone
-        // −|F_v| r/|r| with one division (zero beyond the cut-off).
-        out[k].force = -laws.vdw.pair_over(R[a], R[b], gap, dist) * r;
-        out[k].n_cross_fs.setZero();
-        out[k].rolling = 0.0;
-        hist[k].setZero();  // separated: the history is erased
-        // (contact_normal is read only where dashpot_c != 0.)
-        if constexpr ((F & kImplicitDashpot) != 0u) dashpot_c[k] = 0.0;
-        continue;
-      }
-    }
-    ContactGeometry g;
-    g.normal = r * (1.0 / dist);
-    g.overlap_m = rsum - dist;  // from the difference vector: no cancellation of positions
-    g.gap_m = -g.overlap_m;
-    g.radius_i_m = R[a];
-    g.radius_j_m = R[b];
-    g.effective_radius_m = R[a] * R[b] / rsum;
-    // Only the implicit dashpot's |F_n| estimate needs m*; otherwise it stays out of the loop.
-    g.effective_mass_kg = (F & kImplicitDashpot) != 0u ? mass[a] * mass[b] / (mass[a] + mass[b]) : 0.0;
-    if (g.overlap_m > 0.0) {
-      fill_velocities(g, v[a], v[b], w[a], w[b], false);
-      ++contacts;
-      max_ov = std::max(max_ov, g.overlap_m / std::min(R[a], R[b]));
-    } else {
-      g.relative_velocity.setZero();
-      g.normal_velocity = 0.0;
-      g.tangential_velocity.setZero();
-    }
-    const PairForces f = evaluate<F, false>(laws, hertz, g, hist[k], dt);
-    if constexpr ((F & kImplicitDashpot) != 0u) {
-      dashpot_c[k] = f.dashpot_coefficient;  // 0 unless touching
-      contact_normal[k] = g.normal;
-    }
-    // (A zero term is left out rather than added: the sums it enters never differ.)
-    if constexpr ((F & kVanDerWaals) != 0u) out[k].force = f.normal + f.tangential + f.vdw;
-    else out[k].force = f.normal + f.tangential;
-    out[k].n_cross_fs = g.normal.cross(f.tangential);
-    out[k].rolling = (F & kRolling) != 0u ? f.normal_abs : 0.0;
-  }
-  stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
-  stats.contacts += contacts;
-}
-
 template <unsigned F>
 [[gnu::flatten]] void sum_kernel_impl(const Laws& laws_in, const ForceInputs& in, const PairList& list, const PairOut* out,
                      std::vector<Vec3>& floor_history, Particles& p, ForceStats& stats, int threads) {
-  const Laws laws = laws_in;  // local copy, as in pair_kernel_impl
+  // A local copy: the stores through p and floor_history cannot alias it, so the compiler may
+  // hoist the laws' per-run constants out of the particle loop.
+  const Laws laws = laws_in;
   const HertzDashpot hertz = kernel_hertz<F>(laws);
   const Vec3* x = p.position.data();
   const double* R = p.radius.data();
@@ -256,10 +167,6 @@ template <unsigned F>
 }
 
 template <std::size_t... I>
-constexpr std::array<PairKernel, sizeof...(I)> pair_table(std::index_sequence<I...>) {
-  return {&pair_kernel_impl<I>...};
-}
-template <std::size_t... I>
 constexpr std::array<SumKernel, sizeof...(I)> sum_table(std::index_sequence<I...>) {
   return {&sum_kernel_impl<I>...};
 }
@@ -271,11 +178,6 @@ constexpr std::array<EvalFn, sizeof...(I)> eval_table(std::index_sequence<I...>)
 }
 
 }  // namespace
-
-PairKernel pair_kernel(unsigned flags) {
-  static constexpr auto table = pair_table(std::make_index_sequence<kAllLaws>{});
-  return table.at(flags);
-}
 
 SumKernel sum_kernel(unsigned floor_flags) {
   static constexpr auto table = sum_table(std::make_index_sequence<kAllLaws>{});

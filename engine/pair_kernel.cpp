@@ -1,0 +1,274 @@
+// Near-pair kernel: Eqs. 5–8 for every near pair, evaluated a block of pairs at a time in
+// vector lanes (see interactions.hpp for the contract, PairKernel).
+//
+// Why blocks: one pair at a time, a contact costs five square roots and four divisions in
+// sequence plus branches that the processor guesses wrong (touching or not, sliding or
+// sticking, a fresh spring or not): ≈ 37 ns per contact of a settled 1000 µm bed. Here a block
+// of pairs is gathered into arrays (structure of arrays), every law is evaluated for all of
+// them in one branch-free loop that the compiler vectorises (a per-lane choice instead of a
+// branch), and the results are scattered back in pair order.
+//
+// Same bits: each lane performs the IEEE operations of the scalar laws (forces/*.hpp as
+// composed by evaluate() in interactions.cpp) in the same order, and -ffp-contract=off keeps
+// multiply-adds unfused, so the results do not depend on the vector width (target_clones) and
+// equal those of pair_forces(), the scalar form the tests and diagnostics use.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "interactions.hpp"
+
+namespace packsim {
+namespace {
+
+constexpr int kBlock = 64;
+
+// One block of pairs: gathered inputs, then the outputs of the law evaluation.
+struct PairBlock {
+  // Geometry and state, per pair (i = a, j = b).
+  alignas(64) double rx[kBlock], ry[kBlock], rz[kBlock];  // x_a − x_b + shift, m
+  alignas(64) double ra[kBlock], rb[kBlock];              // radii, m
+  alignas(64) double ma[kBlock], mb[kBlock];              // masses (implicit dashpot only), kg
+  alignas(64) double vx[kBlock], vy[kBlock], vz[kBlock];  // v_a − v_b, m/s
+  alignas(64) double sx[kBlock], sy[kBlock], sz[kBlock];  // R_a ω_a + R_b ω_b, m/s
+  alignas(64) double hx[kBlock], hy[kBlock], hz[kBlock];  // ξ_s in, then out, m
+  // Outputs.
+  alignas(64) double fx[kBlock], fy[kBlock], fz[kBlock];  // total force on a, N
+  alignas(64) double tx[kBlock], ty[kBlock], tz[kBlock];  // n̂ × F_s, N
+  alignas(64) double roll[kBlock];                        // |F_n| (rolling), N
+  alignas(64) double nx[kBlock], ny[kBlock], nz[kBlock];  // n̂ (touching pairs)
+  alignas(64) double dashpot_c[kBlock];                   // c, N s/m (implicit dashpot)
+  alignas(64) double overlap_fraction[kBlock];            // ξ_n / min(R_a, R_b), 0 if apart
+  alignas(64) std::int64_t touching[kBlock];              // 1 if ξ_n > 0
+};
+
+// The per-run constants of the laws, by value (no aliasing with the block).
+struct LawConstants {
+  double contact_modulus_pa;  // E
+  double damping_s;           // γ_n
+  double sliding_friction;    // μ
+  double slip_factor;         // ξ_s,max / ξ_n = μ (2 − σ) / (2 (1 − σ))
+  double dt_s;                // the ξ_s increment's dt (and the implicit dashpot's)
+  VanDerWaals vdw;
+  double cutoff_gap_m;        // van der Waals cut-off, 0 without van der Waals
+};
+
+// The laws of F for the first `len` pairs of the block. Each line mirrors one of the scalar
+// laws; where they branch, this selects. Discarded lanes may compute NaN (0/0 of a fresh
+// spring, √ of a negative u while sliding): no traps are assumed (-fno-trapping-math).
+template <unsigned F>
+[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void evaluate_block(
+    PairBlock& __restrict blk, int len, const LawConstants c) {
+  constexpr bool kVdw = (F & kVanDerWaals) != 0u, kTan = (F & kTangential) != 0u;
+  constexpr bool kImp = (F & kImplicitDashpot) != 0u, kClip = (F & kClipTension) != 0u;
+  constexpr bool kRoll = (F & kRolling) != 0u, kNorm = (F & kNormal) != 0u;
+#pragma omp simd
+  for (int t = 0; t < len; ++t) {
+    const double rx = blk.rx[t], ry = blk.ry[t], rz = blk.rz[t], ra = blk.ra[t], rb = blk.rb[t];
+    const double dist2 = (rx * rx + ry * ry) + rz * rz;
+    const double rsum = ra + rb, range = rsum + c.cutoff_gap_m;
+    const bool in_range = dist2 <= range * range;  // false for NaN too
+    const double dist = std::sqrt(dist2);
+    const double overlap = rsum - dist;  // from the difference vector
+    const bool touch = in_range && overlap > 0.0;
+    const double inv = 1.0 / dist;
+    const double nx = rx * inv, ny = ry * inv, nz = rz * inv;
+
+    // Velocities at the contact point (fill_velocities).
+    const double vx = blk.vx[t], vy = blk.vy[t], vz = blk.vz[t];
+    const double vn = (vx * nx + vy * ny) + vz * nz;
+    const double sx = blk.sx[t], sy = blk.sy[t], sz = blk.sz[t];
+    const double tvx = (vx - vn * nx) - (sy * nz - sz * ny);
+    const double tvy = (vy - vn * ny) - (sz * nx - sx * nz);
+    const double tvz = (vz - vn * nz) - (sx * ny - sy * nx);
+
+    // Eq. 5 (HertzDashpot::force), the implicit dashpot's |F_n| estimate (evaluate()).
+    double fnx = 0.0, fny = 0.0, fnz = 0.0, fn_abs = 0.0, dashpot_c = 0.0;
+    if constexpr (kNorm) {
+      const double rbar = ra * rb / rsum;
+      const double k = c.contact_modulus_pa * std::sqrt(rbar * overlap);
+      const double elastic = (2.0 / 3.0) * k * overlap;
+      const double damping = -c.damping_s * k * vn;
+      double total;
+      if constexpr (kImp) {
+        const double cd = c.damping_s * k;  // HertzDashpot::damping_coefficient
+        const double mstar = blk.ma[t] * blk.mb[t] / (blk.ma[t] + blk.mb[t]);
+        const double lambda = cd * c.dt_s / mstar;
+        total = elastic + damping / (1.0 + lambda);
+        if constexpr (kClip) total = total < 0.0 ? 0.0 : total;
+        fnx = elastic * nx;
+        fny = elastic * ny;
+        fnz = elastic * nz;
+        dashpot_c = cd;
+      } else {
+        total = elastic + damping;
+        if constexpr (kClip) total = total < 0.0 ? 0.0 : total;
+        fnx = total * nx;
+        fny = total * ny;
+        fnz = total * nz;
+      }
+      fn_abs = std::abs(total);
+    }
+
+    // Eq. 6 (PartialSlipTangential::force).
+    double hx = blk.hx[t], hy = blk.hy[t], hz = blk.hz[t];
+    double fsx = 0.0, fsy = 0.0, fsz = 0.0;
+    if constexpr (kTan) {
+      const double before2 = (hx * hx + hy * hy) + hz * hz;
+      const double along = (hx * nx + hy * ny) + hz * nz;
+      const double px = hx - along * nx, py = hy - along * ny, pz = hz - along * nz;
+      const double after2 = (px * px + py * py) + pz * pz;
+      const double rescale = std::sqrt(before2 / after2);
+      const bool rotate = before2 > 0.0, keep_length = after2 > 0.0;
+      hx = rotate ? (keep_length ? px * rescale : px) : hx;
+      hy = rotate ? (keep_length ? py * rescale : py) : hy;
+      hz = rotate ? (keep_length ? pz * rescale : pz) : hz;
+      hx += tvx * c.dt_s;
+      hy += tvy * c.dt_s;
+      hz += tvz * c.dt_s;
+      const double s2 = (hx * hx + hy * hy) + hz * hz;
+      const double s = std::sqrt(s2);
+      const double s_max = c.slip_factor * overlap;
+      const double limit = c.sliding_friction * fn_abs;
+      const double inv_s = 1.0 / s;
+      const double dx = hx * inv_s, dy = hy * inv_s, dz = hz * inv_s;
+      const bool moving = s2 != 0.0;
+      const bool sliding = moving && s >= s_max;
+      const double u = 1.0 - s / s_max;
+      const double stick = -limit * (1.0 - u * std::sqrt(u));
+      const double slide = -limit;
+      fsx = moving ? (sliding ? slide * dx : stick * dx) : 0.0;
+      fsy = moving ? (sliding ? slide * dy : stick * dy) : 0.0;
+      fsz = moving ? (sliding ? slide * dz : stick * dz) : 0.0;
+      hx = sliding ? dx * s_max : hx;  // held at its saturation length
+      hy = sliding ? dy * s_max : hy;
+      hz = sliding ? dz * s_max : hz;
+    }
+
+    // Sum as evaluate() composes it: normal + tangential (+ van der Waals).
+    double fx = fnx + fsx, fy = fny + fsy, fz = fnz + fsz;
+    double ox = 0.0, oy = 0.0, oz = 0.0;  // apart but in range: Eq. 8 alone
+    if constexpr (kVdw) {
+      const double gap = dist - rsum;
+      const double mag = c.vdw.pair_over(ra, rb, gap, 1.0);      // in contact: at h_min
+      fx += -mag * nx;
+      fy += -mag * ny;
+      fz += -mag * nz;
+      const double over = c.vdw.pair_over(ra, rb, gap, dist);    // apart: |F_v|/|r|
+      ox = -over * rx;
+      oy = -over * ry;
+      oz = -over * rz;
+    }
+    const bool apart_in_range = in_range && !touch;
+    blk.fx[t] = touch ? fx : (kVdw && apart_in_range ? ox : 0.0);
+    blk.fy[t] = touch ? fy : (kVdw && apart_in_range ? oy : 0.0);
+    blk.fz[t] = touch ? fz : (kVdw && apart_in_range ? oz : 0.0);
+    blk.tx[t] = touch ? ny * fsz - nz * fsy : 0.0;
+    blk.ty[t] = touch ? nz * fsx - nx * fsz : 0.0;
+    blk.tz[t] = touch ? nx * fsy - ny * fsx : 0.0;
+    blk.roll[t] = kRoll && touch ? fn_abs : 0.0;
+    blk.hx[t] = touch ? hx : 0.0;  // apart: the history is erased
+    blk.hy[t] = touch ? hy : 0.0;
+    blk.hz[t] = touch ? hz : 0.0;
+    blk.nx[t] = nx;
+    blk.ny[t] = ny;
+    blk.nz[t] = nz;
+    blk.dashpot_c[t] = touch ? dashpot_c : 0.0;
+    blk.overlap_fraction[t] = touch ? overlap / std::min(ra, rb) : 0.0;
+    blk.touching[t] = touch ? 1 : 0;
+  }
+}
+
+template <unsigned F>
+void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairOut* out,
+                      ForceStats& stats, int threads) {
+  const PartialSlipTangential& tan = laws.tangential;
+  const LawConstants c{laws.hertz.contact_modulus_pa,
+                       laws.hertz.damping_s,
+                       tan.sliding_friction,
+                       tan.sliding_friction * (2.0 - tan.poisson_ratio) / (2.0 * (1.0 - tan.poisson_ratio)),
+                       in.dt_history,
+                       laws.vdw,
+                       (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0};
+  const Particles& p = *in.particles;
+  const Vec3* x = p.position.data();
+  const double* R = p.radius.data();
+  const double* mass = p.mass.data();
+  const Vec3* v = in.velocity;
+  const Vec3* w = in.angular_velocity;
+  const std::int32_t* pi = list.i.data();
+  const std::int32_t* pj = list.j.data();
+  const double* shx = list.shift_x.data();
+  const double* shy = list.shift_y.data();
+  Vec3* hist = list.history.data();
+  double* dashpot_c = list.dashpot_coefficient.data();
+  Vec3* contact_normal = list.contact_normal.data();
+  const std::int64_t np = static_cast<std::int64_t>(list.size());
+  const std::int64_t blocks = (np + kBlock - 1) / kBlock;
+  double max_ov = 0.0;
+  std::int64_t contacts = 0;
+#pragma omp parallel num_threads(threads) if (threads > 1) reduction(max : max_ov) reduction(+ : contacts)
+  {
+    PairBlock blk;
+#pragma omp for schedule(static)
+    for (std::int64_t block = 0; block < blocks; ++block) {
+      const std::int64_t k0 = block * kBlock;
+      const int len = static_cast<int>(std::min<std::int64_t>(kBlock, np - k0));
+      for (int t = 0; t < len; ++t) {
+        const std::int64_t k = k0 + t;
+        const std::int32_t a = pi[k], b = pj[k];
+        blk.rx[t] = (x[a].x() - x[b].x()) + shx[k];
+        blk.ry[t] = (x[a].y() - x[b].y()) + shy[k];
+        blk.rz[t] = x[a].z() - x[b].z();
+        blk.ra[t] = R[a];
+        blk.rb[t] = R[b];
+        if constexpr ((F & kImplicitDashpot) != 0u) {
+          blk.ma[t] = mass[a];
+          blk.mb[t] = mass[b];
+        }
+        blk.vx[t] = v[a].x() - v[b].x();
+        blk.vy[t] = v[a].y() - v[b].y();
+        blk.vz[t] = v[a].z() - v[b].z();
+        blk.sx[t] = R[a] * w[a].x() + R[b] * w[b].x();
+        blk.sy[t] = R[a] * w[a].y() + R[b] * w[b].y();
+        blk.sz[t] = R[a] * w[a].z() + R[b] * w[b].z();
+        blk.hx[t] = hist[k].x();
+        blk.hy[t] = hist[k].y();
+        blk.hz[t] = hist[k].z();
+      }
+      evaluate_block<F>(blk, len, c);
+      for (int t = 0; t < len; ++t) {
+        const std::int64_t k = k0 + t;
+        out[k].force = Vec3(blk.fx[t], blk.fy[t], blk.fz[t]);
+        out[k].n_cross_fs = Vec3(blk.tx[t], blk.ty[t], blk.tz[t]);
+        out[k].rolling = blk.roll[t];
+        hist[k] = Vec3(blk.hx[t], blk.hy[t], blk.hz[t]);
+        if constexpr ((F & kImplicitDashpot) != 0u) {
+          dashpot_c[k] = blk.dashpot_c[t];
+          // (contact_normal is read only where dashpot_c != 0.)
+          if (blk.touching[t] != 0) contact_normal[k] = Vec3(blk.nx[t], blk.ny[t], blk.nz[t]);
+        }
+        contacts += blk.touching[t];
+        max_ov = std::max(max_ov, blk.overlap_fraction[t]);
+      }
+    }
+  }
+  stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
+  stats.contacts += contacts;
+}
+
+template <std::size_t... I>
+constexpr std::array<PairKernel, sizeof...(I)> pair_table(std::index_sequence<I...>) {
+  return {&pair_kernel_impl<I>...};
+}
+
+}  // namespace
+
+PairKernel pair_kernel(unsigned flags) {
+  static constexpr auto table = pair_table(std::make_index_sequence<kAllLaws>{});
+  return table.at(flags);
+}
+
+}  // namespace packsim
