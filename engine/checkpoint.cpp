@@ -376,7 +376,6 @@ struct CheckpointAccess {
     Simulation sim(scene, p);
     sim.p_ = std::move(p);
     sim.list_ = std::move(l);
-    sim.pair_out_.assign(sim.list_.size(), PairOut{});
     sim.floor_history_ = get_vec3(file, "", "floor_history", n);
     sim.steps_ = steps;
     sim.energy_bound_j_ = attr_double(gr.id, "/run", "energy_bound_j");

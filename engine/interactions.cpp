@@ -88,7 +88,7 @@ HertzDashpot kernel_hertz(const Laws& laws) {
 }
 
 template <unsigned F>
-[[gnu::flatten]] void sum_kernel_impl(const Laws& laws_in, const ForceInputs& in, const PairList& list, const PairOut* out,
+[[gnu::flatten]] void sum_kernel_impl(const Laws& laws_in, const ForceInputs& in, const PairList& list, const PairResults& results,
                      std::vector<Vec3>& floor_history, Particles& p, ForceStats& stats, int threads) {
   // A local copy: the stores through p and floor_history cannot alias it, so the compiler may
   // hoist the laws' per-run constants out of the particle loop.
@@ -102,6 +102,8 @@ template <unsigned F>
   const std::int32_t* start = list.start.data();
   const std::int32_t* middle = list.middle.data();
   const std::int32_t* entry = list.entry.data();
+  const bool direct = threads == 1;
+  const PairOut* out = results.per_pair.data();
   Vec3* fhist = floor_history.data();
   const Vec3 gravity = in.gravity;
   const double cutoff = (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
@@ -115,6 +117,11 @@ template <unsigned F>
   for (std::int64_t a = 0; a < n; ++a) {
     Vec3 f = Vec3::Zero(), nxfs = Vec3::Zero();
     double roll = 0.0;
+    if (direct) {  // summed by the pair kernel, in the order below
+      f = results.force[a];
+      nxfs = results.n_cross_fs[a];
+      roll = results.rolling[a];
+    } else {
     // The particle's pairs in increasing pair order: the same sum for any thread count.
     // First those where it is j (force −F), then those where it is i (+F).
     for (std::int32_t q = start[a]; q < middle[a]; ++q) {
@@ -128,6 +135,7 @@ template <unsigned F>
       f += o.force;
       nxfs += o.n_cross_fs;
       roll += o.rolling;
+    }
     }
     if constexpr ((F & (kNormal | kVanDerWaals)) != 0u) {
       const double gap = x[a].z() - R[a];  // floor at z = 0

@@ -66,6 +66,29 @@ struct PairOut {
   double rolling;   // |F_n| if rolling friction acts, else 0
 };
 
+// What the pair kernel reads of each particle, packed: one or two cache lines per partner
+// instead of one per array (the partners j of a particle are scattered in memory).
+struct PairState {
+  double x, y, z;     // position, m
+  double vx, vy, vz;  // contact velocity (ForceInputs::velocity), m/s
+  double wx, wy, wz;  // contact angular velocity, rad/s
+  double r, m;        // radius, m; mass, kg
+  double unused;      // pads the record to 96 bytes
+};
+
+// Where the pair kernel leaves its results for the sum kernel (both size what they use).
+// Several threads: per pair, summed by each particle in CSR order (its pairs as j, then as i,
+// each in pair order). One thread: summed straight into per-particle totals as the pairs go
+// by in pair order. The list is sorted by (i, j), so a particle meets its pairs as j before
+// its pairs as i, each in pair order: the CSR order, hence the same bits for any thread count,
+// without the per-pair store and the second pass over it.
+struct PairResults {
+  std::vector<PairOut> per_pair;        // threads > 1
+  std::vector<Vec3> force, n_cross_fs;  // threads == 1: Σ over each particle's pairs (±force)
+  std::vector<double> rolling;          // threads == 1: Σ rolling
+  std::vector<PairState> partner_state; // the pair kernel's packed copy of its inputs
+};
+
 // Read-only inputs of a force evaluation at x(t+dt), with the contact velocities.
 struct ForceInputs {
   const Particles* particles;
@@ -81,12 +104,14 @@ struct ForceStats {
   std::int64_t contacts = 0;          // pairs and floor contacts with ξ_n > 0
 };
 
-// Pair kernel: fills out[k] for every pair, advancing list.history.
-using PairKernel = void (*)(const Laws&, const ForceInputs&, PairList&, PairOut* out,
+// Pair kernel: the laws of every near pair into `results` (PairResults), advancing
+// list.history.
+using PairKernel = void (*)(const Laws&, const ForceInputs&, PairList&, PairResults& results,
                             ForceStats& stats, int threads);
-// Particle kernel: floor force (advancing floor_history), gravity, the sum of the particle's
-// pairs (CSR order: pairs as j, then as i, each in pair order), then stores particles.force/torque/rolling_torque. Does not kick.
-using SumKernel = void (*)(const Laws&, const ForceInputs&, const PairList&, const PairOut* out,
+// Particle kernel: the sum of the particle's pairs (PairResults), then the floor force
+// (advancing floor_history) and gravity; stores particles.force/torque/rolling_torque. Does
+// not kick. `threads` must be the pair kernel's.
+using SumKernel = void (*)(const Laws&, const ForceInputs&, const PairList&, const PairResults& results,
                            std::vector<Vec3>& floor_history, Particles& particles,
                            ForceStats& stats, int threads);
 

@@ -181,8 +181,68 @@ template <unsigned F>
   }
 }
 
+void pack_state(const ForceInputs& in, std::vector<PairState>& state) {
+  const Particles& p = *in.particles;
+  state.resize(p.size());
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const Vec3& x = p.position[a];
+    const Vec3& v = in.velocity[a];
+    const Vec3& w = in.angular_velocity[a];
+    state[a] = {x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z(), p.radius[a], p.mass[a], 0.0};
+  }
+}
+
+// Gathers pairs k0 .. k0 + len of the list into `blk`, evaluates them and hands each
+// pair's results, in pair order, to `take(k, t)` (t: its lane in `blk`).
+template <unsigned F, class Take>
+inline void run_block(const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
+                      std::int64_t k0, int len, Take&& take) {
+  const std::int32_t* pi = list.i.data();
+  const std::int32_t* pj = list.j.data();
+  const double* shx = list.shift_x.data();
+  const double* shy = list.shift_y.data();
+  const Vec3* hist = list.history.data();
+  for (int t = 0; t < len; ++t) {
+    const std::int64_t k = k0 + t;
+    const PairState& A = state[pi[k]];
+    const PairState& B = state[pj[k]];
+    blk.rx[t] = (A.x - B.x) + shx[k];
+    blk.ry[t] = (A.y - B.y) + shy[k];
+    blk.rz[t] = A.z - B.z;
+    blk.ra[t] = A.r;
+    blk.rb[t] = B.r;
+    if constexpr ((F & kImplicitDashpot) != 0u) {
+      blk.ma[t] = A.m;
+      blk.mb[t] = B.m;
+    }
+    blk.vx[t] = A.vx - B.vx;
+    blk.vy[t] = A.vy - B.vy;
+    blk.vz[t] = A.vz - B.vz;
+    blk.sx[t] = A.r * A.wx + B.r * B.wx;
+    blk.sy[t] = A.r * A.wy + B.r * B.wy;
+    blk.sz[t] = A.r * A.wz + B.r * B.wz;
+    blk.hx[t] = hist[k].x();
+    blk.hy[t] = hist[k].y();
+    blk.hz[t] = hist[k].z();
+  }
+  evaluate_block<F>(blk, len, c);
+  Vec3* history = list.history.data();
+  double* dashpot_c = list.dashpot_coefficient.data();
+  Vec3* contact_normal = list.contact_normal.data();
+  for (int t = 0; t < len; ++t) {
+    const std::int64_t k = k0 + t;
+    history[k] = Vec3(blk.hx[t], blk.hy[t], blk.hz[t]);
+    if constexpr ((F & kImplicitDashpot) != 0u) {
+      dashpot_c[k] = blk.dashpot_c[t];
+      // (contact_normal is read only where dashpot_c != 0.)
+      if (blk.touching[t] != 0) contact_normal[k] = Vec3(blk.nx[t], blk.ny[t], blk.nz[t]);
+    }
+    take(k, t);
+  }
+}
+
 template <unsigned F>
-void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairOut* out,
+void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairResults& results,
                       ForceStats& stats, int threads) {
   const PartialSlipTangential& tan = laws.tangential;
   const LawConstants c{laws.hertz.contact_modulus_pa,
@@ -192,66 +252,78 @@ void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, P
                        in.dt_history,
                        laws.vdw,
                        (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0};
-  const Particles& p = *in.particles;
-  const Vec3* x = p.position.data();
-  const double* R = p.radius.data();
-  const double* mass = p.mass.data();
-  const Vec3* v = in.velocity;
-  const Vec3* w = in.angular_velocity;
-  const std::int32_t* pi = list.i.data();
-  const std::int32_t* pj = list.j.data();
-  const double* shx = list.shift_x.data();
-  const double* shy = list.shift_y.data();
-  Vec3* hist = list.history.data();
-  double* dashpot_c = list.dashpot_coefficient.data();
-  Vec3* contact_normal = list.contact_normal.data();
   const std::int64_t np = static_cast<std::int64_t>(list.size());
   const std::int64_t blocks = (np + kBlock - 1) / kBlock;
+  const auto block_length = [np](std::int64_t block) {
+    return static_cast<int>(std::min<std::int64_t>(kBlock, np - block * kBlock));
+  };
+  pack_state(in, results.partner_state);
+  const PairState* st = results.partner_state.data();
   double max_ov = 0.0;
   std::int64_t contacts = 0;
-#pragma omp parallel num_threads(threads) if (threads > 1) reduction(max : max_ov) reduction(+ : contacts)
-  {
+  if (threads == 1) {
+    // Summed per particle as the pairs go by (PairResults). The totals of the current i stay
+    // in registers while its pairs go by (they are consecutive) and are stored when the next
+    // i begins; they start from its pairs as j, all earlier in the list (i < j in every pair),
+    // so the order of the sum is the CSR order.
+    const std::size_t n = in.particles->size();
+    results.force.assign(n, Vec3::Zero());
+    results.n_cross_fs.assign(n, Vec3::Zero());
+    results.rolling.assign(n, 0.0);
+    Vec3* sum_f = results.force.data();
+    Vec3* sum_nxfs = results.n_cross_fs.data();
+    double* sum_roll = results.rolling.data();
+    const std::int32_t* pi = list.i.data();
+    const std::int32_t* pj = list.j.data();
+    std::int32_t run_i = -1;
+    Vec3 run_f = Vec3::Zero(), run_nxfs = Vec3::Zero();
+    double run_roll = 0.0;
     PairBlock blk;
-#pragma omp for schedule(static)
     for (std::int64_t block = 0; block < blocks; ++block) {
-      const std::int64_t k0 = block * kBlock;
-      const int len = static_cast<int>(std::min<std::int64_t>(kBlock, np - k0));
-      for (int t = 0; t < len; ++t) {
-        const std::int64_t k = k0 + t;
+      run_block<F>(c, st, list, blk, block * kBlock, block_length(block), [&](std::int64_t k, int t) {
         const std::int32_t a = pi[k], b = pj[k];
-        blk.rx[t] = (x[a].x() - x[b].x()) + shx[k];
-        blk.ry[t] = (x[a].y() - x[b].y()) + shy[k];
-        blk.rz[t] = x[a].z() - x[b].z();
-        blk.ra[t] = R[a];
-        blk.rb[t] = R[b];
-        if constexpr ((F & kImplicitDashpot) != 0u) {
-          blk.ma[t] = mass[a];
-          blk.mb[t] = mass[b];
+        if (a != run_i) {
+          if (run_i >= 0) {
+            sum_f[run_i] = run_f;
+            sum_nxfs[run_i] = run_nxfs;
+            sum_roll[run_i] = run_roll;
+          }
+          run_i = a;
+          run_f = sum_f[a];
+          run_nxfs = sum_nxfs[a];
+          run_roll = sum_roll[a];
         }
-        blk.vx[t] = v[a].x() - v[b].x();
-        blk.vy[t] = v[a].y() - v[b].y();
-        blk.vz[t] = v[a].z() - v[b].z();
-        blk.sx[t] = R[a] * w[a].x() + R[b] * w[b].x();
-        blk.sy[t] = R[a] * w[a].y() + R[b] * w[b].y();
-        blk.sz[t] = R[a] * w[a].z() + R[b] * w[b].z();
-        blk.hx[t] = hist[k].x();
-        blk.hy[t] = hist[k].y();
-        blk.hz[t] = hist[k].z();
-      }
-      evaluate_block<F>(blk, len, c);
-      for (int t = 0; t < len; ++t) {
-        const std::int64_t k = k0 + t;
-        out[k].force = Vec3(blk.fx[t], blk.fy[t], blk.fz[t]);
-        out[k].n_cross_fs = Vec3(blk.tx[t], blk.ty[t], blk.tz[t]);
-        out[k].rolling = blk.roll[t];
-        hist[k] = Vec3(blk.hx[t], blk.hy[t], blk.hz[t]);
-        if constexpr ((F & kImplicitDashpot) != 0u) {
-          dashpot_c[k] = blk.dashpot_c[t];
-          // (contact_normal is read only where dashpot_c != 0.)
-          if (blk.touching[t] != 0) contact_normal[k] = Vec3(blk.nx[t], blk.ny[t], blk.nz[t]);
-        }
+        const Vec3 force(blk.fx[t], blk.fy[t], blk.fz[t]), nxfs(blk.tx[t], blk.ty[t], blk.tz[t]);
+        sum_f[b] -= force;
+        run_f += force;
+        sum_nxfs[b] += nxfs;
+        run_nxfs += nxfs;
+        sum_roll[b] += blk.roll[t];
+        run_roll += blk.roll[t];
         contacts += blk.touching[t];
         max_ov = std::max(max_ov, blk.overlap_fraction[t]);
+      });
+    }
+    if (run_i >= 0) {
+      sum_f[run_i] = run_f;
+      sum_nxfs[run_i] = run_nxfs;
+      sum_roll[run_i] = run_roll;
+    }
+  } else {
+    results.per_pair.resize(list.size());
+    PairOut* out = results.per_pair.data();
+#pragma omp parallel num_threads(threads) reduction(max : max_ov) reduction(+ : contacts)
+    {
+      PairBlock blk;
+#pragma omp for schedule(static)
+      for (std::int64_t block = 0; block < blocks; ++block) {
+        run_block<F>(c, st, list, blk, block * kBlock, block_length(block), [&](std::int64_t k, int t) {
+          out[k].force = Vec3(blk.fx[t], blk.fy[t], blk.fz[t]);
+          out[k].n_cross_fs = Vec3(blk.tx[t], blk.ty[t], blk.tz[t]);
+          out[k].rolling = blk.roll[t];
+          contacts += blk.touching[t];
+          max_ov = std::max(max_ov, blk.overlap_fraction[t]);
+        });
       }
     }
   }

@@ -77,7 +77,6 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
 
 void Simulation::rebuild() {
   rebuild_pair_list(list_, p_, box_, reach_, skin_, (pair_flags_ & kVanDerWaals) != 0u);
-  pair_out_.resize(list_.size());
 }
 
 const Vec3* Simulation::pair_history(std::int32_t i, std::int32_t j) const {
@@ -100,8 +99,8 @@ void Simulation::evaluate_forces(double dt_history) {
   ForceInputs in{&p_, at_start ? p_.velocity.data() : v_pred_.data(),
                  at_start ? p_.angular_velocity.data() : w_pred_.data(), gravity_, dt_history};
   stats_ = ForceStats{};
-  pair_kernel_(laws_, in, list_, pair_out_.data(), stats_, threads_);
-  sum_kernel_(laws_, in, list_, pair_out_.data(), floor_history_, p_, stats_, threads_);
+  pair_kernel_(laws_, in, list_, pair_results_, stats_, threads_);
+  sum_kernel_(laws_, in, list_, pair_results_, floor_history_, p_, stats_, threads_);
   if ((pair_flags_ & kVanDerWaals) != 0u) add_far_van_der_waals(laws_.vdw, list_, p_, threads_);
 }
 

@@ -122,7 +122,7 @@ class Simulation {
   Particles p_;
   PairList list_;
   std::vector<Vec3> floor_history_;
-  std::vector<PairOut> pair_out_;
+  PairResults pair_results_;
   std::vector<Vec3> v_pred_, w_pred_;
   Laws laws_;
   bool implicit_dashpot_ = false;  // integrator.scheme: implicit_dashpot
