@@ -9,6 +9,7 @@ add_library(packsim_core STATIC
   pair_kernel.cpp
   integrator.cpp
   dashpot_implicit.cpp
+  dashpot_cg.cpp
   simulation.cpp
   checkpoint.cpp
   hdf5_write.cpp

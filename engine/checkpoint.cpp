@@ -1,6 +1,6 @@
 // Checkpoint file (see checkpoint.hpp) through the HDF5 C API.
 //
-// Layout (format = "packsim-checkpoint", format_version = 2; 2 added the far pairs):
+// Layout (format = "packsim-checkpoint", format_version = 3; 2 added the far pairs, 3 dashpot_sweeps):
 //   /            attributes format, format_version, build, scene_identity, scene_resolved,
 //                scene_given
 //   /particles   position, velocity, angular_velocity, force, torque (N,3); rolling_torque,
@@ -13,7 +13,7 @@
 //   /floor_history (N,3)
 //   /run         attributes steps, energy_bound_j, max_overlap_fraction, contacts, started,
 //                first_step, disp_ratio, last_disp, next_snap, wall_s, dashpot_max_sweeps,
-//                dashpot_capped; window_start (N,3)
+//                dashpot_capped, dashpot_sweeps; window_start (N,3)
 //   /timeseries  time, kinetic_energy, max_speed, contacts (T)
 //   /snapshots/NNNN  position (N,3), radius (N), attribute time
 #include "checkpoint.hpp"
@@ -240,6 +240,7 @@ struct CheckpointAccess {
       write_attr(g.id, "wall_s", r.wall_s);
       write_attr(g.id, "dashpot_max_sweeps", r.dashpot_max_sweeps);
       write_attr(g.id, "dashpot_capped", r.dashpot_capped);
+      write_attr(g.id, "dashpot_sweeps", r.dashpot_sweeps);
       write_dataset(g.id, "window_start", r.window_start);
     }
     h5::write_timeseries(file, s.timeseries_);
@@ -343,6 +344,7 @@ struct CheckpointAccess {
     loop.wall_s = attr_double(gr.id, "/run", "wall_s");
     loop.dashpot_max_sweeps = attr_int(gr.id, "/run", "dashpot_max_sweeps");
     loop.dashpot_capped = attr_int(gr.id, "/run", "dashpot_capped");
+    loop.dashpot_sweeps = attr_int(gr.id, "/run", "dashpot_sweeps");
     loop.window_start = get_vec3(gr.id, "/run", "window_start", loop.started ? n : 0);
     if (next_snap < 0 || next_snap > static_cast<std::int64_t>(scene.snapshot_times_s.size()))
       fail("/run@next_snap is out of range");
@@ -430,7 +432,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim) {
   try {
     const Scene& scene = CheckpointAccess::scene(sim);
     write_attr(file, "format", std::string("packsim-checkpoint"));
-    write_attr(file, "format_version", std::int64_t{2});
+    write_attr(file, "format_version", std::int64_t{3});
     write_attr(file, "build", build_identity());
     write_attr(file, "scene_identity", scene_identity(scene));
     write_attr(file, "scene_resolved", scene_to_yaml(scene));
@@ -460,7 +462,7 @@ Simulation read_checkpoint(const std::string& path, const Scene& scene) {
   try {
     if (attr_string(file, "", "format") != "packsim-checkpoint")
       throw std::runtime_error("not a packsim checkpoint (format attribute)");
-    if (attr_int(file, "", "format_version") != 2)
+    if (attr_int(file, "", "format_version") != 3)
       throw std::runtime_error("unsupported checkpoint format_version");
     const std::string build = attr_string(file, "", "build");
     if (build != build_identity())

@@ -41,7 +41,7 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
       const std::int32_t a = list.i[k], b = list.j[k];
       const double mstar = m[a] * m[b] / (m[a] + m[b]);
       contacts_.push_back({a, b, static_cast<std::int32_t>(k), c[k] * dt / mstar, c[k] * dt, mstar, 0.0,
-                           pair_bound(a, b, c[k])});
+                           pair_bound(a, b, c[k]), nrm[k]});
     }
   }
   if (floor) {
@@ -50,9 +50,11 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
       if (!(overlap > 0.0)) continue;
       const double cf = hertz.damping_coefficient(overlap, R[a]);
       const auto ia = static_cast<std::int32_t>(a);
-      contacts_.push_back({ia, -1, -1, cf * dt * im[a], cf * dt, m[a], 0.0, floor_bound(ia, overlap)});
+      contacts_.push_back({ia, -1, -1, cf * dt * im[a], cf * dt, m[a], 0.0, floor_bound(ia, overlap), up});
     }
   }
+
+  if (solver == Solver::kConjugateGradient) return solve_conjugate_gradient(p);
 
   double removed = 0.0, first = 0.0;
   last_sweeps = 0;
@@ -60,7 +62,7 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
   for (int sweep = 0; sweep < std::max(1, max_sweeps); ++sweep) {
     double largest = 0.0;  // largest velocity correction |δ|/m* of this sweep, m/s
     for (Contact& q : contacts_) {
-      const Vec3& nk = q.b < 0 ? up : nrm[q.k];
+      const Vec3& nk = q.normal;
       const double u = q.b < 0 ? v[q.a].z() : (v[q.a] - v[q.b]).dot(nk);
       double delta = -(q.c_dt * u + q.impulse) / (1.0 + q.lambda);
       if (hertz.clip_tension) delta = std::max(q.impulse + delta, q.min_impulse) - q.impulse;

@@ -49,11 +49,17 @@
 namespace packsim {
 
 struct ImplicitDashpot {
+  // How the coupled system is solved (integrator.dashpot_solver): Gauss–Seidel sweeps (above)
+  // or preconditioned conjugate gradients (dashpot_cg.cpp; not with clip_tension, whose bound
+  // makes it a complementarity problem).
+  enum class Solver { kGaussSeidel, kConjugateGradient };
+
   HertzDashpot hertz;        // E, γ_n, clip_tension
   bool pairs = true;         // particle–particle normal law on
   bool floor = true;         // particle–floor normal law on
   double tolerance = 1e-6;   // stop when a sweep's largest velocity correction < this × the first's
-  int max_sweeps = 50;       // cap on Gauss–Seidel sweeps per application
+  int max_sweeps = 50;       // cap on Gauss–Seidel sweeps (or CG iterations) per application
+  Solver solver = Solver::kGaussSeidel;
 
   // Sweeps used by the last apply(), and whether they met the tolerance (diagnostics).
   mutable int last_sweeps = 0;
@@ -71,8 +77,19 @@ struct ImplicitDashpot {
     std::int32_t a, b;  // b < 0: the floor
     std::int32_t k;     // pair index (floor: −1)
     double lambda, c_dt, mass, impulse, min_impulse;
+    Vec3 normal;        // n̂ (floor: +z)
   };
   mutable std::vector<Contact> contacts_{};
+
+  double solve_conjugate_gradient(Particles& p) const;  // on contacts_; returns the energy removed
+  // Scratch of the conjugate-gradient solver: the contacts as arrays (a floor contact's b is
+  // a phantom particle n), per-particle work space, the CG vectors.
+  struct CgScratch {
+    std::vector<std::int32_t> a, b;
+    std::vector<double> nx, ny, nz, inv_cdt, inv_diag, inv_mass, j, r, z, d, q, w, im;
+  };
+  mutable CgScratch cg_{};
+  mutable std::vector<Vec3> cg_w_{};
 };
 
 }  // namespace packsim

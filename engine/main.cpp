@@ -200,13 +200,14 @@ int command_bench(const Args& a) {
   const double n = static_cast<double>(sim.particles().size());
   std::printf("bench: N = %zu, d = %g m, threads = %d, dt = %.4g s, %lld steps (%s), %.3f s wall, "
               "%.1f ns per particle-step; at the end %.2f listed pairs (%.2f near, %.2f far) and %.2f "
-              "contacts per particle\n",
+              "contacts per particle; dashpot sweeps per application %.2f (max %lld)\n",
               sim.particles().size(), scene.diameter_m, sim.threads(), sim.time_step_s(),
               static_cast<long long>(s.steps), s.stop_reason.c_str(), s.wall_time_s,
               1e9 / s.particle_steps_per_s,
               static_cast<double>(sim.pairs().size() + sim.pairs().far_size()) / n,
               static_cast<double>(sim.pairs().size()) / n, static_cast<double>(sim.pairs().far_size()) / n,
-              static_cast<double>(sim.last_stats().contacts) / n);
+              static_cast<double>(sim.last_stats().contacts) / n, s.dashpot_mean_sweeps,
+              static_cast<long long>(s.dashpot_max_sweeps));
   // Machine-readable (bench/run_bench.sh): the last line of stdout.
   std::printf("bench_ns_per_particle_step=%.2f bench_wall_s=%.3f bench_steps=%lld bench_particles=%zu "
               "bench_threads=%d bench_diameter_m=%g bench_stop=%s bench_state_hash=%s\n",

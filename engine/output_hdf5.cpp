@@ -116,6 +116,7 @@ void write_all(hid_t file, const RunRecord& r) {
   write_attr(gv, "list_builds", sum.list_builds);
   write_attr(gv, "dashpot_max_sweeps", sum.dashpot_max_sweeps);
   write_attr(gv, "dashpot_sweep_cap_hits", sum.dashpot_capped);
+  write_attr(gv, "dashpot_mean_sweeps", sum.dashpot_mean_sweeps);
   H5Gclose(gv);
 }
 

@@ -23,6 +23,9 @@ TimeStepLimits resolve_scene(Scene& s) {
     s.vdw_cutoff_gap_m = s.material.hamaker_j > 0.0
         ? vdw.gap_where_pair_force_is(R, s.vdw_cutoff_force_tolerance * weight) : 0.0;
   }
+  if (s.scheme == "implicit_dashpot" && s.dashpot_solver == "conjugate_gradient" && s.dashpot_clip)
+    throw SceneError("scene: integrator.dashpot_solver: conjugate_gradient cannot keep F_n >= 0 "
+                     "(forces.dashpot_tension: clip); use gauss_seidel with clip");
   const double reach = neighbour_reach_m(s), L = s.width_diameters * d;
   if (L <= 2.0 * reach)
     throw SceneError("scene: box.width_diameters: the box (" + format_double(s.width_diameters) +

@@ -49,6 +49,7 @@ struct Scene {
   double max_overlap_fraction = 0.3;          // time_step.max_overlap_fraction (guard)
   std::string scheme = "explicit";            // integrator.scheme: explicit | implicit_dashpot
   std::string contact_velocity = "predicted"; // integrator.contact_velocity: predicted | half_step
+  std::string dashpot_solver = "gauss_seidel";  // integrator.dashpot_solver: gauss_seidel | conjugate_gradient
   double dashpot_tolerance = 1e-6;            // integrator.dashpot_tolerance: implicit dashpot
                                               // sweeps stop below this × the first correction
   double skin_diameters = 0.1;                // neighbour.skin_diameters

@@ -51,6 +51,8 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
   floor_flags_ = law_flags(scene_.floor_forces, scene_.dashpot_clip, scene_.floor, implicit_dashpot_);
   dashpot_ = ImplicitDashpot{laws_.hertz, scene_.particle.normal, scene_.floor && scene_.floor_forces.normal};
   dashpot_.tolerance = scene_.dashpot_tolerance;
+  dashpot_.solver = scene_.dashpot_solver == "conjugate_gradient" ? ImplicitDashpot::Solver::kConjugateGradient
+                                                                   : ImplicitDashpot::Solver::kGaussSeidel;
   pair_kernel_ = pair_kernel(pair_flags_);
   sum_kernel_ = sum_kernel(floor_flags_);
   const std::size_t n = p_.size();
@@ -139,6 +141,7 @@ void Simulation::note_dashpot_sweeps() {
   const std::int64_t used = dashpot_.last_sweeps;
   loop_.dashpot_max_sweeps = std::max(loop_.dashpot_max_sweeps, used);
   if (!dashpot_.last_converged) ++loop_.dashpot_capped;
+  loop_.dashpot_sweeps += used;
 }
 
 double Simulation::kinetic_energy_j() const {
@@ -282,6 +285,8 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
   out.list_builds = list_.builds;
   out.dashpot_max_sweeps = loop_.dashpot_max_sweeps;
   out.dashpot_capped = loop_.dashpot_capped;
+  if (implicit_dashpot_ && steps_ > 0)
+    out.dashpot_mean_sweeps = static_cast<double>(loop_.dashpot_sweeps) / (2.0 * static_cast<double>(steps_));
   return out;
 }
 

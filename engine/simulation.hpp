@@ -41,8 +41,9 @@ struct RunLoopState {
   std::size_t next_snap = 0;       // next output.snapshot_times_s index
   double wall_s = 0.0;             // wall time of the run so far, s (set before at_boundary)
   // implicit_dashpot only: the most Gauss–Seidel sweeps one application needed, and how
-  // many applications stopped at the cap (dashpot_implicit.hpp) without converging.
-  std::int64_t dashpot_max_sweeps = 0, dashpot_capped = 0;
+  // many applications stopped at the cap (dashpot_implicit.hpp) without converging, and the
+  // sweeps of all applications (two per step).
+  std::int64_t dashpot_max_sweeps = 0, dashpot_capped = 0, dashpot_sweeps = 0;
 };
 
 struct ProgressInfo {
@@ -63,6 +64,7 @@ struct RunSummary {
   double final_speed_ratio = 0.0;                      // max speed / √(g d) at the end
   std::int64_t list_builds = 0;
   std::int64_t dashpot_max_sweeps = 0, dashpot_capped = 0;  // see RunLoopState
+  double dashpot_mean_sweeps = 0.0;  // per application (0 in the explicit scheme)
 };
 
 struct ContactRecord {

@@ -51,6 +51,7 @@ integrator:
   scheme: explicit             # explicit: the paper's (velocity Verlet, synchronised velocities)
   dashpot_tolerance: 1.0e-6    # implicit_dashpot only: Gauss-Seidel sweeps until the largest
                                # velocity correction < this x the first sweep's (max 50 sweeps)
+  dashpot_solver: gauss_seidel # implicit_dashpot only: gauss_seidel | conjugate_gradient
 
 neighbour:
   skin_diameters: 0.1          # Verlet skin; list reach = d + vdW cut-off + skin
