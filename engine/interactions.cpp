@@ -207,7 +207,54 @@ namespace {
   for (int t = 0; t < len; ++t) {
     const double dist = std::sqrt(rx[t] * rx[t] + ry[t] * ry[t] + rz[t] * rz[t]);
     const double gap = dist - (ra + rb[t]);
-    m[t] = vdw.pair_magnitude_over(ra, rb[t], gap, dist) * static_cast<double>(gap <= vdw.cutoff_gap_m);
+    // Radii in a fixed order, so that both ends of a pair get the same bits (one thread
+    // evaluates each pair once, from its lower index).
+    const double r1 = std::min(ra, rb[t]), r2 = std::max(ra, rb[t]);
+    m[t] = vdw.pair_magnitude_over(r1, r2, gap, dist) * static_cast<double>(gap <= vdw.cutoff_gap_m);
+  }
+}
+
+constexpr int kFarBlock = 64;
+
+// add_far_van_der_waals with one thread (see there).
+void add_far_van_der_waals_once(const VanDerWaals& vdw, const PairList& list, Particles& p,
+                                std::vector<Vec3>& sums) {
+  const Vec3* x = p.position.data();
+  const double* R = p.radius.data();
+  const std::int32_t* start = list.far_start.data();
+  const std::int32_t* nb = list.far_j.data();
+  const double* shx = list.far_shift_x.data();
+  const double* shy = list.far_shift_y.data();
+  const std::int32_t n = static_cast<std::int32_t>(p.size());
+  Vec3* force = p.force.data();
+  sums.assign(p.size(), Vec3::Zero());
+  alignas(64) double rx[kFarBlock], ry[kFarBlock], rz[kFarBlock], rb[kFarBlock], m[kFarBlock];
+  for (std::int32_t a = 0; a < n; ++a) {
+    const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
+    double fx = sums[a].x(), fy = sums[a].y(), fz = sums[a].z();  // from the partners i < a
+    const std::int32_t first = static_cast<std::int32_t>(std::upper_bound(nb + start[a], nb + start[a + 1], a) - nb);
+    for (std::int32_t q0 = first; q0 < start[a + 1]; q0 += kFarBlock) {
+      const int len = std::min<std::int32_t>(kFarBlock, start[a + 1] - q0);
+      for (int t = 0; t < len; ++t) {
+        const std::int32_t b = nb[q0 + t];
+        rx[t] = xa - x[b].x() + shx[q0 + t];
+        ry[t] = ya - x[b].y() + shy[q0 + t];
+        rz[t] = za - x[b].z();
+        rb[t] = R[b];
+      }
+      far_magnitudes(rx, ry, rz, rb, m, len, R[a], vdw);
+      for (int t = 0; t < len; ++t) {
+        const double gx = m[t] * rx[t], gy = m[t] * ry[t], gz = m[t] * rz[t];
+        fx -= gx;
+        fy -= gy;
+        fz -= gz;
+        Vec3& s = sums[nb[q0 + t]];  // j's term −m (−r) = +m r
+        s.x() += gx;
+        s.y() += gy;
+        s.z() += gz;
+      }
+    }
+    force[a] += Vec3(fx, fy, fz);
   }
 }
 
@@ -216,7 +263,19 @@ namespace {
 // The far pairs of one particle go in blocks: gather the differences (indexed loads),
 // evaluate Eq. 8 in a vector loop, then sum in list order, so the bits do not depend on the
 // vector width.
-void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Particles& p, int threads) {
+//
+// One thread evaluates each pair once, from its lower index a, and adds its force to the
+// partner's running sum too (`sums`): partner j then receives the pairs i < j in increasing
+// i before it sums its own partners > j in increasing index: its partners in index order,
+// as the full list gives them; and the pair's force from j's end is the exact negative
+// (x_j − x_i = −(x_i − x_j), shifts negated, the same magnitude). So the same bits as every
+// particle summing its whole row, for half of the work.
+void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Particles& p, int threads,
+                           std::vector<Vec3>& sums) {
+  if (threads == 1) {
+    add_far_van_der_waals_once(vdw_in, list, p, sums);
+    return;
+  }
   const VanDerWaals vdw = vdw_in;  // a local copy: the force stores cannot alias it
   const Vec3* x = p.position.data();
   const double* R = p.radius.data();
@@ -226,8 +285,8 @@ void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Part
   const double* shy = list.far_shift_y.data();
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   Vec3* force = p.force.data();
-  constexpr int kBlock = 64;
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  constexpr int kBlock = kFarBlock;
+#pragma omp parallel for schedule(static) num_threads(threads)
   for (std::int64_t a = 0; a < n; ++a) {
     const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
     alignas(64) double rx[kBlock], ry[kBlock], rz[kBlock], rb[kBlock], m[kBlock];

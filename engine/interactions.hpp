@@ -120,9 +120,10 @@ SumKernel sum_kernel(unsigned floor_flags);
 
 // Far-pair kernel: adds Eq. 8 of every far pair (PairList: listed beyond R_i + R_j + skin, so
 // never touching) to particles.force, after the sum kernel. A run calls it only when the
-// scene has particle van der Waals on (otherwise no far pair has a force).
+// scene has particle van der Waals on (otherwise no far pair has a force). `sums` is scratch
+// (one thread: each pair is evaluated once; the same bits as any thread count).
 void add_far_van_der_waals(const VanDerWaals& vdw, const PairList& list, Particles& particles,
-                           int threads);
+                           int threads, std::vector<Vec3>& sums);
 
 // Runtime-dispatched single evaluation for diagnostics (outside the hot loop): the same
 // templates as the kernels. `history` is advanced by dt_history (pass a copy to leave it).

@@ -103,7 +103,7 @@ void Simulation::evaluate_forces(double dt_history) {
   stats_ = ForceStats{};
   pair_kernel_(laws_, in, list_, pair_results_, stats_, threads_);
   sum_kernel_(laws_, in, list_, pair_results_, floor_history_, p_, stats_, threads_);
-  if ((pair_flags_ & kVanDerWaals) != 0u) add_far_van_der_waals(laws_.vdw, list_, p_, threads_);
+  if ((pair_flags_ & kVanDerWaals) != 0u) add_far_van_der_waals(laws_.vdw, list_, p_, threads_, far_sums_);
 }
 
 void Simulation::step() {

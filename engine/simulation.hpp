@@ -125,6 +125,7 @@ class Simulation {
   PairList list_;
   std::vector<Vec3> floor_history_;
   PairResults pair_results_;
+  std::vector<Vec3> far_sums_;  // scratch of add_far_van_der_waals
   std::vector<Vec3> v_pred_, w_pred_;
   Laws laws_;
   bool implicit_dashpot_ = false;  // integrator.scheme: implicit_dashpot
