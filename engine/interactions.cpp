@@ -216,46 +216,26 @@ namespace {
 
 constexpr int kFarBlock = 64;
 
-// add_far_van_der_waals with one thread (see there).
-void add_far_van_der_waals_once(const VanDerWaals& vdw, const PairList& list, Particles& p,
-                                std::vector<Vec3>& sums) {
-  const Vec3* x = p.position.data();
-  const double* R = p.radius.data();
-  const std::int32_t* start = list.far_start.data();
+// One block of far pairs of particle a: differences x_a − x_b + shift, and |F_v|/|r|.
+struct FarBlock {
+  alignas(64) double rx[kFarBlock], ry[kFarBlock], rz[kFarBlock], rb[kFarBlock], m[kFarBlock];
+};
+
+// Gathers list entries q0 .. q0 + len of particle a into `blk` and evaluates them.
+inline void far_block(const PairList& list, const Vec3* x, const double* R, std::int32_t a, std::int32_t q0,
+                      int len, const VanDerWaals& vdw, FarBlock& blk) {
   const std::int32_t* nb = list.far_j.data();
   const double* shx = list.far_shift_x.data();
   const double* shy = list.far_shift_y.data();
-  const std::int32_t n = static_cast<std::int32_t>(p.size());
-  Vec3* force = p.force.data();
-  sums.assign(p.size(), Vec3::Zero());
-  alignas(64) double rx[kFarBlock], ry[kFarBlock], rz[kFarBlock], rb[kFarBlock], m[kFarBlock];
-  for (std::int32_t a = 0; a < n; ++a) {
-    const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
-    double fx = sums[a].x(), fy = sums[a].y(), fz = sums[a].z();  // from the partners i < a
-    const std::int32_t first = static_cast<std::int32_t>(std::upper_bound(nb + start[a], nb + start[a + 1], a) - nb);
-    for (std::int32_t q0 = first; q0 < start[a + 1]; q0 += kFarBlock) {
-      const int len = std::min<std::int32_t>(kFarBlock, start[a + 1] - q0);
-      for (int t = 0; t < len; ++t) {
-        const std::int32_t b = nb[q0 + t];
-        rx[t] = xa - x[b].x() + shx[q0 + t];
-        ry[t] = ya - x[b].y() + shy[q0 + t];
-        rz[t] = za - x[b].z();
-        rb[t] = R[b];
-      }
-      far_magnitudes(rx, ry, rz, rb, m, len, R[a], vdw);
-      for (int t = 0; t < len; ++t) {
-        const double gx = m[t] * rx[t], gy = m[t] * ry[t], gz = m[t] * rz[t];
-        fx -= gx;
-        fy -= gy;
-        fz -= gz;
-        Vec3& s = sums[nb[q0 + t]];  // j's term −m (−r) = +m r
-        s.x() += gx;
-        s.y() += gy;
-        s.z() += gz;
-      }
-    }
-    force[a] += Vec3(fx, fy, fz);
+  const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
+  for (int t = 0; t < len; ++t) {
+    const std::int32_t b = nb[q0 + t];
+    blk.rx[t] = xa - x[b].x() + shx[q0 + t];
+    blk.ry[t] = ya - x[b].y() + shy[q0 + t];
+    blk.rz[t] = za - x[b].z();
+    blk.rb[t] = R[b];
   }
+  far_magnitudes(blk.rx, blk.ry, blk.rz, blk.rb, blk.m, len, R[a], vdw);
 }
 
 }  // namespace
@@ -272,39 +252,48 @@ void add_far_van_der_waals_once(const VanDerWaals& vdw, const PairList& list, Pa
 // particle summing its whole row, for half of the work.
 void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Particles& p, int threads,
                            std::vector<Vec3>& sums) {
-  if (threads == 1) {
-    add_far_van_der_waals_once(vdw_in, list, p, sums);
-    return;
-  }
   const VanDerWaals vdw = vdw_in;  // a local copy: the force stores cannot alias it
   const Vec3* x = p.position.data();
   const double* R = p.radius.data();
   const std::int32_t* start = list.far_start.data();
   const std::int32_t* nb = list.far_j.data();
-  const double* shx = list.far_shift_x.data();
-  const double* shy = list.far_shift_y.data();
-  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const std::int32_t n = static_cast<std::int32_t>(p.size());
   Vec3* force = p.force.data();
-  constexpr int kBlock = kFarBlock;
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::int64_t a = 0; a < n; ++a) {
-    const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
-    alignas(64) double rx[kBlock], ry[kBlock], rz[kBlock], rb[kBlock], m[kBlock];
-    double fx = 0.0, fy = 0.0, fz = 0.0;
-    for (std::int32_t q0 = start[a]; q0 < start[a + 1]; q0 += kBlock) {
-      const int len = std::min<std::int32_t>(kBlock, start[a + 1] - q0);
-      for (int t = 0; t < len; ++t) {
-        const std::int32_t b = nb[q0 + t];
-        rx[t] = xa - x[b].x() + shx[q0 + t];
-        ry[t] = ya - x[b].y() + shy[q0 + t];
-        rz[t] = za - x[b].z();
-        rb[t] = R[b];
+  if (threads == 1) {
+    sums.assign(p.size(), Vec3::Zero());
+    FarBlock blk;
+    for (std::int32_t a = 0; a < n; ++a) {
+      double fx = sums[a].x(), fy = sums[a].y(), fz = sums[a].z();  // from the partners i < a
+      const std::int32_t first = static_cast<std::int32_t>(std::upper_bound(nb + start[a], nb + start[a + 1], a) - nb);
+      for (std::int32_t q0 = first; q0 < start[a + 1]; q0 += kFarBlock) {
+        const int len = std::min<std::int32_t>(kFarBlock, start[a + 1] - q0);
+        far_block(list, x, R, a, q0, len, vdw, blk);
+        for (int t = 0; t < len; ++t) {
+          const double gx = blk.m[t] * blk.rx[t], gy = blk.m[t] * blk.ry[t], gz = blk.m[t] * blk.rz[t];
+          fx -= gx;
+          fy -= gy;
+          fz -= gz;
+          Vec3& s = sums[nb[q0 + t]];  // j's term −m (−r) = +m r
+          s.x() += gx;
+          s.y() += gy;
+          s.z() += gz;
+        }
       }
-      far_magnitudes(rx, ry, rz, rb, m, len, R[a], vdw);
+      force[a] += Vec3(fx, fy, fz);
+    }
+    return;
+  }
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::int32_t a = 0; a < n; ++a) {
+    FarBlock blk;
+    double fx = 0.0, fy = 0.0, fz = 0.0;
+    for (std::int32_t q0 = start[a]; q0 < start[a + 1]; q0 += kFarBlock) {
+      const int len = std::min<std::int32_t>(kFarBlock, start[a + 1] - q0);
+      far_block(list, x, R, a, q0, len, vdw, blk);
       for (int t = 0; t < len; ++t) {
-        fx -= m[t] * rx[t];
-        fy -= m[t] * ry[t];
-        fz -= m[t] * rz[t];
+        fx -= blk.m[t] * blk.rx[t];
+        fy -= blk.m[t] * blk.ry[t];
+        fz -= blk.m[t] * blk.rz[t];
       }
     }
     force[a] += Vec3(fx, fy, fz);

@@ -49,6 +49,9 @@ time_step:
 
 integrator:
   scheme: explicit             # explicit: the paper's (velocity Verlet, synchronised velocities)
+  dashpot_tolerance: 1.0e-6    # implicit_dashpot only: Gauss-Seidel sweeps until the largest
+                               # velocity correction < this x the first sweep's (max 50 sweeps)
+  dashpot_solver: gauss_seidel # implicit_dashpot only: gauss_seidel | conjugate_gradient
 
 neighbour:
   skin_diameters: 0.1          # Verlet skin; list reach = d + vdW cut-off + skin
@@ -67,3 +70,5 @@ run:
   seed: 1                      # initial positions; same seed, build and threads -> same bits
   threads: 1                   # OpenMP threads (packsim --threads overrides)
   progress_interval_wall_s: 10.0
+  checkpoint_interval_wall_s: 300.0  # OUT.h5.ckpt every 300 s of wall time (0: only on SIGINT/SIGTERM)
+  allow_huge: false            # true: skip the guard against absurd step counts or memory
