@@ -3,12 +3,14 @@
 # against the explicit reference in tradeoff_ci, at 10 and 1 µm against factor 0.05; see
 # docs/workflow.md, "Measured"), the paper's explicit scheme at its default factor for 200 and
 # 1000 µm (cheap there, and factor 0.2 or the implicit scheme was not within tolerance at
-# 1000 µm in tradeoff_ci). Every other key as table2.yaml. Run time: docs/workflow.md.
+# 1000 µm in tradeoff_ci). The implicit dashpot's system is solved by conjugate gradients
+# (studies/dashpot_solver.yaml: the packings of Gauss-Seidel within the seed spread at 1 and
+# 10 µm, fewer passes). Every other key as table2.yaml. Run time: docs/workflow.md.
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
-  N = 1024; implicit dashpot at safety factor 0.2 up to 100 µm, explicit (the paper's scheme,
-  default factor 0.05) at 200 and 1000 µm.
+  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.2 up to 100 µm,
+  explicit (the paper's scheme, default factor 0.05) at 200 and 1000 µm.
 scene: scenes/paper.yaml
 
 grid:
@@ -17,6 +19,7 @@ grid:
 
 overrides:
   integrator.scheme: implicit_dashpot
+  integrator.dashpot_solver: conjugate_gradient
   time_step.safety_factor: 0.2
 
 overrides_by_size:
