@@ -316,7 +316,7 @@ ContactGeometry pair_geometry(const Particles& p, const Vec3* v, const Vec3* w, 
   const double dist = r.norm();
   const double rsum = p.radius[a] + p.radius[b];
   ContactGeometry g;
-  g.normal = r / dist;
+  g.normal = r * (1.0 / dist);  // as the pair kernel forms it (same bits)
   g.overlap_m = rsum - dist;
   g.gap_m = -g.overlap_m;
   g.radius_i_m = p.radius[a];

@@ -61,7 +61,8 @@ struct LawConstants {
 template <unsigned F>
 [[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void evaluate_block(
     PairBlock& __restrict blk, int len, const LawConstants c) {
-  constexpr bool kVdw = (F & kVanDerWaals) != 0u, kTan = (F & kTangential) != 0u;
+  // (Eq. 6 needs |F_n|: as in evaluate(), no tangential law without the normal one.)
+  constexpr bool kVdw = (F & kVanDerWaals) != 0u, kTan = (F & kTangential) != 0u && (F & kNormal) != 0u;
   constexpr bool kImp = (F & kImplicitDashpot) != 0u, kClip = (F & kClipTension) != 0u;
   constexpr bool kRoll = (F & kRolling) != 0u, kNorm = (F & kNormal) != 0u;
 #pragma omp simd

@@ -23,6 +23,7 @@ packsim_test(test_scene_hostile)
 packsim_test(test_implicit_dashpot)
 packsim_test(test_dashpot_network)
 packsim_test(test_dashpot_cg)
+packsim_test(test_pair_kernel)
 packsim_test(test_neighbour_list)
 # Force-law helper: add test_force_* here.
 packsim_test(test_force_hertz)

@@ -1,0 +1,89 @@
+// The vectorised near-pair kernel (pair_kernel.cpp) against the scalar laws (pair_forces),
+// for every combination of laws: the same bits in contact, a few ulp for a pair apart
+// (there the kernel forms −(|F_v|/|r|) r with one division, pair_forces −|F_v| n̂).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "interactions.hpp"
+#include "test_support.hpp"
+
+namespace packsim {
+namespace {
+
+struct Case {
+  Particles p;
+  PairList list;
+};
+
+// Pairs of 1 µm-scale spheres with random radii, gaps from −2 % of R (touching) to beyond
+// the van der Waals range, random velocities, spins and tangential histories (some zero).
+Case random_pairs(int pairs, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Case c;
+  for (int k = 0; k < pairs; ++k) {
+    const double ra = 0.5e-6 * (1.0 + 0.2 * u(rng)), rb = 0.5e-6 * (1.0 + 0.2 * u(rng));
+    Vec3 dir(u(rng), u(rng), u(rng));
+    dir.normalize();
+    const double gap = (k % 3 == 0 ? 1.5e-6 : 1e-8) * (0.2 + u(rng));  // some apart, most touching
+    const Vec3 xa(1e-5 * k, 0.0, 5e-6);
+    const auto vel = [&] { return Vec3(u(rng), u(rng), u(rng)) * 1e-2; };
+    c.p.add(xa, ra, 2500.0, vel(), vel() * 1e5);
+    c.p.add(xa - (ra + rb + gap) * dir, rb, 2500.0, vel(), vel() * 1e5);
+    c.list.i.push_back(2 * k);
+    c.list.j.push_back(2 * k + 1);
+    c.list.shift_x.push_back(0.0);
+    c.list.shift_y.push_back(0.0);
+    const Vec3 xi = Vec3(u(rng), u(rng), u(rng)) * 1e-10;
+    c.list.history.push_back(k % 4 == 0 ? Vec3(Vec3::Zero()) : xi);
+  }
+  c.list.dashpot_coefficient.assign(c.list.size(), 0.0);
+  c.list.contact_normal.assign(c.list.size(), Vec3::UnitZ());
+  return c;
+}
+
+TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
+  const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6));
+  const Laws laws = make_laws(s);
+  const double dt = 2e-9;
+  int touching = 0, apart = 0;
+  for (unsigned flags = 0; flags < kAllLaws; ++flags) {
+    Case c = random_pairs(150, 11 + flags);  // > 2 blocks of 64
+    const PairList before = c.list;
+    ForceInputs in{&c.p, c.p.velocity.data(), c.p.angular_velocity.data(), Vec3::Zero(), dt};
+    PairResults results;
+    ForceStats stats;
+    pair_kernel(flags)(laws, in, c.list, results, stats, 1);
+    for (std::size_t k = 0; k < c.list.size(); ++k) {
+      const int a = c.list.i[k], b = c.list.j[k];
+      const ContactGeometry g = pair_geometry(c.p, c.p.velocity.data(), c.p.angular_velocity.data(), a, b, 0.0, 0.0);
+      Vec3 xi = before.history[k];
+      const PairForces f = pair_forces(flags, false, laws, g, xi, dt);
+      Vec3 expected = f.normal + f.tangential;
+      if ((flags & kVanDerWaals) != 0u) expected += f.vdw;
+      const Vec3 got = results.force[a];  // the pair's force on a (each particle has one pair)
+      EXPECT_EQ((results.force[b] + got).norm(), 0.0) << "flags " << flags;  // Newton's third law
+      if (g.overlap_m > 0.0) {
+        ++touching;
+        EXPECT_EQ(got, expected) << "flags " << flags << ", pair " << k;
+        EXPECT_EQ(c.list.history[k], xi) << "flags " << flags << ", pair " << k;
+        EXPECT_EQ(results.n_cross_fs[a], g.normal.cross(f.tangential)) << "flags " << flags;
+        const double roll = (flags & kRolling) != 0u ? f.normal_abs : 0.0;
+        EXPECT_EQ(results.rolling[a], roll) << "flags " << flags;
+      } else {
+        ++apart;
+        EXPECT_LE((got - expected).norm(), 1e-15 * expected.norm())  // a few ulp
+            << "flags " << flags << ", pair " << k;
+        EXPECT_EQ(c.list.history[k], Vec3::Zero());
+        EXPECT_EQ(results.rolling[a], 0.0);
+      }
+    }
+  }
+  EXPECT_GT(touching, 1000);
+  EXPECT_GT(apart, 1000);
+}
+
+}  // namespace
+}  // namespace packsim
