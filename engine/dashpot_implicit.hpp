@@ -89,7 +89,6 @@ struct ImplicitDashpot {
     std::vector<double> nx, ny, nz, inv_cdt, inv_diag, inv_mass, j, r, z, d, q, w, im;
   };
   mutable CgScratch cg_{};
-  mutable std::vector<Vec3> cg_w_{};
 };
 
 }  // namespace packsim
