@@ -79,7 +79,7 @@ double ImplicitDashpot::solve_conjugate_gradient(Particles& p) const {
 
   for (std::size_t k = 0; k < m; ++k) {  // r = b − A·0 = −G v̂; z = diag(A)⁻¹ r; d = z
     const Contact& q = contacts_[k];
-    s.r[k] = -(q.b < 0 ? v[q.a].z() : (v[q.a] - v[q.b]).dot(q.normal));
+    s.r[k] = -q.normal_velocity(v);
     s.j[k] = 0.0;
   }
   double first = 0.0, rz = 0.0;
@@ -118,11 +118,10 @@ double ImplicitDashpot::solve_conjugate_gradient(Particles& p) const {
   for (std::size_t k = 0; k < m; ++k) {
     Contact& q = contacts_[k];
     q.impulse = s.j[k];
-    const auto u_of = [&]() { return q.b < 0 ? v[q.a].z() : (v[q.a] - v[q.b]).dot(q.normal); };
-    const double u0 = u_of();
+    const double u0 = q.normal_velocity(v);
     v[q.a] += (s.j[k] * im[q.a]) * q.normal;
     if (q.b >= 0) v[q.b] -= (s.j[k] * im[q.b]) * q.normal;
-    removed -= 0.5 * s.j[k] * (u0 + u_of());
+    removed -= 0.5 * s.j[k] * (u0 + q.normal_velocity(v));
   }
   return removed;
 }

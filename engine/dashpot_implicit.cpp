@@ -63,7 +63,7 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
     double largest = 0.0;  // largest velocity correction |δ|/m* of this sweep, m/s
     for (Contact& q : contacts_) {
       const Vec3& nk = q.normal;
-      const double u = q.b < 0 ? v[q.a].z() : (v[q.a] - v[q.b]).dot(nk);
+      const double u = q.normal_velocity(v);
       double delta = -(q.c_dt * u + q.impulse) / (1.0 + q.lambda);
       if (hertz.clip_tension) delta = std::max(q.impulse + delta, q.min_impulse) - q.impulse;
       if (delta == 0.0) continue;

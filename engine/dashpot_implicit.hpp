@@ -78,6 +78,9 @@ struct ImplicitDashpot {
     std::int32_t k;     // pair index (floor: −1)
     double lambda, c_dt, mass, impulse, min_impulse;
     Vec3 normal;        // n̂ (floor: +z)
+
+    // Relative normal velocity u = n̂·(v_a − v_b) (floor: v_a,z), m/s.
+    double normal_velocity(const Vec3* v) const { return b < 0 ? v[a].z() : (v[a] - v[b]).dot(normal); }
   };
   mutable std::vector<Contact> contacts_{};
 

@@ -122,20 +122,20 @@ template <unsigned F>
       nxfs = results.n_cross_fs[a];
       roll = results.rolling[a];
     } else {
-    // The particle's pairs in increasing pair order: the same sum for any thread count.
-    // First those where it is j (force −F), then those where it is i (+F).
-    for (std::int32_t q = start[a]; q < middle[a]; ++q) {
-      const PairOut& o = out[entry[q]];
-      f -= o.force;
-      nxfs += o.n_cross_fs;
-      roll += o.rolling;
-    }
-    for (std::int32_t q = middle[a]; q < start[a + 1]; ++q) {
-      const PairOut& o = out[entry[q]];
-      f += o.force;
-      nxfs += o.n_cross_fs;
-      roll += o.rolling;
-    }
+      // The particle's pairs in increasing pair order: the same sum for any thread count.
+      // First those where it is j (force −F), then those where it is i (+F).
+      for (std::int32_t q = start[a]; q < middle[a]; ++q) {
+        const PairOut& o = out[entry[q]];
+        f -= o.force;
+        nxfs += o.n_cross_fs;
+        roll += o.rolling;
+      }
+      for (std::int32_t q = middle[a]; q < start[a + 1]; ++q) {
+        const PairOut& o = out[entry[q]];
+        f += o.force;
+        nxfs += o.n_cross_fs;
+        roll += o.rolling;
+      }
     }
     if constexpr ((F & (kNormal | kVanDerWaals)) != 0u) {
       const double gap = x[a].z() - R[a];  // floor at z = 0
