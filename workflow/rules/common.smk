@@ -1,5 +1,6 @@
 # Helpers shared by all rule files - the study, its grid as a Paramspace, the paths.
 # Functions only (no rules), so the rules stay free of lambdas and string arithmetic.
+import re
 import shlex
 import sys
 from pathlib import Path

@@ -30,3 +30,20 @@ rule simulate_packing:
     shell:
         "{input.packsim} run {input.scene} -o {output.packing} {params.sets}"
         " --threads {threads} --resume > {log} 2>&1"
+
+
+# The finest size's runs are by far the dearest (table2_recommended: the 1 µm runs take ≈ 40 %
+# of a seed's CPU time), and Snakemake starts ready jobs of equal priority in no particular
+# order: a fine run started last leaves the other cores idle at the end of a study. Priority
+# is a property of a rule, so the finest size gets the same rule under another name, with a
+# higher priority, and ruleorder prefers it where both match.
+FINEST_D_UM = min((row[1] for row in studylib.run_grid(STUDY)), key=float)
+
+
+use rule simulate_packing as simulate_packing_finest with:
+    priority: 1
+    wildcard_constraints:
+        d_um=re.escape(FINEST_D_UM),
+
+
+ruleorder: simulate_packing_finest > simulate_packing
