@@ -8,7 +8,9 @@ rerun-incomplete: true
 show-failed-logs: true
 set-threads:
   - simulate_packing=1
+  - simulate_packing_finest=1   # the same rule for the finest size (simulate.smk)
   - analyse_packing=1
 set-resources:
   - simulate_packing:mem_mb=2000
+  - simulate_packing_finest:mem_mb=2000
   - analyse_packing:mem_mb=1000

@@ -17,10 +17,13 @@ default-resources:
   - runtime=30
 set-threads:
   - simulate_packing=4
+  - simulate_packing_finest=4   # the same rule for the finest size (simulate.smk)
   - analyse_packing=1
 set-resources:
   # Fine particles need many more (smaller) steps: 1 µm runs are the long ones.
   - simulate_packing:mem_mb=4000
   - simulate_packing:runtime=2880
+  - simulate_packing_finest:mem_mb=4000
+  - simulate_packing_finest:runtime=2880
   - analyse_packing:mem_mb=2000
   - analyse_packing:runtime=30

@@ -36,7 +36,8 @@ rule simulate_packing:
 # of a seed's CPU time), and Snakemake starts ready jobs of equal priority in no particular
 # order: a fine run started last leaves the other cores idle at the end of a study. Priority
 # is a property of a rule, so the finest size gets the same rule under another name, with a
-# higher priority, and ruleorder prefers it where both match.
+# higher priority, and ruleorder prefers it where both match. The profiles set its threads
+# and resources beside simulate_packing's (profiles/*/config.yaml): keep them equal.
 FINEST_D_UM = min((row[1] for row in studylib.run_grid(STUDY)), key=float)
 
 
