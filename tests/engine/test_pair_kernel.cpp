@@ -22,21 +22,26 @@ struct Case {
 Case random_pairs(int pairs, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // Three draws in a fixed order (the order of a constructor's arguments is unspecified).
+  const auto draw = [&] {
+    const double x = u(rng), y = u(rng), z = u(rng);
+    return Vec3(x, y, z);
+  };
   Case c;
   for (int k = 0; k < pairs; ++k) {
     const double ra = 0.5e-6 * (1.0 + 0.2 * u(rng)), rb = 0.5e-6 * (1.0 + 0.2 * u(rng));
-    Vec3 dir(u(rng), u(rng), u(rng));
+    Vec3 dir = draw();
     dir.normalize();
     const double gap = (k % 3 == 0 ? 1.5e-6 : 1e-8) * (0.2 + u(rng));  // some apart, most touching
     const Vec3 xa(1e-5 * k, 0.0, 5e-6);
-    const auto vel = [&] { return Vec3(u(rng), u(rng), u(rng)) * 1e-2; };
+    const auto vel = [&]() -> Vec3 { return draw() * 1e-2; };  // a Vec3, not an expression on a temporary
     c.p.add(xa, ra, 2500.0, vel(), vel() * 1e5);
     c.p.add(xa - (ra + rb + gap) * dir, rb, 2500.0, vel(), vel() * 1e5);
     c.list.i.push_back(2 * k);
     c.list.j.push_back(2 * k + 1);
     c.list.shift_x.push_back(0.0);
     c.list.shift_y.push_back(0.0);
-    const Vec3 xi = Vec3(u(rng), u(rng), u(rng)) * 1e-10;
+    const Vec3 xi = draw() * 1e-10;
     c.list.history.push_back(k % 4 == 0 ? Vec3(Vec3::Zero()) : xi);
   }
   c.list.dashpot_coefficient.assign(c.list.size(), 0.0);
