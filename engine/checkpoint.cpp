@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -179,7 +180,26 @@ std::string first_difference(const std::string& a, const std::string& b) {
 }
 
 volatile std::sig_atomic_t g_interrupt = 0;
-extern "C" void on_interrupt(int signal) { g_interrupt = signal; }
+volatile std::sig_atomic_t g_interrupt_at_s = 0;  // CLOCK_MONOTONIC seconds of the first signal
+
+// One request to stop often arrives twice: timeout(1) signals its child and then its whole
+// process group, which holds the child again; a shell or scheduler may do the same. So a
+// repeat within about a second is the same request and is ignored; a later one (a user who
+// will not wait for the checkpoint) ends the process at once, with the signal's default action.
+// Only async-signal-safe calls here: clock_gettime, signal, raise.
+extern "C" void on_interrupt(int signal) {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  const auto now_s = static_cast<std::sig_atomic_t>(now.tv_sec);
+  if (g_interrupt == 0) {
+    g_interrupt_at_s = now_s;
+    g_interrupt = signal;
+    return;
+  }
+  if (now_s - g_interrupt_at_s <= 1) return;
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
 
 }  // namespace
 
@@ -490,7 +510,7 @@ void install_interrupt_handlers() {
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;  // a second signal takes the default action (terminate)
+  sa.sa_flags = 0;  // not SA_RESETHAND: a repeat of the same request must not kill (above)
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 }

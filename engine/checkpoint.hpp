@@ -59,8 +59,9 @@ class RunInterrupted : public std::runtime_error {
   int signal_;
 };
 
-// SIGINT and SIGTERM set a flag (the handler does nothing else); a second one of either
-// terminates the process at once (SA_RESETHAND).
+// SIGINT and SIGTERM set a flag (the handler does nothing else); a repeat within about a
+// second is the same request delivered twice (timeout(1) does that) and is ignored; one after
+// that terminates the process at once, without a checkpoint.
 void install_interrupt_handlers();
 int pending_interrupt();  // the signal received, or 0
 

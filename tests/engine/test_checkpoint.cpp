@@ -1,16 +1,20 @@
 // Checkpoints in the library: a run restored from a checkpoint gives the same bits as one
 // that never stopped (state, time series, snapshots, summary), with 1 or 2 threads; a
 // checkpoint of another scene or build, or a damaged one, is refused naming the file; a
-// failed write leaves the previous checkpoint intact.
+// failed write leaves the previous checkpoint intact. The interrupt handler: a repeated signal
+// within a second is one request, a later one kills.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/stat.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <thread>
 
 #include "checkpoint.hpp"
 #include "initial_state.hpp"
@@ -241,6 +245,34 @@ TEST(Checkpoint, FailedWriteLeavesThePreviousOneIntact) {
   write_checkpoint(path, sim);
   EXPECT_EQ(read_checkpoint(path, s).state_hash(), sim.state_hash());
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
+// Each in a child process (death-test style "threadsafe": a fresh exec, no inherited state).
+// Raise() delivers at once, so the repeat really arrives after the first signal was handled.
+TEST(InterruptHandlerDeathTest, TheSameSignalTwiceAtOnceIsOneRequest) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        install_interrupt_handlers();
+        std::raise(SIGTERM);
+        std::raise(SIGTERM);  // as timeout(1) sends it: to the child, then to its group
+        std::raise(SIGINT);
+        std::exit(pending_interrupt() == SIGTERM ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
+TEST(InterruptHandlerDeathTest, ASignalSecondsAfterTheFirstKillsAtOnce) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        install_interrupt_handlers();
+        std::raise(SIGINT);
+        std::this_thread::sleep_for(std::chrono::milliseconds(2100));
+        std::raise(SIGINT);
+        std::exit(0);
+      },
+      ::testing::KilledBySignal(SIGINT), "");
 }
 
 }  // namespace

@@ -175,6 +175,29 @@ TEST(CheckpointKill, SigtermWritesACheckpointExits4AndResumes) {
   EXPECT_FALSE(fs::exists(out + ".ckpt"));
 }
 
+// timeout(1) sends SIGTERM to its child and then to its process group, which holds the child:
+// two signals close together. They are one request (checkpoint, exit 4), not an impatient
+// second one (which would kill without a checkpoint). test_checkpoint checks the handler
+// itself deterministically; this is the executable end to end.
+TEST(CheckpointKill, TheSameSignalTwiceAtOnceIsOneRequest) {
+  const std::string out = dir() + "/terminated_twice.h5";
+  remove_outputs(out);
+  const pid_t pid = spawn(run_args(out, false));
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for_file(out + ".ckpt", pid));
+  fs::remove(out + ".ckpt");  // the one left must be the signal's
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  // 3 ms later: by then the first has been handled and the checkpoint is being written (a
+  // few ms for these 128 spheres), when a handler that kills on the second signal loses it.
+  std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  kill(pid, SIGTERM);  // may find the process already ended: then it proves nothing, harmlessly
+  ASSERT_EQ(wait_for(pid), 4);
+  EXPECT_TRUE(fs::exists(out + ".ckpt"));
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_EQ(run_to_end(run_args(out, true)), 0);
+  EXPECT_EQ(state_hash_of(out), reference().hash);
+}
+
 // 0.003 s (5 500 steps): two threads are up to 20 times slower than one on a loaded two-core
 // machine. (Test_checkpoint and test_determinism check the same on a dense, contact-rich bed.)
 TEST(CheckpointKill, TwoThreadsGiveTheSameHashAsOne) {

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The paper-faithful (explicit) 1 µm packing, the reference issue 5's 1 µm target is measured
+# against, and its implicit counterpart on the same scene: resumable, one run per call.
+#
+#   bench/reference_1um.sh MODE SEED [OUTDIR]     MODE: explicit | implicit
+#
+# Why a script and not a study: an explicit 1 µm packing takes hours (the dashpot binds the
+# step; 2.56e8 steps of 2.5e-11 s), longer than one working session, and a checkpoint is
+# refused by any other build of packsim (checkpoint.hpp: the executable's bytes are part of
+# its identity). The workflow rebuilds build/ at every commit, so these runs use a pinned copy
+# of the engine, $PACKSIM (default OUTDIR/bin/packsim, copied from build/engine/packsim on the
+# first call), and `--resume`: kill one with a single SIGTERM (exit 4, checkpoint written; or
+# lose at most run.checkpoint_interval_wall_s), call again with the same arguments, and it
+# continues bit for bit.
+#
+# The scene: scenes/paper.yaml at d = 1 µm, N = 369 in a 6 d box (the paper's particles per
+# unit floor area, 1024 / (10 d)^2, hence its column height and bed depth; 6 d is the
+# narrowest box wider than twice the neighbour reach, 2.83 d at 1 µm). The explicit step is
+# 2.5e-11 s: the paper's 1e-10 s and 5e-11 s are unstable in our 1 µm beds (engine/README.md,
+# issue 5's notes), 2.5e-11 s ran a settled bed cleanly. The implicit counterpart is
+# table2_recommended's setting at 1 µm (implicit dashpot, conjugate gradients, factor 0.2).
+# Then packstat reads the packing with table2_recommended's analysis settings.
+set -euo pipefail
+
+usage() { sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+[[ $# -ge 2 && $# -le 3 ]] || usage
+mode=$1 seed=$2
+outdir=${3:-/work/ref1um}
+root=$(cd "$(dirname "$0")/.." && pwd)
+[[ $seed =~ ^[0-9]+$ ]] || { echo "reference_1um.sh: SEED must be a positive integer, got '$seed'" >&2; exit 2; }
+
+case $mode in
+  explicit) mode_set=(--set integrator.scheme=explicit --set time_step.value_s=2.5e-11) ;;
+  implicit) mode_set=(--set integrator.scheme=implicit_dashpot
+                      --set integrator.dashpot_solver=conjugate_gradient
+                      --set time_step.safety_factor=0.2) ;;
+  *) echo "reference_1um.sh: MODE must be explicit or implicit, got '$mode'" >&2; exit 2 ;;
+esac
+
+packsim=${PACKSIM:-$outdir/bin/packsim}
+if [[ ! -x $packsim ]]; then
+  mkdir -p "$(dirname "$packsim")"
+  cp "$root/build/engine/packsim" "$packsim"
+fi
+packstat=${PACKSTAT:-$root/build/analysis/packstat}
+
+run_dir=$outdir/$mode/seed~$seed
+mkdir -p "$run_dir"
+out=$run_dir/packing.h5
+if [[ ! -f $out ]]; then
+  "$packsim" run "$root/scenes/paper.yaml" -o "$out" \
+    --set particles.diameter_m=1e-6 --set particles.count=369 --set box.width_diameters=6 \
+    --set run.seed="$seed" "${mode_set[@]}" --resume 2>>"$run_dir/packsim.log"
+fi
+"$packstat" "$out" -o "$run_dir/stats" --sample slab --floor-margin-d 2 --surface-margin-d 2 \
+  --contact-separation 1.005 >"$run_dir/packstat.log" 2>&1
+echo "reference_1um.sh: $mode seed $seed done: $run_dir/stats/"
