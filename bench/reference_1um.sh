@@ -20,6 +20,7 @@
 # issue 5's notes), 2.5e-11 s ran a settled bed cleanly. The implicit counterpart is
 # table2_recommended's setting at 1 µm (implicit dashpot, conjugate gradients, factor 0.2).
 # Then packstat reads the packing with table2_recommended's analysis settings.
+# Compare the two modes: bench/compare_reference_1um.py [OUTDIR].
 set -euo pipefail
 
 usage() { sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
@@ -44,7 +45,9 @@ if [[ ! -x $packsim ]]; then
 fi
 packstat=${PACKSTAT:-$root/build/analysis/packstat}
 
-run_dir=$outdir/$mode/seed~$seed
+# The trade-off study's layout, so that bench/compare_reference_1um.py compares the two modes
+# with the study's own definitions (workflow/scripts/tradeofflib.py).
+run_dir=$outdir/variant~$mode/d_um~1/seed~$seed
 mkdir -p "$run_dir"
 out=$run_dir/packing.h5
 if [[ ! -f $out ]]; then
@@ -52,6 +55,7 @@ if [[ ! -f $out ]]; then
     --set particles.diameter_m=1e-6 --set particles.count=369 --set box.width_diameters=6 \
     --set run.seed="$seed" "${mode_set[@]}" --resume 2>>"$run_dir/packsim.log"
 fi
-"$packstat" "$out" -o "$run_dir/stats" --sample slab --floor-margin-d 2 --surface-margin-d 2 \
+rm -rf "$run_dir/analysis"
+"$packstat" "$out" -o "$run_dir/analysis" --sample slab --floor-margin-d 2 --surface-margin-d 2 \
   --contact-separation 1.005 >"$run_dir/packstat.log" 2>&1
-echo "reference_1um.sh: $mode seed $seed done: $run_dir/stats/"
+echo "reference_1um.sh: $mode seed $seed done: $run_dir/analysis/"

@@ -1,6 +1,7 @@
 // Random sequential insertion of the initial column (see initial_state.hpp).
 #include "initial_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -11,6 +12,15 @@ namespace packsim {
 double column_height_m(const Scene& s) {
   const double d = s.diameter_m, L = s.width_diameters * d;
   return static_cast<double>(s.count) * (M_PI / 6.0) * d * d * d / ((1.0 - s.initial_porosity) * L * L);
+}
+
+double earliest_rest_time_s(const Scene& s) {
+  if (!s.gravity || !(s.gravity_m_s2 > 0.0)) return 0.0;
+  constexpr double kRandomClosePorosity = 0.36;
+  const double H = column_height_m(s);
+  const double bed = H * (1.0 - s.initial_porosity) / (1.0 - kRandomClosePorosity);
+  const double fall = std::max(0.0, H - bed - s.diameter_m);  // top centre H − R onto bed + R
+  return std::sqrt(2.0 * fall / s.gravity_m_s2) + s.window_s.value_or(0.0);
 }
 
 Particles initial_column(const Scene& s) {

@@ -8,6 +8,14 @@ namespace packsim {
 // Column height H = N (π/6) d³ / ((1 − ε) L²): the column [0, H] × L² has porosity ε.
 double column_height_m(const Scene& scene);
 
+// An estimate of the earliest simulated time at which the run can be at rest (s): the top of
+// the column falls freely onto the densest bed it could form (porosity 0.36, random close
+// packing), and then one at-rest window (end.window_s) must pass. 0 without gravity. For the
+// progress line's "time left"; not a strict bound (van der Waals may pull a sphere down a
+// little faster than g), but settling runs take longer: 1000 µm 0.18 s against 0.45 s
+// measured, 1 µm 5.7 ms against 6.4 ms.
+double earliest_rest_time_s(const Scene& resolved_scene);
+
 // Random sequential insertion of centres in [0, L)² × [R, H − R], each checked against all
 // placed ones with the minimum image in x and y. Reproducible from scene.seed.
 // Throws SceneError when the porosity leaves no room (too many rejected tries).

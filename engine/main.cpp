@@ -113,9 +113,10 @@ std::string duration(double s) {
 void print_progress(const packsim::ProgressInfo& p) {
   std::fprintf(stderr,
                "packsim: t = %.4g s of %.4g, %lld steps, %.3g steps/s, %.3g particle-steps/s, "
-               "KE = %.3e J, at-rest: displacement %.3g x tol, speed %.3g x tol, <= %s left\n",
+               "KE = %.3e J, at-rest: displacement %.3g x tol, speed %.3g x tol, left: %s<= %s (time cap)\n",
                p.time_s, p.max_time_s, static_cast<long long>(p.steps), p.steps_per_s,
                p.particle_steps_per_s, p.kinetic_energy_j, p.displacement_ratio, p.speed_ratio,
+               p.min_eta_s > 0.0 ? (">= " + duration(p.min_eta_s) + " (column's fall + one window), ").c_str() : "",
                duration(p.eta_s).c_str());
 }
 

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "dashpot_implicit.hpp"
+#include "initial_state.hpp"
 #include "integrator.hpp"
 #include "resolve.hpp"
 #include "stability.hpp"
@@ -192,6 +193,7 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
   if (!loop_.started) loop_.first_step = steps_;
   const std::int64_t max_steps = loop_.first_step + std::max<std::int64_t>(
       1, static_cast<std::int64_t>(std::ceil(scene_.max_time_s / dt_ - 1e-9)));
+  const double earliest_rest_s = earliest_rest_time_s(scene_);
   const auto& snap_times = scene_.snapshot_times_s;
   std::size_t& next_snap = loop_.next_snap;
   auto take_snapshots = [&] {
@@ -262,7 +264,8 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
         const double rate = static_cast<double>(steps_ - segment_first_step) / wall;
         progress({time_s(), scene_.max_time_s, wall, steps_, rate, rate * static_cast<double>(p_.size()),
                   kinetic_energy_j(), disp_ratio, max_speed_m_s() / speed_tol,
-                  static_cast<double>(max_steps - steps_) / rate});
+                  static_cast<double>(max_steps - steps_) / rate,
+                  std::max(0.0, (earliest_rest_s - time_s()) / dt_) / rate});
       }
     }
     if (at_boundary) {

@@ -53,6 +53,7 @@ struct ProgressInfo {
   double displacement_ratio;  // last window's max displacement / tolerance (< 1 needed)
   double speed_ratio;         // current max speed / tolerance (< 1 needed)
   double eta_s;               // wall time left to end.max_time_s at the current rate (upper bound)
+  double min_eta_s;           // wall time left to earliest_rest_time_s at that rate (0 once past)
 };
 
 struct RunSummary {

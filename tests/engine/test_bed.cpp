@@ -1,4 +1,5 @@
-// The paper's coarse bed: 1024 spheres of 1000 µm settle to a porosity in [0.36, 0.42].
+// The paper's coarse bed: 1024 spheres of 1000 µm settle to a porosity in [0.36, 0.42],
+// later than the progress line's estimate of the earliest rest time.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,6 +33,21 @@ TEST(Bed, CoarseBedSettlesToRandomPackingPorosity) {
               1e9 / r.particle_steps_per_s);
   EXPECT_GE(porosity, 0.36);
   EXPECT_LE(porosity, 0.42);
+  // The progress line's "least time left" is meant as an underestimate of the settling time.
+  const double earliest = earliest_rest_time_s(s);
+  EXPECT_GT(earliest, 0.05);  // the 5 sqrt(d/g) = 0.050 s window alone
+  EXPECT_LT(earliest, r.simulated_time_s);
+}
+
+TEST(Bed, EarliestRestTimeIsTheColumnsFallPlusOneWindow) {
+  Scene s = load_scene(std::string(PACKSIM_SOURCE_DIR) + "/scenes/paper.yaml", {});
+  resolve_scene(s);
+  // H = 1024 (π/6) d / (0.06 · 100) = 89.36 d; densest bed 89.36 · 0.06 / 0.64 = 8.38 d;
+  // fall 89.36 − 8.38 − 1 = 79.98 d = 0.07998 m: sqrt(2 · 0.07998 / 9.81) = 0.12770 s,
+  // + window 5 sqrt(1e-3 / 9.81) = 0.05048 s.
+  EXPECT_NEAR(earliest_rest_time_s(s), 0.12770 + 0.05048, 2e-4);
+  s.gravity = false;
+  EXPECT_EQ(earliest_rest_time_s(s), 0.0);
 }
 
 }  // namespace
