@@ -15,9 +15,14 @@ default-resources:
   - slurm_partition=CHANGE_ME
   - mem_mb=1000
   - runtime=30
+# One thread a run: a study is many independent runs, and at the paper's N = 1024 a second
+# thread did not pay on the machine we measured (bench/run_bench.sh, engine/README.md "Speed":
+# 1000 µm 77.0 ns per particle-step on 1 thread, 142.8 on 2; 1 µm 268.5 and 295.6), so more
+# cores per run would only hold cores other runs could use. For N >= 8192 try 2 (68.2 against
+# 77.0 at 1000 µm, 292.8 against 405.2 at 1 µm), after a `packsim bench` on your nodes.
 set-threads:
-  - simulate_packing=4
-  - simulate_packing_finest=4   # the same rule for the finest size (simulate.smk)
+  - simulate_packing=1
+  - simulate_packing_finest=1   # the same rule for the finest size (simulate.smk)
   - analyse_packing=1
 set-resources:
   # Fine particles need many more (smaller) steps: 1 µm runs are the long ones.
