@@ -121,6 +121,13 @@ bool wait_for_file(const std::string& path, pid_t pid) {
   return true;
 }
 
+// A fresh run of `out`, returned once its first periodic checkpoint exists (-1 if none came).
+pid_t start_until_first_checkpoint(const std::string& out) {
+  remove_outputs(out);
+  const pid_t pid = spawn(run_args(out, false));
+  return pid > 0 && wait_for_file(out + ".ckpt", pid) ? pid : -1;
+}
+
 TEST(CheckpointKill, SigkillAtARandomTimeThenResumeGivesTheSameHash) {
   const ReferenceRun& ref = reference();
   ASSERT_EQ(ref.hash.size(), 16u) << ref.hash;
@@ -155,10 +162,8 @@ TEST(CheckpointKill, SigtermWritesACheckpointExits4AndResumes) {
   const ReferenceRun& ref = reference();
   ASSERT_EQ(ref.hash.size(), 16u) << ref.hash;
   const std::string out = dir() + "/terminated.h5";
-  remove_outputs(out);
-  const pid_t pid = spawn(run_args(out, false));
-  ASSERT_GT(pid, 0);
-  ASSERT_TRUE(wait_for_file(out + ".ckpt", pid));
+  const pid_t pid = start_until_first_checkpoint(out);
+  ASSERT_GT(pid, 0) << "no checkpoint appeared";
   fs::remove(out + ".ckpt");  // the one left must be the signal's
   ASSERT_EQ(kill(pid, SIGTERM), 0);
   ASSERT_EQ(wait_for(pid), 4);
@@ -181,10 +186,8 @@ TEST(CheckpointKill, SigtermWritesACheckpointExits4AndResumes) {
 // itself deterministically; this is the executable end to end.
 TEST(CheckpointKill, TheSameSignalTwiceAtOnceIsOneRequest) {
   const std::string out = dir() + "/terminated_twice.h5";
-  remove_outputs(out);
-  const pid_t pid = spawn(run_args(out, false));
-  ASSERT_GT(pid, 0);
-  ASSERT_TRUE(wait_for_file(out + ".ckpt", pid));
+  const pid_t pid = start_until_first_checkpoint(out);
+  ASSERT_GT(pid, 0) << "no checkpoint appeared";
   fs::remove(out + ".ckpt");  // the one left must be the signal's
   ASSERT_EQ(kill(pid, SIGTERM), 0);
   // 3 ms later: by then the first has been handled and the checkpoint is being written (a
