@@ -239,8 +239,14 @@ struct CheckpointAccess {
       write_dataset(g.id, "contact_normal", l.contact_normal);
       write_dataset(g.id, "far_start", l.far_start);
       write_dataset(g.id, "far_j", l.far_j);
-      write_dataset(g.id, "far_shift_x", l.far_shift_x);
-      write_dataset(g.id, "far_shift_y", l.far_shift_y);
+      // The far shifts as metres (the documented layout), decoded from their image codes.
+      std::vector<double> far_sx(l.far_j.size()), far_sy(l.far_j.size());
+      for (std::size_t q = 0; q < l.far_j.size(); ++q) {
+        far_sx[q] = l.far_shift_x(q);
+        far_sy[q] = l.far_shift_y(q);
+      }
+      write_dataset(g.id, "far_shift_x", far_sx);
+      write_dataset(g.id, "far_shift_y", far_sy);
       write_attr(g.id, "reach_m", l.reach_m);
       write_attr(g.id, "builds", l.builds);
     }
@@ -329,8 +335,20 @@ struct CheckpointAccess {
       l.far_start = get_ints(g.id, "/pairs", "far_start", n + 1);
       const hsize_t mf = rows_of(g.id, "/pairs", "far_j");
       l.far_j = get_ints(g.id, "/pairs", "far_j", mf);
-      l.far_shift_x = get_doubles(g.id, "/pairs", "far_shift_x", mf);
-      l.far_shift_y = get_doubles(g.id, "/pairs", "far_shift_y", mf);
+      {
+        const auto far_sx = get_doubles(g.id, "/pairs", "far_shift_x", mf);
+        const auto far_sy = get_doubles(g.id, "/pairs", "far_shift_y", mf);
+        l.box_m = scene.width_diameters * scene.diameter_m;  // as Simulation's box_
+        const double L = l.box_m;
+        const auto image_of = [L](double shift) { return shift == L ? -1 : shift == -L ? 1 : shift == 0.0 ? 0 : 2; };
+        l.far_image.resize(mf);
+        for (hsize_t q = 0; q < mf; ++q) {
+          const int kx = image_of(far_sx[q]), ky = image_of(far_sy[q]);
+          if (kx == 2 || ky == 2)
+            fail("/pairs/far_shift_x or far_shift_y: entry " + std::to_string(q) + " is not -L, 0 or L");
+          l.far_image[q] = PairList::far_image_code(kx, ky);
+        }
+      }
       l.reach_m = attr_double(g.id, "/pairs", "reach_m");
       l.builds = attr_int(g.id, "/pairs", "builds");
       const auto in = [](std::int64_t v, std::int64_t lo, std::int64_t hi) { return v >= lo && v < hi; };

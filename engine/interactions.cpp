@@ -225,13 +225,14 @@ struct FarBlock {
 inline void far_block(const PairList& list, const Vec3* x, const double* R, std::int32_t a, std::int32_t q0,
                       int len, const VanDerWaals& vdw, FarBlock& blk) {
   const std::int32_t* nb = list.far_j.data();
-  const double* shx = list.far_shift_x.data();
-  const double* shy = list.far_shift_y.data();
+  const std::uint8_t* image = list.far_image.data();
+  const std::array<double, 3> shift = list.far_shifts();
   const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
   for (int t = 0; t < len; ++t) {
     const std::int32_t b = nb[q0 + t];
-    blk.rx[t] = xa - x[b].x() + shx[q0 + t];
-    blk.ry[t] = ya - x[b].y() + shy[q0 + t];
+    const unsigned code = image[q0 + t];
+    blk.rx[t] = xa - x[b].x() + shift[code % 3];
+    blk.ry[t] = ya - x[b].y() + shift[code / 3];
     blk.rz[t] = za - x[b].z();
     blk.rb[t] = R[b];
   }

@@ -74,11 +74,10 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
   sx.reserve(list.i.size() + n);
   sy.reserve(list.i.size() + n);
   std::vector<std::int32_t> far_start(n + 1, 0), far_j;
-  std::vector<double> far_sx, far_sy;
+  std::vector<std::uint8_t> far_image;
   far_j.reserve(list.far_j.size() + n);
-  far_sx.reserve(list.far_j.size() + n);
-  far_sy.reserve(list.far_j.size() + n);
-  struct Candidate { std::int32_t j; double sx, sy; };
+  far_image.reserve(list.far_j.size() + n);
+  struct Candidate { std::int32_t j; double sx, sy; std::uint8_t image; };
   std::vector<Candidate> near, far;
   const double reach2 = reach * reach;
   for (std::size_t a = 0; a < n; ++a) {
@@ -98,15 +97,17 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
             // (b, a) gives exactly the negated r and shift (round is odd), so both directions
             // classify a pair alike.
             const Vec3 r = xa - p.position[b];
-            const double shx = -L * std::round(r.x() / L), shy = -L * std::round(r.y() / L);
+            const double kx = std::round(r.x() / L), ky = std::round(r.y() / L);  // −1, 0 or 1
+            const double shx = -L * kx, shy = -L * ky;
             const double dx = r.x() + shx, dy = r.y() + shy, dz = r.z();
             const double d2 = dx * dx + dy * dy + dz * dz;
             if (!(d2 < reach2)) continue;
             const double touch = p.radius[a] + p.radius[b] + skin;
             if (d2 < touch * touch) {
-              if (b > static_cast<std::int32_t>(a)) near.push_back({b, shx, shy});
+              if (b > static_cast<std::int32_t>(a)) near.push_back({b, shx, shy, 0});
             } else if (list_far) {
-              far.push_back({b, shx, shy});
+              far.push_back({b, shx, shy,
+                             PairList::far_image_code(static_cast<int>(kx), static_cast<int>(ky))});
             }
           }
         }
@@ -121,15 +122,14 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
     }
     for (const Candidate& f : far) {
       far_j.push_back(f.j);
-      far_sx.push_back(f.sx);
-      far_sy.push_back(f.sy);
+      far_image.push_back(f.image);
     }
     far_start[a + 1] = static_cast<std::int32_t>(far_j.size());
   }
   list.far_start.swap(far_start);
   list.far_j.swap(far_j);
-  list.far_shift_x.swap(far_sx);
-  list.far_shift_y.swap(far_sy);
+  list.far_image.swap(far_image);
+  list.box_m = L;
 
   std::vector<Vec3> history;
   carry_history(list.i, list.j, list.history, ni, nj, history);

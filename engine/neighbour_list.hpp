@@ -18,6 +18,7 @@
 // history (the tangential displacement ξ_s) lives with the near pair and is carried to the new
 // list by (i, j) key (contact_history.hpp): rebuilds and wraps keep it.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -41,13 +42,23 @@ struct PairList {
   std::vector<Vec3> contact_normal;
 
   // Far pairs (van der Waals only): particle p's are far_j[far_start[p] .. far_start[p+1]),
-  // sorted by index, with the shift to add to (x_p − x_j), m.
+  // sorted by index. The shift to add to (x_p − x_j) is one of −L, 0, L per axis, so it is
+  // kept as a one-byte image code (far_shift_x/y(q) decode it): at 1 µm the far list is ~45
+  // entries a particle and most of what a step reads, and two doubles made it 4 times larger.
   std::vector<std::int32_t> far_start, far_j;
-  std::vector<double> far_shift_x, far_shift_y;
+  std::vector<std::uint8_t> far_image;  // (k_x + 1) + 3 (k_y + 1), shift = −k L, k = round(r/L)
+  double box_m = 0.0;                   // L, m (the far shifts' unit)
 
   std::vector<Vec3> reference_position;  // positions at the build (displacement check)
   double reach_m = 0.0;
   std::int64_t builds = 0;
+
+  // The shifts of far entry q, m: exactly the −L round(r/L) the build computed, but for the
+  // sign of a zero (which no sum x_p − x_j + shift can tell apart: x − x is +0).
+  std::array<double, 3> far_shifts() const { return {box_m, 0.0, -box_m}; }
+  double far_shift_x(std::size_t q) const { return far_shifts()[far_image[q] % 3]; }
+  double far_shift_y(std::size_t q) const { return far_shifts()[far_image[q] / 3]; }
+  static std::uint8_t far_image_code(int kx, int ky) { return static_cast<std::uint8_t>((kx + 1) + 3 * (ky + 1)); }
 
   std::size_t size() const { return i.size(); }            // near pairs
   std::size_t far_size() const { return far_j.size() / 2; }  // far pairs (each listed twice)

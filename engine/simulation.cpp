@@ -323,7 +323,7 @@ Diagnostics Simulation::diagnostics() const {
     for (std::size_t a = 0; a < n; ++a) {
       for (std::int32_t q = list_.far_start[a]; q < list_.far_start[a + 1]; ++q) {
         const ContactGeometry g = pair_geometry(p_, v, w, static_cast<std::int32_t>(a), list_.far_j[q],
-                                                list_.far_shift_x[q], list_.far_shift_y[q]);
+                                                list_.far_shift_x(q), list_.far_shift_y(q));
         if (g.gap_m > laws_.vdw.cutoff_gap_m) continue;
         const Vec3 f = -laws_.vdw.pair(g.radius_i_m, g.radius_j_m, g.gap_m) * g.normal;
         vnet[a] += f;

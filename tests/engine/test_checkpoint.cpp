@@ -7,6 +7,7 @@
 #include <hdf5.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -104,6 +105,34 @@ TEST(Checkpoint, ResumedRunGivesTheSameBits) {
     EXPECT_EQ(ref.summary.list_builds, sb.list_builds);  // rebuilt at the same steps
     EXPECT_EQ(ref.summary.last_window_displacement_d, sb.last_window_displacement_d);
   }
+}
+
+// At 1 µm most listed pairs are far ones, many across the periodic faces: their list (kept
+// with one-byte shift codes, stored as metres) must come back exactly, and the run with it.
+TEST(Checkpoint, AFineBedsFarPairsComeBackExactly) {
+  const Scene s = testing::resolved_scene(
+      "particles: {diameter_m: 1.0e-6, count: 300}\nbox: {width_diameters: 6}\n"
+      "initial: {porosity: 0.7}\nend: {max_time_s: 5.0e-8}\n",
+      {});
+  const std::string path = temp("fine.ckpt");
+  PairList at_checkpoint;
+  Simulation a(s, initial_column(s));
+  a.run({}, [&](const Simulation& sim) {
+    if (sim.steps() != 4000) return;
+    write_checkpoint(path, sim);
+    at_checkpoint = sim.pairs();
+  });
+  Simulation b = read_checkpoint(path, s);
+  ASSERT_GT(at_checkpoint.far_size(), 5000u);
+  EXPECT_EQ(b.pairs().far_start, at_checkpoint.far_start);
+  EXPECT_EQ(b.pairs().far_j, at_checkpoint.far_j);
+  EXPECT_EQ(b.pairs().far_image, at_checkpoint.far_image);
+  EXPECT_EQ(b.pairs().box_m, at_checkpoint.box_m);
+  const auto& image = at_checkpoint.far_image;
+  EXPECT_LT(std::count(image.begin(), image.end(), PairList::far_image_code(0, 0)),
+            static_cast<std::ptrdiff_t>(image.size()));  // some entries cross a face
+  b.run();  // the remaining ≈ 5 000 steps on those lists: the same bits as the unbroken run
+  EXPECT_EQ(b.state_hash(), a.state_hash());
 }
 
 // The force sums have a fixed order (engine/README.md), so a checkpoint written with one

@@ -62,6 +62,29 @@ TEST(NeighbourList, NearAndFarPairsAreExactlyThePairsWithinReach) {
   EXPECT_GT(n_far / 2, 3 * n_near) << n_near << " near, " << n_far / 2 << " far pairs";
 }
 
+// Far shifts are kept as one-byte image codes: decoded, each is the −L round(r/L) the build
+// computed from the wrapped positions, and the column has pairs across both periodic faces.
+TEST(NeighbourList, FarShiftsDecodeToTheMinimumImage) {
+  const Scene s = dense_fine_scene();
+  Simulation sim(s, initial_column(s));
+  const Particles& p = sim.particles();
+  const PairList& l = sim.pairs();
+  const double L = s.width_diameters * s.diameter_m;
+  ASSERT_EQ(l.box_m, L);
+  ASSERT_EQ(l.far_image.size(), l.far_j.size());
+  int across_x = 0, across_y = 0;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (std::int32_t q = l.far_start[a]; q < l.far_start[a + 1]; ++q) {
+      const Vec3 r = p.position[a] - p.position[l.far_j[q]];
+      EXPECT_EQ(l.far_shift_x(q), -L * std::round(r.x() / L)) << a << " " << l.far_j[q];
+      EXPECT_EQ(l.far_shift_y(q), -L * std::round(r.y() / L)) << a << " " << l.far_j[q];
+      across_x += l.far_shift_x(q) != 0.0;
+      across_y += l.far_shift_y(q) != 0.0;
+    }
+  EXPECT_GT(across_x, 100);
+  EXPECT_GT(across_y, 100);
+}
+
 TEST(NeighbourList, SplitListsGiveTheBruteForceVanDerWaalsSum) {
   const Scene s = dense_fine_scene();
   Simulation sim(s, initial_column(s));  // forces evaluated at construction: no contact yet
