@@ -221,18 +221,18 @@ struct FarBlock {
   alignas(64) double rx[kFarBlock], ry[kFarBlock], rz[kFarBlock], rb[kFarBlock], m[kFarBlock];
 };
 
-// Gathers list entries q0 .. q0 + len of particle a into `blk` and evaluates them.
-inline void far_block(const PairList& list, const Vec3* x, const double* R, std::int32_t a, std::int32_t q0,
-                      int len, const VanDerWaals& vdw, FarBlock& blk) {
+// Gathers list entries q0 .. q0 + len of particle a into `blk` and evaluates them; `shift`
+// is the list's far_shift_table().
+inline void far_block(const PairList& list, const PairList::FarShift* shift, const Vec3* x, const double* R,
+                      std::int32_t a, std::int32_t q0, int len, const VanDerWaals& vdw, FarBlock& blk) {
   const std::int32_t* nb = list.far_j.data();
   const std::uint8_t* image = list.far_image.data();
-  const std::array<double, 3> shift = list.far_shifts();
   const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
   for (int t = 0; t < len; ++t) {
     const std::int32_t b = nb[q0 + t];
-    const unsigned code = image[q0 + t];
-    blk.rx[t] = xa - x[b].x() + shift[code % 3];
-    blk.ry[t] = ya - x[b].y() + shift[code / 3];
+    const PairList::FarShift& sh = shift[image[q0 + t]];
+    blk.rx[t] = xa - x[b].x() + sh.x;
+    blk.ry[t] = ya - x[b].y() + sh.y;
     blk.rz[t] = za - x[b].z();
     blk.rb[t] = R[b];
   }
@@ -260,6 +260,7 @@ void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Part
   const std::int32_t* nb = list.far_j.data();
   const std::int32_t n = static_cast<std::int32_t>(p.size());
   Vec3* force = p.force.data();
+  const auto shift = list.far_shift_table();
   if (threads == 1) {
     sums.assign(p.size(), Vec3::Zero());
     FarBlock blk;
@@ -268,7 +269,7 @@ void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Part
       const std::int32_t first = static_cast<std::int32_t>(std::upper_bound(nb + start[a], nb + start[a + 1], a) - nb);
       for (std::int32_t q0 = first; q0 < start[a + 1]; q0 += kFarBlock) {
         const int len = std::min<std::int32_t>(kFarBlock, start[a + 1] - q0);
-        far_block(list, x, R, a, q0, len, vdw, blk);
+        far_block(list, shift.data(), x, R, a, q0, len, vdw, blk);
         for (int t = 0; t < len; ++t) {
           const double gx = blk.m[t] * blk.rx[t], gy = blk.m[t] * blk.ry[t], gz = blk.m[t] * blk.rz[t];
           fx -= gx;
@@ -290,7 +291,7 @@ void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Part
     double fx = 0.0, fy = 0.0, fz = 0.0;
     for (std::int32_t q0 = start[a]; q0 < start[a + 1]; q0 += kFarBlock) {
       const int len = std::min<std::int32_t>(kFarBlock, start[a + 1] - q0);
-      far_block(list, x, R, a, q0, len, vdw, blk);
+      far_block(list, shift.data(), x, R, a, q0, len, vdw, blk);
       for (int t = 0; t < len; ++t) {
         fx -= blk.m[t] * blk.rx[t];
         fy -= blk.m[t] * blk.ry[t];

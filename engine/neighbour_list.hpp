@@ -53,11 +53,20 @@ struct PairList {
   double reach_m = 0.0;
   std::int64_t builds = 0;
 
-  // The shifts of far entry q, m: exactly the −L round(r/L) the build computed, but for the
-  // sign of a zero (which no sum x_p − x_j + shift can tell apart: x − x is +0).
-  std::array<double, 3> far_shifts() const { return {box_m, 0.0, -box_m}; }
-  double far_shift_x(std::size_t q) const { return far_shifts()[far_image[q] % 3]; }
-  double far_shift_y(std::size_t q) const { return far_shifts()[far_image[q] / 3]; }
+  // The shifts of a code, m: exactly the −L round(r/L) the build computed, but for the sign
+  // of a zero (which no sum x_p − x_j + shift can tell apart: x − x is +0). A table of the
+  // nine (x, y) pairs: the kernel decodes an entry with one indexed load, no arithmetic.
+  struct FarShift {
+    double x, y;
+  };
+  std::array<FarShift, 9> far_shift_table() const {
+    std::array<FarShift, 9> t{};
+    const double s[3] = {box_m, 0.0, -box_m};
+    for (int c = 0; c < 9; ++c) t[c] = {s[c % 3], s[c / 3]};
+    return t;
+  }
+  double far_shift_x(std::size_t q) const { return far_shift_table()[far_image[q]].x; }
+  double far_shift_y(std::size_t q) const { return far_shift_table()[far_image[q]].y; }
   static std::uint8_t far_image_code(int kx, int ky) { return static_cast<std::uint8_t>((kx + 1) + 3 * (ky + 1)); }
 
   std::size_t size() const { return i.size(); }            // near pairs
