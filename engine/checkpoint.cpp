@@ -267,7 +267,9 @@ struct CheckpointAccess {
       write_attr(g.id, "dashpot_max_sweeps", r.dashpot_max_sweeps);
       write_attr(g.id, "dashpot_capped", r.dashpot_capped);
       write_attr(g.id, "dashpot_sweeps", r.dashpot_sweeps);
-      write_dataset(g.id, "window_start", r.window_start);
+      // Only a running loop's window counts (a finished run() leaves its last one behind,
+      // and the next run() starts a new window): what the reader expects, N rows or none.
+      write_dataset(g.id, "window_start", r.started ? r.window_start : std::vector<Vec3>{});
     }
     h5::write_timeseries(file, s.timeseries_);
     {

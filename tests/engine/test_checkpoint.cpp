@@ -135,6 +135,20 @@ TEST(Checkpoint, AFineBedsFarPairsComeBackExactly) {
   EXPECT_EQ(b.state_hash(), a.state_hash());
 }
 
+// A library user may checkpoint between runs, not only at a step boundary inside one.
+TEST(Checkpoint, WrittenBetweenRunsItReadsBackAndContinuesAlike) {
+  const Scene s = dense_scene(1);
+  Simulation a = dense_simulation(s);
+  a.run();
+  const std::string path = temp("between-runs.ckpt");
+  write_checkpoint(path, a);
+  Simulation b = read_checkpoint(path, s);
+  EXPECT_EQ(b.state_hash(), a.state_hash());
+  a.run();  // each starts a new run of max_time_s from the same state
+  b.run();
+  expect_same_records(a, b);
+}
+
 // The force sums have a fixed order (engine/README.md), so a checkpoint written with one
 // thread continues with two to the same bits (the last 1 600 steps: two threads are slow
 // on a loaded two-core machine).
