@@ -53,9 +53,10 @@ struct PairList {
   double reach_m = 0.0;
   std::int64_t builds = 0;
 
-  // The shifts of a code, m: exactly the −L round(r/L) the build computed, but for the sign
-  // of a zero (which no sum x_p − x_j + shift can tell apart: x − x is +0). A table of the
-  // nine (x, y) pairs: the kernel decodes an entry with one indexed load, no arithmetic.
+  // The shifts of a code, m: the −L round(r/L) the build computed, with a zero stored as +0
+  // (the build gives −0 for r > 0, where r + (−0) = r + (+0) = r exactly, and +0 for r ≤ 0):
+  // the same sums to the bit. A table of the nine (x, y) pairs: the kernel decodes an entry
+  // with one indexed load, no arithmetic.
   struct FarShift {
     double x, y;
   };
