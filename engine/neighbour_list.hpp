@@ -53,9 +53,9 @@ struct PairList {
   double reach_m = 0.0;
   std::int64_t builds = 0;
 
-  // The shifts of a code, m: the −L round(r/L) the build computed, with a zero stored as +0
-  // (the build gives −0 for r > 0, where r + (−0) = r + (+0) = r exactly, and +0 for r ≤ 0):
-  // the same sums to the bit. A table of the nine (x, y) pairs: the kernel decodes an entry
+  // The shifts of a code, m: the −L round(r/L) the build computed, with a zero stored as +0;
+  // r + (+0) has the bits of r + (−0) for every r but r = −0, for which the build's zero was
+  // +0 too: the same sums to the bit. A table of the nine (x, y) pairs: the kernel decodes an entry
   // with one indexed load, no arithmetic.
   struct FarShift {
     double x, y;
