@@ -240,10 +240,11 @@ struct CheckpointAccess {
       write_dataset(g.id, "far_start", l.far_start);
       write_dataset(g.id, "far_j", l.far_j);
       // The far shifts as metres (the documented layout), decoded from their image codes.
+      const auto shift = l.far_shift_table();
       std::vector<double> far_sx(l.far_j.size()), far_sy(l.far_j.size());
       for (std::size_t q = 0; q < l.far_j.size(); ++q) {
-        far_sx[q] = l.far_shift_x(q);
-        far_sy[q] = l.far_shift_y(q);
+        far_sx[q] = shift[l.far_image[q]].x;
+        far_sy[q] = shift[l.far_image[q]].y;
       }
       write_dataset(g.id, "far_shift_x", far_sx);
       write_dataset(g.id, "far_shift_y", far_sy);

@@ -320,10 +320,12 @@ Diagnostics Simulation::diagnostics() const {
   }
   // Far pairs (van der Waals only) are listed from both ends: each entry adds to its own particle.
   if ((pair_flags_ & kVanDerWaals) != 0u) {
+    const auto shift = list_.far_shift_table();
     for (std::size_t a = 0; a < n; ++a) {
       for (std::int32_t q = list_.far_start[a]; q < list_.far_start[a + 1]; ++q) {
-        const ContactGeometry g = pair_geometry(p_, v, w, static_cast<std::int32_t>(a), list_.far_j[q],
-                                                list_.far_shift_x(q), list_.far_shift_y(q));
+        const PairList::FarShift& sh = shift[list_.far_image[q]];
+        const ContactGeometry g =
+            pair_geometry(p_, v, w, static_cast<std::int32_t>(a), list_.far_j[q], sh.x, sh.y);
         if (g.gap_m > laws_.vdw.cutoff_gap_m) continue;
         const Vec3 f = -laws_.vdw.pair(g.radius_i_m, g.radius_j_m, g.gap_m) * g.normal;
         vnet[a] += f;
