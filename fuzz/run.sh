@@ -36,15 +36,8 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # "not-reproducible": passes alone (e.g. a job's RSS grown by libhdf5's leaks): reported only.
 # A timeout's report has no stack when the alarm lands in uninstrumented code ("<empty stack>":
 # libhdf5 has no frame pointers), so a hang is triaged from a second replay (below).
-first_frame() {  # reads a sanitizer report on stdin
-  awk '
-    /ERROR: |ALARM: |out-of-memory|deadly signal|runtime error/ { armed = 1 }
-    armed && /^ *#[0-9]+ / {
-      if ($0 ~ /__sanitizer|__interceptor_|__asan|__ubsan|__lsan|fuzzer::|libc\.so|sysdeps\/| in __mem|libstdc\+\+|libgcc_s|libclang_rt| in (malloc|calloc|realloc|free|abort|raise)[ (]|operator new/) next
-      if ($0 ~ /libhdf5/) print "libhdf5"; else if ($0 ~ /libyaml-cpp/) print "yaml-cpp"; else print "ours"
-      found = 1; exit
-    }
-    END { if (!found) print "ours" }'
+first_frame() {  # reads a sanitizer report on stdin; the rule: fuzz/first_frame.awk
+  awk -f "$here/first_frame.awk"
 }
 triage() {  # target artifact
   local out

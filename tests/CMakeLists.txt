@@ -5,3 +5,5 @@ foreach(part IN LISTS FINEPACK_PARTS)
 endforeach()
 # The workflow's Python tests (schema, check logic, fits, a whole run on fake tools).
 add_subdirectory(workflow)
+# The fuzzers' triage rule on saved reports.
+add_subdirectory(fuzz)
