@@ -2,7 +2,11 @@
 # The paper-faithful (explicit) 1 µm packing, the reference issue 5's 1 µm target is measured
 # against, and its implicit counterpart on the same scene: resumable, one run per call.
 #
-#   bench/reference_1um.sh MODE SEED [OUTDIR]     MODE: explicit | implicit
+#   bench/reference_1um.sh MODE SEED [OUTDIR]     MODE: explicit | implicit | implicit-farK
+#
+# implicit-farK (K an integer >= 2): the implicit setting with the far pairs' van der Waals
+# re-evaluated every K steps (van_der_waals.far_update_interval_steps = K), to price that
+# knob against both modes; it needs a packsim that has the key (pass PACKSIM=...).
 #
 # Why a script and not a study: an explicit 1 µm packing takes hours (the dashpot binds the
 # step; 2.56e8 steps of 2.5e-11 s), longer than one working session, and a checkpoint is
@@ -35,7 +39,14 @@ case $mode in
   implicit) mode_set=(--set integrator.scheme=implicit_dashpot
                       --set integrator.dashpot_solver=conjugate_gradient
                       --set time_step.safety_factor=0.2) ;;
-  *) echo "reference_1um.sh: MODE must be explicit or implicit, got '$mode'" >&2; exit 2 ;;
+  implicit-far*)
+    k=${mode#implicit-far}
+    [[ $k =~ ^[0-9]+$ && $k -ge 2 ]] || { echo "reference_1um.sh: MODE implicit-farK needs an integer K >= 2, got '$mode'" >&2; exit 2; }
+    mode_set=(--set integrator.scheme=implicit_dashpot
+              --set integrator.dashpot_solver=conjugate_gradient
+              --set time_step.safety_factor=0.2
+              --set van_der_waals.far_update_interval_steps="$k") ;;
+  *) echo "reference_1um.sh: MODE must be explicit, implicit or implicit-farK, got '$mode'" >&2; exit 2 ;;
 esac
 
 packsim=${PACKSIM:-$outdir/bin/packsim}

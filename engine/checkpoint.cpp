@@ -1,6 +1,7 @@
 // Checkpoint file (see checkpoint.hpp) through the HDF5 C API.
 //
-// Layout (format = "packsim-checkpoint", format_version = 3; 2 added the far pairs, 3 dashpot_sweeps):
+// Layout (format = "packsim-checkpoint", format_version = 4; 2 added the far pairs, 3 dashpot_sweeps,
+// 4 the held far force):
 //   /            attributes format, format_version, build, scene_identity, scene_resolved,
 //                scene_given
 //   /particles   position, velocity, angular_velocity, force, torque (N,3); rolling_torque,
@@ -11,9 +12,10 @@
 //                far_start (N+1, i32); far_j (F, i32); far_shift_x, far_shift_y (F);
 //                attributes reach_m, builds
 //   /floor_history (N,3)
+//   /far_force   (N or 0, 3): Σ Eq. 8 over far pairs as last evaluated (held between updates)
 //   /run         attributes steps, energy_bound_j, max_overlap_fraction, contacts, started,
 //                first_step, disp_ratio, last_disp, next_snap, wall_s, dashpot_max_sweeps,
-//                dashpot_capped, dashpot_sweeps; window_start (N,3)
+//                dashpot_capped, dashpot_sweeps, far_due; window_start (N,3)
 //   /timeseries  time, kinetic_energy, max_speed, contacts (T)
 //   /snapshots/NNNN  position (N,3), radius (N), attribute time
 #include "checkpoint.hpp"
@@ -252,6 +254,7 @@ struct CheckpointAccess {
       write_attr(g.id, "builds", l.builds);
     }
     write_dataset(file, "floor_history", s.floor_history_);
+    write_dataset(file, "far_force", s.far_force_);
     {
       Group g(file, "run", true);
       write_attr(g.id, "steps", s.steps_);
@@ -268,6 +271,7 @@ struct CheckpointAccess {
       write_attr(g.id, "dashpot_max_sweeps", r.dashpot_max_sweeps);
       write_attr(g.id, "dashpot_capped", r.dashpot_capped);
       write_attr(g.id, "dashpot_sweeps", r.dashpot_sweeps);
+      write_attr(g.id, "far_due", std::int64_t{s.far_due_ ? 1 : 0});
       // Only a running loop's window counts (a finished run() leaves its last one behind,
       // and the next run() starts a new window): what the reader expects, N rows or none.
       write_dataset(g.id, "window_start", r.started ? r.window_start : std::vector<Vec3>{});
@@ -420,6 +424,14 @@ struct CheckpointAccess {
     sim.p_ = std::move(p);
     sim.list_ = std::move(l);
     sim.floor_history_ = get_vec3(file, "", "floor_history", n);
+    // The held far force: a run with van_der_waals.far_update_interval_steps > 1 continues
+    // from the value it held, not from one evaluated at the restored positions.
+    const hsize_t nf = rows_of(file, "", "far_force");
+    if (nf != 0 && nf != n) fail("dataset /far_force has the wrong length");
+    sim.far_force_ = get_vec3(file, "", "far_force", nf);
+    sim.far_due_ = attr_int(gr.id, "/run", "far_due") != 0;
+    if (nf == 0 && !sim.far_due_ && (sim.pair_flags_ & kVanDerWaals) != 0u)
+      fail("dataset /far_force is empty but the scene has particle van der Waals on");
     sim.steps_ = steps;
     sim.energy_bound_j_ = attr_double(gr.id, "/run", "energy_bound_j");
     sim.stats_.max_overlap_fraction = attr_double(gr.id, "/run", "max_overlap_fraction");
@@ -473,7 +485,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim) {
   try {
     const Scene& scene = CheckpointAccess::scene(sim);
     write_attr(file, "format", std::string("packsim-checkpoint"));
-    write_attr(file, "format_version", std::int64_t{3});
+    write_attr(file, "format_version", std::int64_t{4});
     write_attr(file, "build", build_identity());
     write_attr(file, "scene_identity", scene_identity(scene));
     write_attr(file, "scene_resolved", scene_to_yaml(scene));
@@ -503,7 +515,7 @@ Simulation read_checkpoint(const std::string& path, const Scene& scene) {
   try {
     if (attr_string(file, "", "format") != "packsim-checkpoint")
       throw std::runtime_error("not a packsim checkpoint (format attribute)");
-    if (attr_int(file, "", "format_version") != 3)
+    if (attr_int(file, "", "format_version") != 4)
       throw std::runtime_error("unsupported checkpoint format_version");
     const std::string build = attr_string(file, "", "build");
     if (build != build_identity())

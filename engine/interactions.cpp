@@ -251,15 +251,14 @@ inline void far_block(const PairList& list, const PairList::FarShift* shift, con
 // as the full list gives them; and the pair's force from j's end is the exact negative
 // (x_j − x_i = −(x_i − x_j), shifts negated, the same magnitude). So the same bits as every
 // particle summing its whole row, for half of the work.
-void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Particles& p, int threads,
-                           std::vector<Vec3>& sums) {
+void far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, const Particles& p, int threads,
+                       std::vector<Vec3>& sums) {
   const VanDerWaals vdw = vdw_in;  // a local copy: the force stores cannot alias it
   const Vec3* x = p.position.data();
   const double* R = p.radius.data();
   const std::int32_t* start = list.far_start.data();
   const std::int32_t* nb = list.far_j.data();
   const std::int32_t n = static_cast<std::int32_t>(p.size());
-  Vec3* force = p.force.data();
   const auto shift = list.far_shift_table();
   if (threads == 1) {
     sums.assign(p.size(), Vec3::Zero());
@@ -281,10 +280,11 @@ void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Part
           s.z() += gz;
         }
       }
-      force[a] += Vec3(fx, fy, fz);
+      sums[a] = Vec3(fx, fy, fz);  // complete: later particles add only to partners > them
     }
     return;
   }
+  sums.resize(p.size());
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::int32_t a = 0; a < n; ++a) {
     FarBlock blk;
@@ -298,7 +298,7 @@ void add_far_van_der_waals(const VanDerWaals& vdw_in, const PairList& list, Part
         fz -= blk.m[t] * blk.rz[t];
       }
     }
-    force[a] += Vec3(fx, fy, fz);
+    sums[a] = Vec3(fx, fy, fz);
   }
 }
 

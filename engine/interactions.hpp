@@ -118,12 +118,13 @@ using SumKernel = void (*)(const Laws&, const ForceInputs&, const PairList&, con
 PairKernel pair_kernel(unsigned flags);
 SumKernel sum_kernel(unsigned floor_flags);
 
-// Far-pair kernel: adds Eq. 8 of every far pair (PairList: listed beyond R_i + R_j + skin, so
-// never touching) to particles.force, after the sum kernel. A run calls it only when the
-// scene has particle van der Waals on (otherwise no far pair has a force). `sums` is scratch
-// (one thread: each pair is evaluated once; the same bits as any thread count).
-void add_far_van_der_waals(const VanDerWaals& vdw, const PairList& list, Particles& particles,
-                           int threads, std::vector<Vec3>& sums);
+// Far-pair kernel: Eq. 8 of every far pair (PairList: listed beyond R_i + R_j + skin, so
+// never touching), summed per particle into `far_force` (resized to N), N. The run adds it
+// to particles.force after the sum kernel, and calls this only when the scene has particle
+// van der Waals on (otherwise no far pair has a force). One thread: each pair is evaluated
+// once, its two ends summed in the same order as the several-thread path's: the same bits.
+void far_van_der_waals(const VanDerWaals& vdw, const PairList& list, const Particles& particles,
+                       int threads, std::vector<Vec3>& far_force);
 
 // Runtime-dispatched single evaluation for diagnostics (outside the hot loop): the same
 // templates as the kernels. `history` is advanced by dt_history (pass a copy to leave it).

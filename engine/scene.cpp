@@ -199,6 +199,11 @@ const std::vector<Field>& fields() {
                  [](const Scene& s) { return YAML::Node(s.dashpot_clip ? "clip" : "allow"); }});
     f.push_back(real_or_auto("van_der_waals.cutoff_gap_m", PACKSIM_REF(vdw_cutoff_gap_m), at_least(0.0, 1.0)));
     f.push_back(real("van_der_waals.cutoff_force_tolerance", PACKSIM_REF(vdw_cutoff_force_tolerance), positive(1.0)));
+    f.push_back({"van_der_waals.far_update_interval_steps",
+                 [](Scene& s, const YAML::Node& n, const std::string& p) {
+                   s.vdw_far_interval_steps = read_integer(n, p, 1, 1e6);
+                 },
+                 [](const Scene& s) { return YAML::Node(std::to_string(s.vdw_far_interval_steps)); }});
     f.push_back(real_or_auto("time_step.value_s", PACKSIM_REF(time_step_s), positive(1.0)));
     f.push_back(real("time_step.safety_factor", PACKSIM_REF(safety_factor), positive(1.0)));
     f.push_back(real("time_step.max_overlap_fraction", PACKSIM_REF(max_overlap_fraction), positive(1.0)));

@@ -44,6 +44,9 @@ struct Scene {
   bool dashpot_clip = false;           // forces.dashpot_tension: allow (false) | clip (true)
   std::optional<double> vdw_cutoff_gap_m;     // van_der_waals.cutoff_gap_m (auto: empty)
   double vdw_cutoff_force_tolerance = 1.0e-3; // van_der_waals.cutoff_force_tolerance
+  std::int64_t vdw_far_interval_steps = 1;    // van_der_waals.far_update_interval_steps: far
+                                              // pairs' Eq. 8 re-evaluated every this many
+                                              // steps and held between (1: every step, exact)
   std::optional<double> time_step_s;          // time_step.value_s (auto: empty)
   double safety_factor = 0.05;                // time_step.safety_factor
   double max_overlap_fraction = 0.3;          // time_step.max_overlap_fraction (guard)

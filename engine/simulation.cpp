@@ -80,6 +80,7 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
 
 void Simulation::rebuild() {
   rebuild_pair_list(list_, p_, box_, reach_, skin_, (pair_flags_ & kVanDerWaals) != 0u);
+  far_due_ = true;  // a pair may have moved between the near and far lists: never count it twice
 }
 
 const Vec3* Simulation::pair_history(std::int32_t i, std::int32_t j) const {
@@ -104,7 +105,18 @@ void Simulation::evaluate_forces(double dt_history) {
   stats_ = ForceStats{};
   pair_kernel_(laws_, in, list_, pair_results_, stats_, threads_);
   sum_kernel_(laws_, in, list_, pair_results_, floor_history_, p_, stats_, threads_);
-  if ((pair_flags_ & kVanDerWaals) != 0u) add_far_van_der_waals(laws_.vdw, list_, p_, threads_, far_sums_);
+  if ((pair_flags_ & kVanDerWaals) == 0u) return;
+  // Far pairs (gap > skin at the build, so never touching) vary slowly: with an interval k > 1
+  // their sum is re-evaluated on steps that are multiples of k and after a list build, and
+  // held between (a zeroth-order multiple-time-step split: an O(k dt v / h) force error,
+  // priced in the trade-off study). k = 1 is the exact, every-step sum.
+  if (far_due_ || steps_ % scene_.vdw_far_interval_steps == 0) {
+    far_van_der_waals(laws_.vdw, list_, p_, threads_, far_force_);
+    far_due_ = false;
+  }
+  Vec3* force = p_.force.data();
+  const Vec3* far = far_force_.data();
+  for (std::size_t a = 0; a < p_.size(); ++a) force[a] += far[a];
 }
 
 void Simulation::step() {

@@ -126,7 +126,10 @@ class Simulation {
   PairList list_;
   std::vector<Vec3> floor_history_;
   PairResults pair_results_;
-  std::vector<Vec3> far_sums_;  // scratch of add_far_van_der_waals
+  // Σ Eq. 8 over each particle's far pairs, N: re-evaluated every
+  // van_der_waals.far_update_interval_steps steps and after every list build, held between.
+  std::vector<Vec3> far_force_;
+  bool far_due_ = true;  // the list was rebuilt since far_force_ was evaluated
   std::vector<Vec3> v_pred_, w_pred_;
   Laws laws_;
   bool implicit_dashpot_ = false;  // integrator.scheme: implicit_dashpot

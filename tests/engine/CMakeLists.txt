@@ -25,6 +25,7 @@ packsim_test(test_dashpot_network)
 packsim_test(test_dashpot_cg)
 packsim_test(test_pair_kernel)
 packsim_test(test_neighbour_list)
+packsim_test(test_far_interval)  # van_der_waals.far_update_interval_steps
 # Force-law helper: add test_force_* here.
 packsim_test(test_force_hertz)
 packsim_test(test_force_tangential)
