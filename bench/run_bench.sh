@@ -81,6 +81,19 @@ for d in 1000 1; do
   done
 done
 
+# The 1 µm scene with the far pairs' van der Waals held for K steps (a knob that changes the
+# physics, priced in docs/workflow.md; not the paper's scene), 1 thread.
+far_intervals=(4 16)
+for k in "${far_intervals[@]}"; do
+  for n in "${sizes[@]}"; do
+    steps=$(( fine_ps / n ))
+    res=$("$packsim" bench "$scene" --set particles.diameter_m=1e-6 --set van_der_waals.far_update_interval_steps=$k \
+            --set particles.count=$n --threads 1 --from "$packing" --tile $(( n / 1024 )) --steps $steps)
+    say "$res"
+    ns[far$k,$n,1]=$(kv bench_ns_per_particle_step "$res")
+  done
+done
+
 # ---- 3. LIGGGHTS on the coarse scene, and packsim for the same steps and dt ------------------
 if (( quick )); then lsteps=20000; lchunk=10000; else lsteps=400000; lchunk=50000; fi
 say "run_bench: LIGGGHTS, $lsteps steps"
@@ -104,9 +117,17 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0)
       echo "| $label | $n | ${ns[$d,$n,1]} | ${ns[$d,$n,2]} |"
     done
   done
+  for k in "${far_intervals[@]}"; do
+    for n in "${sizes[@]}"; do
+      echo "| 1 µm, vdW, far pairs every $k steps (changes the physics) | $n | ${ns[far$k,$n,1]} | – |"
+    done
+  done
   echo
   for n in "${sizes[@]}"; do
     echo "1 µm / 1000 µm cost per particle-step, N = $n: 1 thread $(ratio "${ns[1,$n,1]}" "${ns[1000,$n,1]}"), 2 threads $(ratio "${ns[1,$n,2]}" "${ns[1000,$n,2]}") (target <= 2)"
+    for k in "${far_intervals[@]}"; do
+      echo "  with the far pairs every $k steps: 1 thread $(ratio "${ns[far$k,$n,1]}" "${ns[1000,$n,1]}")"
+    done
   done
   echo
   echo "LIGGGHTS, $lsteps steps: loop ${lg_loop:-n/a} s, wall ${lg_wall:-n/a} s, ${lg_ns:-n/a} ns/particle-step"
@@ -119,5 +140,7 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0)
 printf 'bench_quick=%d' "$quick"
 for d in 1000 1; do for n in "${sizes[@]}"; do for t in 1 2; do
   printf ' ns_%sum_N%s_t%s=%s' "$d" "$n" "$t" "${ns[$d,$n,$t]}"; done; done; done
+for k in "${far_intervals[@]}"; do for n in "${sizes[@]}"; do
+  printf ' ns_1um_far%s_N%s_t1=%s' "$k" "$n" "${ns[far$k,$n,1]}"; done; done
 printf ' liggghts_loop_s=%s packsim_same_steps_s=%s ratio_same_steps=%s' "${lg_loop:-}" "$same_wall" "$(ratio "$same_wall" "$lg_loop")"
 printf ' packsim_settle_s=%s packsim_settle_steps=%s ratio_settle=%s\n' "${settle_wall:-}" "${settle_steps:-}" "$(ratio "$settle_wall" "$lg_loop")"

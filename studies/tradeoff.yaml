@@ -151,6 +151,25 @@ variants:
     diameters_um: [1000, 100, 10]
     note: *cutoff_note
 
+  # --- far-pair update interval (default 1: every step) -------------------------------------
+  # Far pairs exist only where the van der Waals cut-off exceeds the skin (d <= ~10 µm; at
+  # 10 µm a thin band, gaps 0.1-0.12 d): elsewhere the knob changes nothing. At 1 µm, where
+  # it pays, its price is measured against the explicit reference of bench/reference_1um.sh.
+  - name: far_every4
+    knob: van_der_waals.far_update_interval_steps
+    value: 4
+    set: {van_der_waals.far_update_interval_steps: 4}
+    diameters_um: [10]
+    note: &far_note >-
+      only at 10 µm: no far pairs at 100 and 1000 µm (cut-off < skin), no explicit reference
+      here at 1 µm (bench/reference_1um.sh prices it there)
+  - name: far_every16
+    knob: van_der_waals.far_update_interval_steps
+    value: 16
+    set: {van_der_waals.far_update_interval_steps: 16}
+    diameters_um: [10]
+    note: *far_note
+
   # --- neighbour skin (default 0.1 d = the reference's) ------------------------------------
   - name: skin0.05
     knob: neighbour.skin_diameters

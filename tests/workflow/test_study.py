@@ -145,7 +145,8 @@ def test_tradeoff_full_study_covers_the_issue(root, schema):
     assert len(study["grid"]["seeds"]) >= 3
     knobs = {v.get("knob") for v in study["variants"]}
     for knob in ("integrator.scheme", "van_der_waals.cutoff_force_tolerance",
-                 "neighbour.skin_diameters", "particles.count"):
+                 "neighbour.skin_diameters", "particles.count",
+                 "van_der_waals.far_update_interval_steps"):
         assert any(k and k.startswith(knob) for k in knobs), knob
     assert any(k and k.startswith("time_step.safety_factor") for k in knobs)
     assert any(k and k.startswith("end.") for k in knobs)
