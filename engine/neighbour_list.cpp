@@ -77,8 +77,12 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
   std::vector<std::uint8_t> far_image;
   far_j.reserve(list.far_j.size() + n);
   far_image.reserve(list.far_j.size() + n);
-  struct Candidate { std::int32_t j; double sx, sy; std::uint8_t image; };
-  std::vector<Candidate> near, far;
+  // Near pairs keep their shifts in metres (the pair kernel adds them); far pairs the image
+  // code their kernel decodes (PairList::far_image).
+  struct NearCandidate { std::int32_t j; double sx, sy; };
+  struct FarCandidate { std::int32_t j; std::uint8_t image; };
+  std::vector<NearCandidate> near;
+  std::vector<FarCandidate> far;
   const double reach2 = reach * reach;
   for (std::size_t a = 0; a < n; ++a) {
     const Vec3& xa = p.position[a];
@@ -104,23 +108,22 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
             if (!(d2 < reach2)) continue;
             const double touch = p.radius[a] + p.radius[b] + skin;
             if (d2 < touch * touch) {
-              if (b > static_cast<std::int32_t>(a)) near.push_back({b, shx, shy, 0});
+              if (b > static_cast<std::int32_t>(a)) near.push_back({b, shx, shy});
             } else if (list_far) {
-              far.push_back({b, shx, shy,
-                             PairList::far_image_code(static_cast<int>(kx), static_cast<int>(ky))});
+              far.push_back({b, PairList::far_image_code(static_cast<int>(kx), static_cast<int>(ky))});
             }
           }
         }
-    const auto by_index = [](const Candidate& u, const Candidate& v) { return u.j < v.j; };
+    const auto by_index = [](const auto& u, const auto& v) { return u.j < v.j; };
     std::sort(near.begin(), near.end(), by_index);
     std::sort(far.begin(), far.end(), by_index);
-    for (const Candidate& f : near) {
+    for (const NearCandidate& f : near) {
       ni.push_back(static_cast<std::int32_t>(a));
       nj.push_back(f.j);
       sx.push_back(f.sx);
       sy.push_back(f.sy);
     }
-    for (const Candidate& f : far) {
+    for (const FarCandidate& f : far) {
       far_j.push_back(f.j);
       far_image.push_back(f.image);
     }

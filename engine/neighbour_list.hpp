@@ -43,7 +43,7 @@ struct PairList {
 
   // Far pairs (van der Waals only): particle p's are far_j[far_start[p] .. far_start[p+1]),
   // sorted by index. The shift to add to (x_p − x_j) is one of −L, 0, L per axis, so it is
-  // kept as a one-byte image code (far_shift_x/y(q) decode it): at 1 µm the far list is ~45
+  // kept as a one-byte image code (far_shift_table() decodes it): at 1 µm the far list is ~45
   // entries a particle and most of what a step reads, and two doubles made it 4 times larger.
   std::vector<std::int32_t> far_start, far_j;
   std::vector<std::uint8_t> far_image;  // (k_x + 1) + 3 (k_y + 1), shift = −k L, k = round(r/L)
@@ -66,8 +66,6 @@ struct PairList {
     for (int c = 0; c < 9; ++c) t[c] = {s[c % 3], s[c / 3]};
     return t;
   }
-  double far_shift_x(std::size_t q) const { return far_shift_table()[far_image[q]].x; }
-  double far_shift_y(std::size_t q) const { return far_shift_table()[far_image[q]].y; }
   static std::uint8_t far_image_code(int kx, int ky) { return static_cast<std::uint8_t>((kx + 1) + 3 * (ky + 1)); }
 
   std::size_t size() const { return i.size(); }            // near pairs

@@ -73,13 +73,15 @@ TEST(NeighbourList, FarShiftsDecodeToTheMinimumImage) {
   ASSERT_EQ(l.box_m, L);
   ASSERT_EQ(l.far_image.size(), l.far_j.size());
   int across_x = 0, across_y = 0;
+  const auto shift = l.far_shift_table();
   for (std::size_t a = 0; a < p.size(); ++a)
     for (std::int32_t q = l.far_start[a]; q < l.far_start[a + 1]; ++q) {
       const Vec3 r = p.position[a] - p.position[l.far_j[q]];
-      EXPECT_EQ(l.far_shift_x(q), -L * std::round(r.x() / L)) << a << " " << l.far_j[q];
-      EXPECT_EQ(l.far_shift_y(q), -L * std::round(r.y() / L)) << a << " " << l.far_j[q];
-      across_x += l.far_shift_x(q) != 0.0;
-      across_y += l.far_shift_y(q) != 0.0;
+      const PairList::FarShift& sh = shift[l.far_image[q]];
+      EXPECT_EQ(sh.x, -L * std::round(r.x() / L)) << a << " " << l.far_j[q];
+      EXPECT_EQ(sh.y, -L * std::round(r.y() / L)) << a << " " << l.far_j[q];
+      across_x += sh.x != 0.0;
+      across_y += sh.y != 0.0;
     }
   EXPECT_GT(across_x, 100);
   EXPECT_GT(across_y, 100);
