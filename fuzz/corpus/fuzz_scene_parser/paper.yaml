@@ -42,6 +42,8 @@ forces:                        # a force switched off is not in the hot loop at 
 van_der_waals:
   cutoff_gap_m: auto           # gap beyond which F_v is dropped; auto = where |F_v| = tol * m g
   cutoff_force_tolerance: 1.0e-3   # tol for the auto cut-off (fraction of the particle's weight)
+  far_update_interval_steps: 1 # pairs listed beyond touching + skin: Eq. 8 re-evaluated every
+                               # this many steps and held between (1: every step, the paper's)
 
 time_step:
   value_s: auto                # auto = safety_factor * (smallest limit), or a number of seconds
