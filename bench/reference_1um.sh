@@ -2,8 +2,10 @@
 # The paper-faithful (explicit) 1 µm packing, the reference issue 5's 1 µm target is measured
 # against, and its implicit counterpart on the same scene: resumable, one run per call.
 #
-#   bench/reference_1um.sh MODE SEED [OUTDIR]     MODE: explicit | implicit | implicit-farK
+#   bench/reference_1um.sh MODE SEED [OUTDIR]
+#         MODE: explicit | implicit | implicit-farK | implicit-sfF
 #
+# implicit-sfF: the implicit setting at time-step safety factor F (e.g. implicit-sf0.05).
 # implicit-farK (K an integer >= 2): the implicit setting with the far pairs' van der Waals
 # re-evaluated every K steps (van_der_waals.far_update_interval_steps = K), to price that
 # knob against both modes; it needs a packsim that has the key (pass PACKSIM=...).
@@ -46,7 +48,13 @@ case $mode in
               --set integrator.dashpot_solver=conjugate_gradient
               --set time_step.safety_factor=0.2
               --set van_der_waals.far_update_interval_steps="$k") ;;
-  *) echo "reference_1um.sh: MODE must be explicit, implicit or implicit-farK, got '$mode'" >&2; exit 2 ;;
+  implicit-sf*)
+    f=${mode#implicit-sf}
+    [[ $f =~ ^0?\.[0-9]+$ ]] || { echo "reference_1um.sh: MODE implicit-sfF needs a factor F in (0, 1), e.g. implicit-sf0.05, got '$mode'" >&2; exit 2; }
+    mode_set=(--set integrator.scheme=implicit_dashpot
+              --set integrator.dashpot_solver=conjugate_gradient
+              --set time_step.safety_factor="$f") ;;
+  *) echo "reference_1um.sh: MODE must be explicit, implicit, implicit-farK or implicit-sfF, got '$mode'" >&2; exit 2 ;;
 esac
 
 packsim=${PACKSIM:-$outdir/bin/packsim}
