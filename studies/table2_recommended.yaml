@@ -6,6 +6,10 @@
 # 1000 µm in tradeoff_ci). The implicit dashpot's system is solved by conjugate gradients
 # (studies/dashpot_solver.yaml: the packings of Gauss-Seidel within the seed spread at 1 and
 # 10 µm, fewer passes). Every other key as table2.yaml. Run time: docs/workflow.md.
+# Caveat at 1 µm: against the explicit reference (bench/reference_1um.sh, N = 369, two seeds)
+# factor 0.2 takes 88x fewer steps but gives a mean coordination 0.11 higher (outside the 0.1
+# tolerance) and a porosity 0.0066 lower; a smaller factor there is being measured
+# (docs/workflow.md, "The explicit 1 µm reference").
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
