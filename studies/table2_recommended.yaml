@@ -8,8 +8,8 @@
 # 10 µm, fewer passes). Every other key as table2.yaml. Run time: docs/workflow.md.
 # Caveat at 1 µm: against the explicit reference (bench/reference_1um.sh, N = 369, two seeds)
 # factor 0.2 takes 88x fewer steps but gives a mean coordination 0.11 higher (outside the 0.1
-# tolerance) and a porosity 0.0066 lower; factor 0.05 (22x fewer steps, two seeds) comes to
-# -0.0014 / +0.035, not yet shown within the seed spread (docs/workflow.md, "The explicit
+# tolerance) and a porosity 0.0066 lower; factor 0.05 (22x fewer steps, three seeds) comes to
+# -0.0036 / +0.031, not shown within the seed spread (docs/workflow.md, "The explicit
 # 1 µm reference"). This study is not changed until that is settled.
 name: table2_recommended
 description: >
