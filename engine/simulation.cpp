@@ -109,7 +109,8 @@ void Simulation::evaluate_forces(double dt_history) {
   // Far pairs (gap > skin at the build, so never touching) vary slowly: with an interval k > 1
   // their sum is re-evaluated on steps that are multiples of k and after a list build, and
   // held between (a zeroth-order multiple-time-step split: an O(k dt v / h) force error,
-  // priced in the trade-off study). k = 1 is the exact, every-step sum.
+  // priced at 1 µm by bench/reference_1um.sh, docs/workflow.md). k = 1 is the exact,
+  // every-step sum.
   if (far_due_ || steps_ % scene_.vdw_far_interval_steps == 0) {
     far_van_der_waals(laws_.vdw, list_, p_, threads_, far_force_);
     far_due_ = false;
