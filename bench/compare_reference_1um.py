@@ -6,7 +6,7 @@ and 0.1 in mean coordination and <= the reference's seed std; steps speed-up).
 
     /usr/bin/python3 bench/compare_reference_1um.py [OUTDIR]     (default /work/ref1um)
 
-Reads OUTDIR/variant~{explicit,implicit,implicit-farK,implicit-sfF}/d_um~1/seed~*/{packing.h5,analysis/}: only runs that
+Reads OUTDIR/variant~{explicit,implicit[-sfF][-farK][-cold]}/d_um~1/seed~*/{packing.h5,analysis/}: only runs that
 have finished (a packing and its analysis); prints the table and writes OUTDIR/comparison.md
 and comparison.csv (each under a temporary name, then renamed).
 """
@@ -47,18 +47,25 @@ settings = {
                  "time_step.safety_factor": 0.2}},
     ],
 }
-# The implicit setting with one knob changed (bench/reference_1um.sh): implicit-farK (the
-# far-pair update interval) and implicit-sfF (the time-step safety factor).
+# The implicit setting with options (bench/reference_1um.sh: implicit[-sfF][-farK][-cold]):
+# the far-pair update interval, the time-step safety factor, the solve started from zero.
 implicit_set = settings["variants"][1]["set"]
 for name in sorted(set(runs["variant"]) - {"explicit", "implicit"}):
-    if name.startswith("implicit-far"):
-        knob, value = "van_der_waals.far_update_interval_steps", int(name.removeprefix("implicit-far"))
-    elif name.startswith("implicit-sf"):
-        knob, value = "time_step.safety_factor", float(name.removeprefix("implicit-sf"))
-    else:
+    if not name.startswith("implicit-"):
         sys.exit(f"compare_reference_1um.py: unknown variant folder variant~{name}")
-    settings["variants"].append({"name": name, "knob": knob, "value": value,
-                                 "set": {**implicit_set, knob: value}})
+    changed = {}
+    for opt in name.removeprefix("implicit-").split("-"):
+        if opt.startswith("far"):
+            changed["van_der_waals.far_update_interval_steps"] = int(opt.removeprefix("far"))
+        elif opt.startswith("sf"):
+            changed["time_step.safety_factor"] = float(opt.removeprefix("sf"))
+        elif opt == "cold":
+            changed["integrator.dashpot_warm_start"] = False
+        else:
+            sys.exit(f"compare_reference_1um.py: unknown option {opt!r} in variant folder variant~{name}")
+    settings["variants"].append({"name": name, "knob": ", ".join(changed),
+                                 "value": ", ".join(str(v) for v in changed.values()),
+                                 "set": {**implicit_set, **changed}})
 curves = tl.load_curves(analyses, settings["contact_separation"])
 table = tl.compare(runs, curves, settings)
 text = ("# 1 µm: implicit dashpot against the explicit reference (bench/reference_1um.sh)\n\n"

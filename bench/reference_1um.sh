@@ -3,12 +3,15 @@
 # against, and its implicit counterpart on the same scene: resumable, one run per call.
 #
 #   bench/reference_1um.sh MODE SEED [OUTDIR]
-#         MODE: explicit | implicit | implicit-farK | implicit-sfF
+#         MODE: explicit | implicit[-sfF][-farK][-cold]
 #
-# implicit-sfF: the implicit setting at time-step safety factor F (e.g. implicit-sf0.05).
-# implicit-farK (K an integer >= 2): the implicit setting with the far pairs' van der Waals
-# re-evaluated every K steps (van_der_waals.far_update_interval_steps = K), to price that
-# knob against both modes; it needs a packsim that has the key (pass PACKSIM=...).
+# implicit: table2_recommended's setting (below); options, each changing one key of it:
+#   sfF   time-step safety factor F (e.g. implicit-sf0.05);
+#   farK  far pairs' van der Waals re-evaluated every K >= 2 steps
+#         (van_der_waals.far_update_interval_steps = K);
+#   cold  the conjugate-gradient solve started from zero (integrator.dashpot_warm_start =
+#         false): the solver before the warm start existed, bit for bit.
+# A packsim without a key MODE sets refuses it: pass PACKSIM=... .
 #
 # Why a script and not a study: an explicit 1 µm packing takes hours (the dashpot binds the
 # step; 2.56e8 steps of 2.5e-11 s), longer than one working session, and a checkpoint is
@@ -36,25 +39,28 @@ outdir=${3:-/work/ref1um}
 root=$(cd "$(dirname "$0")/.." && pwd)
 [[ $seed =~ ^[0-9]+$ ]] || { echo "reference_1um.sh: SEED must be a positive integer, got '$seed'" >&2; exit 2; }
 
+implicit_set() {  # the implicit setting, then MODE's options (implicit[-sfF][-farK][-cold])
+  mode_set=(--set integrator.scheme=implicit_dashpot --set integrator.dashpot_solver=conjugate_gradient)
+  local f=0.2 opt
+  IFS=- read -ra opts <<<"${mode#implicit}"
+  for opt in "${opts[@]}"; do
+    case $opt in
+      "") ;;
+      sf*) f=${opt#sf}
+           [[ $f =~ ^0?\.[0-9]+$ ]] || { echo "reference_1um.sh: option sfF of MODE needs a factor F in (0, 1), e.g. sf0.05, got '$opt'" >&2; exit 2; } ;;
+      far*) local k=${opt#far}
+            [[ $k =~ ^[0-9]+$ && $k -ge 2 ]] || { echo "reference_1um.sh: option farK of MODE needs an integer K >= 2, got '$opt'" >&2; exit 2; }
+            mode_set+=(--set van_der_waals.far_update_interval_steps="$k") ;;
+      cold) mode_set+=(--set integrator.dashpot_warm_start=false) ;;
+      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (sfF, farK, cold)" >&2; exit 2 ;;
+    esac
+  done
+  mode_set+=(--set time_step.safety_factor="$f")
+}
 case $mode in
   explicit) mode_set=(--set integrator.scheme=explicit --set time_step.value_s=2.5e-11) ;;
-  implicit) mode_set=(--set integrator.scheme=implicit_dashpot
-                      --set integrator.dashpot_solver=conjugate_gradient
-                      --set time_step.safety_factor=0.2) ;;
-  implicit-far*)
-    k=${mode#implicit-far}
-    [[ $k =~ ^[0-9]+$ && $k -ge 2 ]] || { echo "reference_1um.sh: MODE implicit-farK needs an integer K >= 2, got '$mode'" >&2; exit 2; }
-    mode_set=(--set integrator.scheme=implicit_dashpot
-              --set integrator.dashpot_solver=conjugate_gradient
-              --set time_step.safety_factor=0.2
-              --set van_der_waals.far_update_interval_steps="$k") ;;
-  implicit-sf*)
-    f=${mode#implicit-sf}
-    [[ $f =~ ^0?\.[0-9]+$ ]] || { echo "reference_1um.sh: MODE implicit-sfF needs a factor F in (0, 1), e.g. implicit-sf0.05, got '$mode'" >&2; exit 2; }
-    mode_set=(--set integrator.scheme=implicit_dashpot
-              --set integrator.dashpot_solver=conjugate_gradient
-              --set time_step.safety_factor="$f") ;;
-  *) echo "reference_1um.sh: MODE must be explicit, implicit, implicit-farK or implicit-sfF, got '$mode'" >&2; exit 2 ;;
+  implicit|implicit-*) implicit_set ;;
+  *) echo "reference_1um.sh: MODE must be explicit or implicit[-sfF][-farK][-cold], got '$mode'" >&2; exit 2 ;;
 esac
 
 packsim=${PACKSIM:-$outdir/bin/packsim}

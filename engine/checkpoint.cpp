@@ -1,7 +1,7 @@
 // Checkpoint file (see checkpoint.hpp) through the HDF5 C API.
 //
-// Layout (format = "packsim-checkpoint", format_version = 4; 2 added the far pairs, 3 dashpot_sweeps,
-// 4 the held far force):
+// Layout (format = "packsim-checkpoint", format_version = 5; 2 added the far pairs, 3 dashpot_sweeps,
+// 4 the held far force, 5 the dashpot warm start):
 //   /            attributes format, format_version, build, scene_identity, scene_resolved,
 //                scene_given
 //   /particles   position, velocity, angular_velocity, force, torque (N,3); rolling_torque,
@@ -13,6 +13,8 @@
 //                attributes reach_m, builds
 //   /floor_history (N,3)
 //   /far_force   (N or 0, 3): Σ Eq. 8 over far pairs as last evaluated (held between updates)
+//   /dashpot_warm pair (M or 0), floor (N or 0): the last conjugate-gradient impulses, N s
+//                (integrator.dashpot_warm_start); attribute builds (the list build they index)
 //   /run         attributes steps, energy_bound_j, max_overlap_fraction, contacts, started,
 //                first_step, disp_ratio, last_disp, next_snap, wall_s, dashpot_max_sweeps,
 //                dashpot_capped, dashpot_sweeps, far_due; window_start (N,3)
@@ -256,6 +258,12 @@ struct CheckpointAccess {
     write_dataset(file, "floor_history", s.floor_history_);
     write_dataset(file, "far_force", s.far_force_);
     {
+      Group g(file, "dashpot_warm", true);
+      write_dataset(g.id, "pair", s.dashpot_.warm_pair_);
+      write_dataset(g.id, "floor", s.dashpot_.warm_floor_);
+      write_attr(g.id, "builds", s.dashpot_.warm_builds_);
+    }
+    {
       Group g(file, "run", true);
       write_attr(g.id, "steps", s.steps_);
       write_attr(g.id, "energy_bound_j", s.energy_bound_j_);
@@ -432,6 +440,17 @@ struct CheckpointAccess {
     sim.far_due_ = attr_int(gr.id, "/run", "far_due") != 0;
     if (nf == 0 && !sim.far_due_ && (sim.pair_flags_ & kVanDerWaals) != 0u)
       fail("dataset /far_force is empty but the scene has particle van der Waals on");
+    // The warm start's impulses: without them the next solve would start from zero and the
+    // run would leave its own bits.
+    {
+      Group g(file, "dashpot_warm", false);
+      const hsize_t nwp = rows_of(g.id, "/dashpot_warm", "pair"), nwf = rows_of(g.id, "/dashpot_warm", "floor");
+      if (nwp != 0 && nwp != sim.list_.size()) fail("dataset /dashpot_warm/pair has the wrong length");
+      if (nwf != 0 && nwf != n) fail("dataset /dashpot_warm/floor has the wrong length");
+      sim.dashpot_.warm_pair_ = get_doubles(g.id, "/dashpot_warm", "pair", nwp);
+      sim.dashpot_.warm_floor_ = get_doubles(g.id, "/dashpot_warm", "floor", nwf);
+      sim.dashpot_.warm_builds_ = attr_int(g.id, "/dashpot_warm", "builds");
+    }
     sim.steps_ = steps;
     sim.energy_bound_j_ = attr_double(gr.id, "/run", "energy_bound_j");
     sim.stats_.max_overlap_fraction = attr_double(gr.id, "/run", "max_overlap_fraction");
@@ -485,7 +504,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim) {
   try {
     const Scene& scene = CheckpointAccess::scene(sim);
     write_attr(file, "format", std::string("packsim-checkpoint"));
-    write_attr(file, "format_version", std::int64_t{4});
+    write_attr(file, "format_version", std::int64_t{5});
     write_attr(file, "build", build_identity());
     write_attr(file, "scene_identity", scene_identity(scene));
     write_attr(file, "scene_resolved", scene_to_yaml(scene));
@@ -515,7 +534,7 @@ Simulation read_checkpoint(const std::string& path, const Scene& scene) {
   try {
     if (attr_string(file, "", "format") != "packsim-checkpoint")
       throw std::runtime_error("not a packsim checkpoint (format attribute)");
-    if (attr_int(file, "", "format_version") != 4)
+    if (attr_int(file, "", "format_version") != 5)
       throw std::runtime_error("unsupported checkpoint format_version");
     const std::string build = attr_string(file, "", "build");
     if (build != build_identity())

@@ -26,7 +26,7 @@
 
 namespace packsim {
 
-double ImplicitDashpot::solve_conjugate_gradient(Particles& p) const {
+double ImplicitDashpot::solve_conjugate_gradient(const PairList& list, Particles& p) const {
   const std::size_t m = contacts_.size(), n = p.size();
   Vec3* v = p.velocity.data();
   const double* im = p.inv_mass.data();
@@ -52,44 +52,101 @@ double ImplicitDashpot::solve_conjugate_gradient(Particles& p) const {
     s.inv_diag[k] = 1.0 / (1.0 / q.c_dt + 1.0 / q.mass);  // diag(A)⁻¹
     s.inv_mass[k] = 1.0 / q.mass;
   }
-  double* w = s.w.data();
+  // Each particle's contacts in ascending contact order, with the normal signed as it enters
+  // that particle's sum (+n̂ on a, −n̂ on b): w_i is then a gather over its own contacts, not
+  // a scatter from every contact into a and b. The terms and their order are those of the
+  // scatter (w += x n̂ on a, w −= x n̂ on b, k ascending; w − t is w + (−t) in IEEE), so the
+  // bits are the same; what goes is the chain of read-modify-writes through memory that
+  // consecutive contacts of one particle made.
+  s.first.assign(n + 1, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    ++s.first[static_cast<std::size_t>(s.a[k]) + 1];
+    if (s.b[k] < static_cast<std::int32_t>(n)) ++s.first[static_cast<std::size_t>(s.b[k]) + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) s.first[i + 1] += s.first[i];
+  const auto entries = static_cast<std::size_t>(s.first[n]);
+  s.entry_k.resize(entries);
+  for (auto* x : {&s.entry_nx, &s.entry_ny, &s.entry_nz}) x->resize(entries);
+  s.cursor.assign(s.first.begin(), s.first.end() - 1);
+  const auto add_entry = [&](std::int32_t i, std::size_t k, double sign) {
+    const auto e = static_cast<std::size_t>(s.cursor[static_cast<std::size_t>(i)]++);
+    s.entry_k[e] = static_cast<std::int32_t>(k);
+    s.entry_nx[e] = sign * s.nx[k];
+    s.entry_ny[e] = sign * s.ny[k];
+    s.entry_nz[e] = sign * s.nz[k];
+  };
+  for (std::size_t k = 0; k < m; ++k) {
+    add_entry(s.a[k], k, 1.0);
+    if (s.b[k] < static_cast<std::int32_t>(n)) add_entry(s.b[k], k, -1.0);
+  }
+
+  double* __restrict w = s.w.data();  // w[3n..3n+2], the floor's phantom, stays 0
   const double* pim = s.im.data();
+  const std::int32_t* __restrict first_entry = s.first.data();
+  const std::int32_t* __restrict ek = s.entry_k.data();
+  const double *__restrict enx = s.entry_nx.data(), *__restrict eny = s.entry_ny.data(),
+               *__restrict enz = s.entry_nz.data();
+  const std::int32_t *__restrict ca = s.a.data(), *__restrict cb = s.b.data();
+  const double *__restrict cnx = s.nx.data(), *__restrict cny = s.ny.data(), *__restrict cnz = s.nz.data();
+  const double* __restrict inv_cdt = s.inv_cdt.data();
   // q = A d (w = M⁻¹ Gᵀ d per particle, then q = G w + d/(c dt)); returns d·q.
   const auto multiply = [&]() {
-    std::fill(s.w.begin(), s.w.end(), 0.0);
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::int32_t a = s.a[k], b = s.b[k];
-      const double xa = s.d[k] * pim[a], xb = s.d[k] * pim[b];
-      w[3 * a] += xa * s.nx[k];
-      w[3 * a + 1] += xa * s.ny[k];
-      w[3 * a + 2] += xa * s.nz[k];
-      w[3 * b] -= xb * s.nx[k];
-      w[3 * b + 1] -= xb * s.ny[k];
-      w[3 * b + 2] -= xb * s.nz[k];
+    const double* __restrict d = s.d.data();
+    double* __restrict q = s.q.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      double wx = 0.0, wy = 0.0, wz = 0.0;
+      for (std::int32_t e = first_entry[i]; e < first_entry[i + 1]; ++e) {
+        const double x = d[ek[e]] * pim[i];
+        wx += x * enx[e];
+        wy += x * eny[e];
+        wz += x * enz[e];
+      }
+      w[3 * i] = wx;
+      w[3 * i + 1] = wy;
+      w[3 * i + 2] = wz;
     }
     double dq = 0.0;
     for (std::size_t k = 0; k < m; ++k) {
-      const std::int32_t a = s.a[k], b = s.b[k];
-      s.q[k] = ((w[3 * a] - w[3 * b]) * s.nx[k] + (w[3 * a + 1] - w[3 * b + 1]) * s.ny[k]) +
-               (w[3 * a + 2] - w[3 * b + 2]) * s.nz[k] + s.d[k] * s.inv_cdt[k];
-      dq += s.d[k] * s.q[k];
+      const std::int32_t a = ca[k], b = cb[k];
+      q[k] = ((w[3 * a] - w[3 * b]) * cnx[k] + (w[3 * a + 1] - w[3 * b + 1]) * cny[k]) +
+             (w[3 * a + 2] - w[3 * b + 2]) * cnz[k] + d[k] * inv_cdt[k];
+      dq += d[k] * q[k];
     }
     return dq;
   };
 
-  for (std::size_t k = 0; k < m; ++k) {  // r = b − A·0 = −G v̂; z = diag(A)⁻¹ r; d = z
-    const Contact& q = contacts_[k];
-    s.r[k] = -q.normal_velocity(v);
-    s.j[k] = 0.0;
+  // J0: with warm_start the impulses of the previous application for the same contacts
+  // (0 for a contact that was not there; all 0 after a list build renumbered the pairs),
+  // else 0. The stopping scale `first` is the Jacobi correction at J = 0 either way, so a warm
+  // start stops at the same accuracy as a cold one, only sooner.
+  const bool warm = warm_start && warm_builds_ == list.builds && warm_pair_.size() == list.size() &&
+                    warm_floor_.size() == n;
+  bool any_guess = false;
+  for (std::size_t k = 0; k < m; ++k) {  // r = b − A·J0, b = −G v̂; z = diag(A)⁻¹ r; d = z
+    const Contact& c = contacts_[k];
+    s.r[k] = -c.normal_velocity(v);
+    s.j[k] = warm ? (c.k >= 0 ? warm_pair_[static_cast<std::size_t>(c.k)] : warm_floor_[static_cast<std::size_t>(c.a)])
+                  : 0.0;
+    any_guess = any_guess || s.j[k] != 0.0;
   }
-  double first = 0.0, rz = 0.0;
+  double first = 0.0;
+  for (std::size_t k = 0; k < m; ++k)
+    first = std::max(first, std::abs(s.r[k] * s.inv_diag[k]) * s.inv_mass[k]);  // velocity correction, m/s
+  last_sweeps = 0;
+  if (any_guess) {
+    std::copy(s.j.begin(), s.j.end(), s.d.begin());
+    multiply();
+    for (std::size_t k = 0; k < m; ++k) s.r[k] -= s.q[k];
+    last_sweeps = 1;  // a pass of A, counted as a sweep
+  }
+  double rz = 0.0, largest0 = 0.0;
   for (std::size_t k = 0; k < m; ++k) {
     s.z[k] = s.d[k] = s.r[k] * s.inv_diag[k];
-    first = std::max(first, std::abs(s.z[k]) * s.inv_mass[k]);  // velocity correction, m/s
+    largest0 = std::max(largest0, std::abs(s.z[k]) * s.inv_mass[k]);
     rz += s.r[k] * s.z[k];
   }
-  last_sweeps = 0;
-  last_converged = !(first > 0.0);
+  last_converged = !(largest0 > tolerance * first);  // cold: only when first = 0
+  const int passes0 = last_sweeps;
   for (int it = 0; it < std::max(1, max_sweeps) && !last_converged; ++it) {
     const double dq = multiply();
     if (!(dq > 0.0)) break;  // d = 0 (nothing left) or lost to round-off
@@ -102,7 +159,7 @@ double ImplicitDashpot::solve_conjugate_gradient(Particles& p) const {
       largest = std::max(largest, std::abs(s.z[k]) * s.inv_mass[k]);
       rz_next += s.r[k] * s.z[k];
     }
-    last_sweeps = it + 1;
+    last_sweeps = passes0 + it + 1;
     if (!(largest > tolerance * first)) {
       last_converged = true;
       break;
@@ -110,6 +167,16 @@ double ImplicitDashpot::solve_conjugate_gradient(Particles& p) const {
     const double beta = rz_next / rz;
     rz = rz_next;
     for (std::size_t k = 0; k < m; ++k) s.d[k] = s.z[k] + beta * s.d[k];
+  }
+
+  if (warm_start) {  // the next application's J0
+    warm_pair_.assign(list.size(), 0.0);
+    warm_floor_.assign(n, 0.0);
+    for (std::size_t k = 0; k < m; ++k) {
+      const Contact& c = contacts_[k];
+      (c.k >= 0 ? warm_pair_[static_cast<std::size_t>(c.k)] : warm_floor_[static_cast<std::size_t>(c.a)]) = s.j[k];
+    }
+    warm_builds_ = list.builds;
   }
 
   // Apply the impulses in contact order; the energy they remove is Σ_k J_k (u_k + u_k⁺)/2

@@ -54,7 +54,7 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
     }
   }
 
-  if (solver == Solver::kConjugateGradient) return solve_conjugate_gradient(p);
+  if (solver == Solver::kConjugateGradient) return solve_conjugate_gradient(list, p);
 
   double removed = 0.0, first = 0.0;
   last_sweeps = 0;

@@ -60,6 +60,11 @@ struct ImplicitDashpot {
   double tolerance = 1e-6;   // stop when a sweep's largest velocity correction < this × the first's
   int max_sweeps = 50;       // cap on Gauss–Seidel sweeps (or CG iterations) per application
   Solver solver = Solver::kGaussSeidel;
+  // Conjugate gradients only (integrator.dashpot_warm_start): start each application from
+  // the impulses of the previous one instead of J = 0. In a formed bed the contacts are the
+  // same from one half step to the next and their impulses (≈ the creep force × dt/2) change
+  // little, so the solve starts near its answer; it stops by the same rule.
+  bool warm_start = false;
 
   // Sweeps used by the last apply(), and whether they met the tolerance (diagnostics).
   mutable int last_sweeps = 0;
@@ -84,12 +89,21 @@ struct ImplicitDashpot {
   };
   mutable std::vector<Contact> contacts_{};
 
-  double solve_conjugate_gradient(Particles& p) const;  // on contacts_; returns the energy removed
+  double solve_conjugate_gradient(const PairList& list, Particles& p) const;  // on contacts_; returns the energy removed
+
+  // The last conjugate-gradient application's impulses (warm_start), N s: by pair index of
+  // the list build numbered `warm_builds_` (PairList::builds) and by particle for the floor.
+  // Part of the state a checkpoint carries.
+  mutable std::vector<double> warm_pair_{};
+  mutable std::vector<double> warm_floor_{};
+  mutable std::int64_t warm_builds_ = -1;
   // Scratch of the conjugate-gradient solver: the contacts as arrays (a floor contact's b is
-  // a phantom particle n), per-particle work space, the CG vectors.
+  // a phantom particle n), per-particle work space, the CG vectors, and each particle's
+  // contacts (CSR: first[i] .. first[i + 1] into entry_*, the normal signed for that particle).
   struct CgScratch {
-    std::vector<std::int32_t> a, b;
+    std::vector<std::int32_t> a, b, first, cursor, entry_k;
     std::vector<double> nx, ny, nz, inv_cdt, inv_diag, inv_mass, j, r, z, d, q, w, im;
+    std::vector<double> entry_nx, entry_ny, entry_nz;
   };
   mutable CgScratch cg_{};
 };

@@ -211,6 +211,7 @@ const std::vector<Field>& fields() {
     f.push_back(choice("integrator.contact_velocity", PACKSIM_REF(contact_velocity), {"predicted", "half_step"}));
     f.push_back(real("integrator.dashpot_tolerance", PACKSIM_REF(dashpot_tolerance), positive(1.0)));
     f.push_back(choice("integrator.dashpot_solver", PACKSIM_REF(dashpot_solver), {"gauss_seidel", "conjugate_gradient"}));
+    f.push_back(boolean("integrator.dashpot_warm_start", PACKSIM_REF(dashpot_warm_start)));
     f.push_back(real("neighbour.skin_diameters", PACKSIM_REF(skin_diameters), {0.0, 2.0, false, true}));
     f.push_back(real_or_auto("end.window_s", PACKSIM_REF(window_s), positive(1e6)));
     f.push_back(real("end.displacement_tolerance_diameters", PACKSIM_REF(displacement_tolerance_diameters), positive(1e3)));

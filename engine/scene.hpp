@@ -55,6 +55,8 @@ struct Scene {
   std::string dashpot_solver = "gauss_seidel";  // integrator.dashpot_solver: gauss_seidel | conjugate_gradient
   double dashpot_tolerance = 1e-6;            // integrator.dashpot_tolerance: implicit dashpot
                                               // sweeps stop below this × the first correction
+  bool dashpot_warm_start = true;             // integrator.dashpot_warm_start: conjugate
+                                              // gradients start from the last impulses
   double skin_diameters = 0.1;                // neighbour.skin_diameters
   std::optional<double> window_s;             // end.window_s (auto: empty)
   double displacement_tolerance_diameters = 1.0e-3;  // end.displacement_tolerance_diameters

@@ -1,5 +1,7 @@
 // The implicit dashpot's two solvers (Gauss–Seidel, conjugate gradients) on a network of 48
-// spheres with loops, against a direct solve of the coupled backward-Euler system.
+// spheres with loops, against a direct solve of the coupled backward-Euler system; and the
+// conjugate-gradient warm start (integrator.dashpot_warm_start): same answer, fewer passes,
+// cold after a list build, carried by a checkpoint.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -7,8 +9,11 @@
 #include <cstdio>
 #include <random>
 
+#include "checkpoint.hpp"
 #include "dashpot_implicit.hpp"
 #include "forces/hertz_normal.hpp"
+#include "initial_state.hpp"
+#include "simulation.hpp"
 #include "test_support.hpp"
 
 namespace packsim {
@@ -154,6 +159,112 @@ TEST(DashpotSolvers, CgIsExactInOneIterationForOneContact) {
   const double u0 = (t.p.velocity[a] - t.p.velocity[b]).dot(n), u1 = (q.velocity[a] - q.velocity[b]).dot(n);
   const double lambda = t.dt * t.list.dashpot_coefficient[0] / (0.5 * t.p.mass[0]);
   EXPECT_NEAR(u1, u0 / (1.0 + lambda), 1e-12 * std::abs(u0));
+}
+
+// The lattice has so few distinct eigenvalues that CG solves it in ≈ 5 iterations; a formed
+// bed has not. Disorder: each contact's dashpot coefficient scaled by 0.2–2 (the spread of
+// overlaps in a bed) and its normal tilted by up to ≈ 0.2 rad. The system stays SPD and
+// direct() solves the same one.
+Network disordered() {
+  Network t;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> scale(0.2, 2.0), tilt(-0.2, 0.2);
+  for (std::size_t k = 0; k < t.list.i.size(); ++k) {
+    t.list.dashpot_coefficient[k] *= scale(rng);
+    t.list.contact_normal[k] = (t.list.contact_normal[k] + Vec3(tilt(rng), tilt(rng), tilt(rng))).normalized();
+  }
+  return t;
+}
+
+// Warm start. Two applications on the same network: the second starts from the first's
+// impulses. From the same v̂ that is the answer already (within the tolerance); from a v̂
+// nudged by 1 % it is close to it. Either way the result must be as close to the direct
+// solve as a cold start's, in fewer passes.
+TEST(DashpotWarmStart, FromTheSameSystemItStopsAfterOnePass) {
+  const Network t = disordered();
+  ImplicitDashpot d{t.hertz, true, true};
+  d.solver = Solver::kConjugateGradient;
+  d.warm_start = true;
+  Particles q = t.p;
+  d.apply(t.list, q, t.dt);
+  const int cold = d.last_sweeps;
+  Particles q2 = t.p;
+  d.apply(t.list, q2, t.dt);
+  std::printf("same system: cold %d passes, warm %d\n", cold, d.last_sweeps);
+  EXPECT_EQ(d.last_sweeps, 1);
+  EXPECT_LT((Network::flat(q2) - t.direct()).norm() / Network::flat(t.p).norm(), 1e-5);
+  EXPECT_GT(cold, 10);
+}
+
+TEST(DashpotWarmStart, ANudgedSystemIsSolvedAsWellInFewerPasses) {
+  Network t = disordered();
+  ImplicitDashpot warm{t.hertz, true, true}, cold{t.hertz, true, true};
+  warm.solver = cold.solver = Solver::kConjugateGradient;
+  warm.warm_start = true;
+  Particles q = t.p;
+  warm.apply(t.list, q, t.dt);  // the guess: the impulses of the un-nudged system
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.99, 1.01);
+  for (Vec3& v : t.p.velocity) v *= u(rng);
+  Particles qw = t.p, qc = t.p;
+  warm.apply(t.list, qw, t.dt);
+  cold.apply(t.list, qc, t.dt);
+  const double ew = (Network::flat(qw) - t.direct()).norm() / Network::flat(t.p).norm();
+  const double ec = (Network::flat(qc) - t.direct()).norm() / Network::flat(t.p).norm();
+  std::printf("nudged 1 %%: warm %d passes, error %.3g; cold %d passes, error %.3g\n", warm.last_sweeps, ew,
+              cold.last_sweeps, ec);
+  EXPECT_LT(warm.last_sweeps, cold.last_sweeps);
+  EXPECT_LT(ew, 1e-5);
+  EXPECT_LT(ec, 1e-5);
+}
+
+TEST(DashpotWarmStart, AfterAListBuildTheSolveIsColdToTheBit) {
+  // A build renumbers the pairs, so impulses stored by pair index mean nothing: the solve must
+  // start from zero and give exactly the cold solver's velocities.
+  Network t = disordered();
+  ImplicitDashpot warm{t.hertz, true, true}, cold{t.hertz, true, true};
+  warm.solver = cold.solver = Solver::kConjugateGradient;
+  warm.warm_start = true;
+  Particles q = t.p;
+  warm.apply(t.list, q, t.dt);
+  ++t.list.builds;
+  Particles qw = t.p, qc = t.p;
+  warm.apply(t.list, qw, t.dt);
+  cold.apply(t.list, qc, t.dt);
+  EXPECT_EQ(warm.last_sweeps, cold.last_sweeps);
+  for (std::size_t a = 0; a < qw.size(); ++a)
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(qw.velocity[a][c], qc.velocity[a][c]) << "particle " << a;
+}
+
+// A settling 1 µm column in the implicit CG mode (contacts form within a few hundred steps:
+// van der Waals pulls at ~1e5 g): a checkpoint carries the warm start's impulses, so the
+// resumed run gives the unbroken one's bits; and the warm start changes the run (else this
+// would test nothing) while using fewer passes.
+TEST(DashpotWarmStart, ACheckpointResumesToTheSameBits) {
+  const std::string yaml =
+      "particles: {diameter_m: 1.0e-6, count: 300}\nbox: {width_diameters: 6}\n"
+      "initial: {porosity: 0.7}\nend: {max_time_s: 4.0e-6}\n"
+      "integrator: {scheme: implicit_dashpot, dashpot_solver: conjugate_gradient}\n"
+      "time_step: {value_s: 2.0e-9}\n";
+  const Scene s = testing::resolved_scene(yaml, {});
+  ASSERT_TRUE(s.dashpot_warm_start);  // the default
+  const std::string path = ::testing::TempDir() + "/dashpot-warm.ckpt";
+  Simulation a(s, initial_column(s));
+  const RunSummary ra = a.run({}, [&](const Simulation& sim) {
+    if (sim.steps() == 1501) write_checkpoint(path, sim);
+  });
+  ASSERT_GT(a.steps(), 1600);
+  ASSERT_GT(a.last_stats().contacts, 50);
+  Simulation b = read_checkpoint(path, s);
+  EXPECT_EQ(b.steps(), 1501);
+  b.run();
+  EXPECT_EQ(b.state_hash(), a.state_hash());
+  const Scene cold_scene = testing::resolved_scene(yaml, {{"integrator.dashpot_warm_start", "false"}});
+  Simulation c(cold_scene, initial_column(cold_scene));
+  const RunSummary rc = c.run();
+  EXPECT_NE(c.state_hash(), a.state_hash());
+  std::printf("passes per application: warm %.2f, cold %.2f\n", ra.dashpot_mean_sweeps, rc.dashpot_mean_sweeps);
+  EXPECT_LT(ra.dashpot_mean_sweeps, rc.dashpot_mean_sweeps);
 }
 
 TEST(DashpotSolvers, CgWithClippedTensionIsRefused) {
