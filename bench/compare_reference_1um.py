@@ -9,6 +9,13 @@ and 0.1 in mean coordination and <= the reference's seed std; steps speed-up).
 Reads OUTDIR/variant~{explicit,implicit[-sfF][-farK][-cold]}/d_um~1/seed~*/{packing.h5,analysis/}: only runs that
 have finished (a packing and its analysis); prints the table and writes OUTDIR/comparison.md
 and comparison.csv (each under a temporary name, then renamed).
+
+    /usr/bin/python3 bench/compare_reference_1um.py --runs-csv [RUNS.csv]
+        (default bench/results/reference_1um/runs.csv)
+
+The same rule on the recorded rows (bench/collect_reference_1um.py) instead of the run
+folders: porosity, N̄ and steps only (no g(r) distance); prints the table and writes
+comparison_runs.md beside RUNS.csv.
 """
 import os
 import sys
@@ -16,6 +23,53 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "workflow" / "scripts"))
 import tradeofflib as tl  # noqa: E402
+
+
+
+def from_runs_csv(path):
+    """The target's quantities from recorded rows: per variant seed means and stds (ddof 1) of
+    ε and N̄, differences from explicit, tradeofflib's within rule, steps speed-up."""
+    import pandas as pd
+    runs = pd.read_csv(path)
+    if "explicit" not in set(runs["variant"]):
+        sys.exit(f"compare_reference_1um.py: {path} has no explicit row")
+    g = runs.groupby("variant")
+    s = pd.DataFrame({"n_seeds": g.size(), "seeds": g["seed"].apply(lambda x: " ".join(str(v) for v in sorted(x))),
+                      "eps": g["porosity"].mean(), "eps_std": g["porosity"].std(ddof=1),
+                      "N": g["coordination_mean_c1_005"].mean(), "N_std": g["coordination_mean_c1_005"].std(ddof=1),
+                      "steps": g["steps"].mean(), "settled": g["stop_reason"].apply(lambda x: bool((x == "settled").all()))})
+    ref = s.loc["explicit"]
+    lines = [f"# 1 µm: every recorded mode against the explicit reference ({path.name})", "",
+             "Rule (workflow/scripts/tradeofflib.py): |Δε| ≤ 0.01 and |ΔN̄| ≤ 0.1, each also ≤ the explicit "
+             "seeds' std; porosity and N̄ at c = 1.005; std over seeds (ddof 1). g(r) distances need the "
+             "run folders (the other mode of this script).", "",
+             "| variant | seeds | ε | N̄ | Δε | ΔN̄ | steps | steps speed-up | within |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for name, r in s.sort_values("steps").iterrows():
+        de, dn = r["eps"] - ref["eps"], r["N"] - ref["N"]
+        ok_e = tl._within(de, 0.01, ref["eps_std"], ref["n_seeds"])
+        ok_n = tl._within(dn, 0.1, ref["N_std"], ref["n_seeds"])
+        verdict = ("reference" if name == "explicit" else
+                   ("yes" if ok_e and ok_n and r["settled"] else
+                    "no (" + ", ".join(w for w, ok in (("ε", ok_e), ("N̄", ok_n), ("settled", r["settled"])) if not ok) + ")"))
+        lines.append(f"| {name} | {r['seeds']} | {r['eps']:.4f} ± {r['eps_std']:.4f} | {r['N']:.3f} ± {r['N_std']:.3f} | "
+                     f"{de:+.4f} | {dn:+.3f} | {r['steps']:,.0f} | {ref['steps'] / r['steps']:.1f} | {verdict} |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    out = path.parent / "comparison_runs.md"
+    tmp = out.with_suffix(".md.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, out)
+
+
+if len(sys.argv) > 1 and sys.argv[1] == "--runs-csv":
+    if len(sys.argv) > 3:
+        sys.exit("usage: compare_reference_1um.py --runs-csv [RUNS.csv]")
+    csv_path = Path(sys.argv[2] if len(sys.argv) > 2 else Path(__file__).resolve().parent / "results" / "reference_1um" / "runs.csv")
+    if not csv_path.is_file():
+        sys.exit(f"compare_reference_1um.py: {csv_path}: no such file")
+    from_runs_csv(csv_path)
+    sys.exit(0)
 
 outdir = Path(sys.argv[1] if len(sys.argv) > 1 else "/work/ref1um")
 if len(sys.argv) > 2 or not outdir.is_dir():

@@ -54,6 +54,7 @@ integrator:
   dashpot_tolerance: 1.0e-6    # implicit_dashpot only: Gauss-Seidel sweeps until the largest
                                # velocity correction < this x the first sweep's (max 50 sweeps)
   dashpot_solver: gauss_seidel # implicit_dashpot only: gauss_seidel | conjugate_gradient
+  dashpot_warm_start: true
 
 neighbour:
   skin_diameters: 0.1          # Verlet skin; list reach = d + vdW cut-off + skin
