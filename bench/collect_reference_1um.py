@@ -8,8 +8,9 @@ can be made again once the run folders (outside git, and lost with the machine) 
 
 For every finished run OUTDIR/variant~V/d_um~1/seed~S (a packing and its analysis):
   - one row of RESULTS/runs.csv (porosity and N̄ at c = 1.005 from packstat's summary.csv;
-    steps, simulated time, time step, wall time, stop reason, state hash and git revision from
-    the packing's /provenance), replacing a row of the same variant and seed and keeping the
+    steps, simulated time, time step, wall time, stop reason, state hash, git revision and the
+    dashpot passes per application from the packing's /provenance; wall time includes any
+    time the run was paused), replacing a row of the same variant and seed and keeping the
     others (rows of runs whose folders are gone stay as they were recorded);
   - the run itself, packing.h5 and packstat's analysis/ (≈ 0.2 MB), under
     RESULTS/runs/variant~V/d_um~1/seed~S/: the run folders' layout, so that
@@ -25,7 +26,7 @@ from pathlib import Path
 import h5py
 
 COLUMNS = ["variant", "seed", "porosity", "coordination_mean_c1_005", "steps", "simulated_time_s",
-           "time_step_s", "wall_time_s", "stop_reason", "state_hash", "git_revision"]
+           "time_step_s", "wall_time_s", "stop_reason", "state_hash", "git_revision", "dashpot_mean_sweeps"]
 
 
 def text(v):

@@ -11,6 +11,11 @@
 # tolerance) and a porosity 0.0066 lower; factor 0.05 (22x fewer steps, three seeds) comes to
 # -0.0036 / +0.031, not shown within the seed spread (docs/workflow.md, "The explicit
 # 1 µm reference"). This study is not changed until that is settled.
+# Since 11b44b1 the conjugate-gradient solve starts from the last impulses
+# (integrator.dashpot_warm_start, the default; same stopping rule, 1.05x (100 µm) to 1.4-1.7x
+# (1 µm) cheaper per step on the bench): the numbers recorded in docs/workflow.md were made
+# with the cold solve (60164de) and move within the seed scatter; set the key false here to
+# reproduce them bit for bit.
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
