@@ -1,26 +1,23 @@
 # Table II and Figs. 2-12 in the recommended speed settings of the trade-off study (issue 5):
-# the implicit dashpot at time-step safety factor 0.2 for d <= 100 µm (measured: at 100 µm
-# against the explicit reference in tradeoff_ci, at 10 and 1 µm against factor 0.05; see
-# docs/workflow.md, "Measured"), the paper's explicit scheme at its default factor for 200 and
-# 1000 µm (cheap there, and factor 0.2 or the implicit scheme was not within tolerance at
-# 1000 µm in tradeoff_ci). The implicit dashpot's system is solved by conjugate gradients
-# (studies/dashpot_solver.yaml: the packings of Gauss-Seidel within the seed spread at 1 and
-# 10 µm, fewer passes). Every other key as table2.yaml. Run time: docs/workflow.md.
-# Caveat at 1 µm: against the explicit reference (bench/reference_1um.sh, N = 369, two seeds)
-# factor 0.2 takes 88x fewer steps but gives a mean coordination 0.11 higher (outside the 0.1
-# tolerance) and a porosity 0.0066 lower; factor 0.05 (22x fewer steps, three seeds) comes to
-# -0.0036 / +0.031, not shown within the seed spread (docs/workflow.md, "The explicit
-# 1 µm reference"). This study is not changed until that is settled.
-# Since 11b44b1 the conjugate-gradient solve starts from the last impulses
-# (integrator.dashpot_warm_start, the default; same stopping rule, 1.05x (100 µm) to 1.4-1.7x
-# (1 µm) cheaper per step on the bench): the numbers recorded in docs/workflow.md were made
-# with the cold solve (60164de) and move within the seed scatter; set the key false here to
-# reproduce them bit for bit.
+# the implicit dashpot for d <= 100 µm, at time-step safety factor 0.2 from 2 to 100 µm
+# (measured: at 100 µm against the explicit reference in tradeoff_ci, at 10 µm against factor
+# 0.05; see docs/workflow.md, "Measured") and at factor 0.05 at 1 µm (against the explicit
+# reference, bench/reference_1um.sh, N = 369: factor 0.2 gives a mean coordination 0.09-0.11
+# higher, outside the 0.1 tolerance; factor 0.05 takes 22x fewer steps than the explicit
+# scheme and comes within 0.0035 / 0.03; docs/workflow.md, "The explicit 1 µm reference");
+# the paper's explicit scheme at its default factor for 200 and 1000 µm (cheap there, and
+# factor 0.2 or the implicit scheme was not within tolerance at 1000 µm in tradeoff_ci).
+# The implicit dashpot's system is solved by conjugate gradients (studies/dashpot_solver.yaml:
+# the packings of Gauss-Seidel within the seed spread at 1 and 10 µm, fewer passes), warm
+# started from the last impulses (integrator.dashpot_warm_start, the scene's default since
+# 11b44b1). Every other key as table2.yaml. Run time: docs/workflow.md. Before this study's
+# 1 µm entry moved to factor 0.05 (session 9), its numbers were recorded at factor 0.2 with
+# the cold solve (60164de, 103.9 min): docs/workflow.md keeps them.
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
-  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.2 up to 100 µm,
-  explicit (the paper's scheme, default factor 0.05) at 200 and 1000 µm.
+  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.2 from 2 to 100 µm
+  and 0.05 at 1 µm, explicit (the paper's scheme, default factor 0.05) at 200 and 1000 µm.
 scene: scenes/paper.yaml
 
 grid:
@@ -44,6 +41,7 @@ overrides_by_size:
       time_step.safety_factor: 0.05
   - d_um: 1
     set:
+      time_step.safety_factor: 0.05
       output.snapshot_times_s: [0.0, 0.002, 0.004, 0.008]
 
 analysis:
