@@ -17,8 +17,9 @@
 #     "Time step"), ~1e9 steps a packing: infeasible. So there is no reference at 1 µm and no
 #     error can be measured there; only the implicit variants run at 1 µm, and the table
 #     reports their porosity, coordination, steps and wall time without a difference. (Their
-#     steps against the explicit mode's are therefore not measured either; issue 5's 20x
-#     target at 1 µm needs another reference, e.g. explicit at reduced N, not done here.)
+#     steps against the explicit mode's are therefore not measured here either; issue 5's
+#     20x target at 1 µm is measured against explicit runs at N = 369 in a 6 d box, outside
+#     the workflow: bench/reference_1um.sh, docs/workflow.md "The explicit 1 µm reference".)
 #   - 10 µm runs at N = 256 in a 5 d box (N / L^2, column height and bed depth as the paper's;
 #     ~4x cheaper per step), for every variant, so that the explicit reference (dt = 6.0e-10 s,
 #     dashpot-bound) is affordable. The N knob is therefore not swept at 10 µm (its reference
