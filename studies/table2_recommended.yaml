@@ -13,6 +13,8 @@
 # 11b44b1). Every other key as table2.yaml. Run time: docs/workflow.md. Before this study's
 # 1 µm entry moved to factor 0.05 (session 9), its numbers were recorded at factor 0.2 with
 # the cold solve (60164de, 103.9 min): docs/workflow.md keeps them.
+# In these settings (2e9dcee): 102.1 min on 2 cores, whole (docs/workflow.md, "timed whole in
+# the recommended settings").
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
