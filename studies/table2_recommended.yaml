@@ -4,7 +4,8 @@
 # 0.05; see docs/workflow.md, "Measured") and at factor 0.05 at 1 µm (against the explicit
 # reference, bench/reference_1um.sh, N = 369: factor 0.2 gives a mean coordination 0.09-0.11
 # higher, outside the 0.1 tolerance; factor 0.05 takes 22x fewer steps than the explicit
-# scheme and comes within 0.0035 / 0.03; docs/workflow.md, "The explicit 1 µm reference");
+# scheme and differs by -0.0011 / +0.011 over three seeds each, within the seed spread;
+# docs/workflow.md, "The explicit 1 µm reference");
 # the paper's explicit scheme at its default factor for 200 and 1000 µm (cheap there, and
 # factor 0.2 or the implicit scheme was not within tolerance at 1000 µm in tradeoff_ci).
 # The implicit dashpot's system is solved by conjugate gradients (studies/dashpot_solver.yaml:
