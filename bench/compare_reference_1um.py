@@ -52,7 +52,7 @@ def from_runs_csv(path):
         verdict = ("reference" if name == "explicit" else
                    ("yes" if ok_e and ok_n and r["settled"] else
                     "no (" + ", ".join(w for w, ok in (("ε", ok_e), ("N̄", ok_n), ("settled", r["settled"])) if not ok) + ")"))
-        sd = (lambda v, f: f"{v:{f}}") if r["n_seeds"] >= 2 else (lambda v, f: "–")
+        sd = lambda v, f: f"{v:{f}}" if r["n_seeds"] >= 2 else "–"  # no std from one seed
         lines.append(f"| {name} | {r['seeds']} | {r['eps']:.4f} ± {sd(r['eps_std'], '.4f')} | {r['N']:.3f} ± {sd(r['N_std'], '.3f')} | "
                      f"{de:+.4f} | {dn:+.3f} | {r['steps']:,.0f} | {ref['steps'] / r['steps']:.1f} | {verdict} |")
     text = "\n".join(lines) + "\n"
