@@ -127,9 +127,13 @@ FirstHalfResult drift_stage(Particles& p, const Vec3* reference, double dt, doub
   const double* ref = reference->data();
   double* vp = v_pred->data();
   double* wp = w_pred->data();
+  if (threads == 1) {  // not through the OpenMP runtime: a few µs a step at N = 1024
+    const RangeResult r = drift_range<Kick>(s, h, dt, hp, ref, vp, wp, 0, s.n);
+    return {r.max_d2, r.bad == 0};
+  }
   double max_d2 = 0.0;
   int bad = 0;
-#pragma omp parallel num_threads(threads) if (threads > 1) reduction(max : max_d2) reduction(| : bad)
+#pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
   {
     const auto [lo, hi] = share(s.n, omp_get_thread_num(), omp_get_num_threads());
     const RangeResult r = drift_range<Kick>(s, h, dt, hp, ref, vp, wp, lo, hi);
@@ -144,7 +148,11 @@ FirstHalfResult drift_stage(Particles& p, const Vec3* reference, double dt, doub
 void kick_half(Particles& p, double dt, int threads) {
   const Stage s(p);
   const double h = 0.5 * dt;
-#pragma omp parallel num_threads(threads) if (threads > 1)
+  if (threads == 1) {
+    kick_range(s, h, 0, s.n);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
   {
     const auto [lo, hi] = share(s.n, omp_get_thread_num(), omp_get_num_threads());
     kick_range(s, h, lo, hi);

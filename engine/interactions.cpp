@@ -112,9 +112,7 @@ template <unsigned F>
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   double max_ov = 0.0;
   std::int64_t contacts = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_ov) reduction(+ : contacts) \
-    num_threads(threads) if (threads > 1)
-  for (std::int64_t a = 0; a < n; ++a) {
+  const auto particle = [&](std::int64_t a, double& max_ov, std::int64_t& contacts) {
     Vec3 f = Vec3::Zero(), nxfs = Vec3::Zero();
     double roll = 0.0;
     if (direct) {  // summed by the pair kernel, in the order below
@@ -169,6 +167,12 @@ template <unsigned F>
     p.force[a] = f;
     p.torque[a] = -R[a] * nxfs;
     p.rolling_torque[a] = mu_r * R[a] * roll;
+  };
+  if (threads == 1) {  // not through the OpenMP runtime: a few µs a step at N = 1024
+    for (std::int64_t a = 0; a < n; ++a) particle(a, max_ov, contacts);
+  } else {
+#pragma omp parallel for schedule(static) reduction(max : max_ov) reduction(+ : contacts) num_threads(threads)
+    for (std::int64_t a = 0; a < n; ++a) particle(a, max_ov, contacts);
   }
   stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
   stats.contacts += contacts;

@@ -71,7 +71,7 @@ struct PairOut {
 struct PairState {
   double x, y, z;     // position, m
   double vx, vy, vz;  // contact velocity (ForceInputs::velocity), m/s
-  double wx, wy, wz;  // contact angular velocity, rad/s
+  double rwx, rwy, rwz;  // radius × contact angular velocity, m/s (the pair's R_a ω_a + R_b ω_b)
   double r, m;        // radius, m; mass, kg
   double unused;      // pads the record to 96 bytes
 };
@@ -96,6 +96,9 @@ struct ForceInputs {
   const Vec3* angular_velocity;  // ω* likewise
   Vec3 gravity;                  // g vector (zero when gravity is off)
   double dt_history;             // dt for the ξ_s increment (0: evaluate without advancing)
+  // Cost hint, no effect on the results: the pair kernel first drops the listed pairs beyond
+  // the force range (worth it when many are: the cut-off gap smaller than the list's skin).
+  bool range_test_first = false;
 };
 
 // Reductions of one evaluation (order-independent: maxima and integer counts).

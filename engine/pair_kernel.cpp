@@ -40,8 +40,8 @@ struct PairBlock {
   alignas(64) double roll[kBlock];                        // |F_n| (rolling), N
   alignas(64) double nx[kBlock], ny[kBlock], nz[kBlock];  // n̂ (touching pairs)
   alignas(64) double dashpot_c[kBlock];                   // c, N s/m (implicit dashpot)
-  alignas(64) double overlap_fraction[kBlock];            // ξ_n / min(R_a, R_b), 0 if apart
-  alignas(64) std::int64_t touching[kBlock];              // 1 if ξ_n > 0
+  alignas(64) std::int64_t touching[kBlock];              // 1 if ξ_n > 0 (implicit dashpot)
+  alignas(64) int lane_pair[kBlock];                       // the lane's pair, k − k0
 };
 
 // The per-run constants of the laws, by value (no aliasing with the block).
@@ -58,14 +58,22 @@ struct LawConstants {
 // The laws of F for the first `len` pairs of the block. Each line mirrors one of the scalar
 // laws; where they branch, this selects. Discarded lanes may compute NaN (0/0 of a fresh
 // spring, √ of a negative u while sliding): no traps are assumed (-fno-trapping-math).
+// The contacts and the largest overlap fraction of a block, over its first `valid` lanes.
+struct BlockStats {
+  double max_overlap_fraction;
+  std::int64_t contacts;
+};
+
 template <unsigned F>
-[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void evaluate_block(
-    PairBlock& __restrict blk, int len, const LawConstants c) {
+[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] BlockStats evaluate_block(
+    PairBlock& __restrict blk, int len, int valid, const LawConstants c) {
   // (Eq. 6 needs |F_n|: as in evaluate(), no tangential law without the normal one.)
   constexpr bool kVdw = (F & kVanDerWaals) != 0u, kTan = (F & kTangential) != 0u && (F & kNormal) != 0u;
   constexpr bool kImp = (F & kImplicitDashpot) != 0u, kClip = (F & kClipTension) != 0u;
   constexpr bool kRoll = (F & kRolling) != 0u, kNorm = (F & kNormal) != 0u;
-#pragma omp simd
+  double max_ov = 0.0;
+  std::int64_t contacts = 0;
+#pragma omp simd reduction(max : max_ov) reduction(+ : contacts)
   for (int t = 0; t < len; ++t) {
     const double rx = blk.rx[t], ry = blk.ry[t], rz = blk.rz[t], ra = blk.ra[t], rb = blk.rb[t];
     const double dist2 = (rx * rx + ry * ry) + rz * rz;
@@ -173,13 +181,18 @@ template <unsigned F>
     blk.hx[t] = touch ? hx : 0.0;  // apart: the history is erased
     blk.hy[t] = touch ? hy : 0.0;
     blk.hz[t] = touch ? hz : 0.0;
-    blk.nx[t] = nx;
-    blk.ny[t] = ny;
-    blk.nz[t] = nz;
-    blk.dashpot_c[t] = touch ? dashpot_c : 0.0;
-    blk.overlap_fraction[t] = touch ? overlap / std::min(ra, rb) : 0.0;
-    blk.touching[t] = touch ? 1 : 0;
+    if constexpr (kImp) {  // read by the implicit dashpot only
+      blk.nx[t] = nx;
+      blk.ny[t] = ny;
+      blk.nz[t] = nz;
+      blk.dashpot_c[t] = touch ? dashpot_c : 0.0;
+    }
+    // (Padding lanes, t ≥ valid, repeat lane 0: they may not count twice; a maximum is unmoved.)
+    max_ov = std::max(max_ov, touch ? overlap / std::min(ra, rb) : 0.0);
+    contacts += touch && t < valid ? 1 : 0;
+    if constexpr (kImp) blk.touching[t] = touch ? 1 : 0;
   }
+  return {max_ov, contacts};
 }
 
 void pack_state(const ForceInputs& in, std::vector<PairState>& state) {
@@ -189,27 +202,62 @@ void pack_state(const ForceInputs& in, std::vector<PairState>& state) {
     const Vec3& x = p.position[a];
     const Vec3& v = in.velocity[a];
     const Vec3& w = in.angular_velocity[a];
-    state[a] = {x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z(), p.radius[a], p.mass[a], 0.0};
+    const double r = p.radius[a];
+    state[a] = {x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), r * w.x(), r * w.y(), r * w.z(), r, p.mass[a], 0.0};
   }
 }
 
-// Gathers pairs k0 .. k0 + len of the list into `blk`, evaluates them and hands each
-// pair's results, in pair order, to `take(k, t)` (t: its lane in `blk`).
-template <unsigned F, class Take>
+// Pairs k0 .. k0 + len of the list: those within the force range go into `blk` (compacted,
+// in pair order), are evaluated, and each hands its results to `take(k, t)` (t: its lane in
+// `blk`); the others have no force, their history is erased and `skip(k)` is called. Both in
+// pair order.
+//
+// Why the range test first: a settled 1000 µm bed lists 4.0 pairs per particle (skin 0.1 d)
+// of which 2.6 touch, and without van der Waals a pair out of contact has no force at all; in
+// the free fall nearly no listed pair touches. The test is the block's own (the same dist²
+// against the same range², so the same decision); a pair it drops would have left the block
+// with zero force, torque and rolling term and an erased history, which is what skip and the
+// caller's sums see now (adding +0 leaves a sum's bits as they were).
+template <unsigned F, bool Filter, class Take, class Skip>
 inline void run_block(const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
-                      std::int64_t k0, int len, Take&& take) {
+                      std::int64_t k0, int len, double& max_ov, std::int64_t& contacts, Take&& take,
+                      Skip&& skip) {
   const std::int32_t* pi = list.i.data();
   const std::int32_t* pj = list.j.data();
   const double* shx = list.shift_x.data();
   const double* shy = list.shift_y.data();
   const Vec3* hist = list.history.data();
-  for (int t = 0; t < len; ++t) {
-    const std::int64_t k = k0 + t;
+  int m = 0;
+  if constexpr (Filter) {
+    // Range test and compaction without a branch: every pair is written to lane m, and m
+    // moves on only if it is in range.
+    for (int t = 0; t < len; ++t) {
+      const std::int64_t k = k0 + t;
+      const PairState& A = state[pi[k]];
+      const PairState& B = state[pj[k]];
+      const double rx = (A.x - B.x) + shx[k], ry = (A.y - B.y) + shy[k], rz = A.z - B.z;
+      const double dist2 = (rx * rx + ry * ry) + rz * rz;
+      const double range = (A.r + B.r) + c.cutoff_gap_m;
+      blk.rx[m] = rx;
+      blk.ry[m] = ry;
+      blk.rz[m] = rz;
+      blk.lane_pair[m] = t;
+      m += dist2 <= range * range ? 1 : 0;
+    }
+  } else {
+    m = len;
+  }
+  for (int t = 0; t < m; ++t) {
+    const int q = Filter ? blk.lane_pair[t] : t;
+    const std::int64_t k = k0 + q;
     const PairState& A = state[pi[k]];
     const PairState& B = state[pj[k]];
-    blk.rx[t] = (A.x - B.x) + shx[k];
-    blk.ry[t] = (A.y - B.y) + shy[k];
-    blk.rz[t] = A.z - B.z;
+    if constexpr (!Filter) {
+      blk.rx[t] = (A.x - B.x) + shx[k];
+      blk.ry[t] = (A.y - B.y) + shy[k];
+      blk.rz[t] = A.z - B.z;
+      blk.lane_pair[t] = t;
+    }
     blk.ra[t] = A.r;
     blk.rb[t] = B.r;
     if constexpr ((F & kImplicitDashpot) != 0u) {
@@ -219,19 +267,39 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
     blk.vx[t] = A.vx - B.vx;
     blk.vy[t] = A.vy - B.vy;
     blk.vz[t] = A.vz - B.vz;
-    blk.sx[t] = A.r * A.wx + B.r * B.wx;
-    blk.sy[t] = A.r * A.wy + B.r * B.wy;
-    blk.sz[t] = A.r * A.wz + B.r * B.wz;
+    blk.sx[t] = A.rwx + B.rwx;
+    blk.sy[t] = A.rwy + B.rwy;
+    blk.sz[t] = A.rwz + B.rwz;
     blk.hx[t] = hist[k].x();
     blk.hy[t] = hist[k].y();
     blk.hz[t] = hist[k].z();
   }
-  evaluate_block<F>(blk, len, c);
+  // Lanes up to a multiple of 8 get copies of lane 0 (results unused): the vector loop then
+  // has no scalar remainder, which costs a whole vector pass per leftover lane.
+  const int padded = m == 0 ? 0 : std::min(kBlock, (m + 7) & ~7);
+  for (int t = m; t < padded; ++t) {
+    blk.rx[t] = blk.rx[0], blk.ry[t] = blk.ry[0], blk.rz[t] = blk.rz[0];
+    blk.ra[t] = blk.ra[0], blk.rb[t] = blk.rb[0];
+    if constexpr ((F & kImplicitDashpot) != 0u) blk.ma[t] = blk.ma[0], blk.mb[t] = blk.mb[0];
+    blk.vx[t] = blk.vx[0], blk.vy[t] = blk.vy[0], blk.vz[t] = blk.vz[0];
+    blk.sx[t] = blk.sx[0], blk.sy[t] = blk.sy[0], blk.sz[t] = blk.sz[0];
+    blk.hx[t] = blk.hx[0], blk.hy[t] = blk.hy[0], blk.hz[t] = blk.hz[0];
+  }
+  const BlockStats bs = m > 0 ? evaluate_block<F>(blk, padded, m, c) : BlockStats{0.0, 0};
+  max_ov = std::max(max_ov, bs.max_overlap_fraction);
+  contacts += bs.contacts;
   Vec3* history = list.history.data();
   double* dashpot_c = list.dashpot_coefficient.data();
   Vec3* contact_normal = list.contact_normal.data();
-  for (int t = 0; t < len; ++t) {
-    const std::int64_t k = k0 + t;
+  const auto drop = [&](std::int64_t k) {
+    history[k].setZero();
+    if constexpr ((F & kImplicitDashpot) != 0u) dashpot_c[k] = 0.0;
+    skip(k);
+  };
+  std::int64_t next = k0;  // the first pair not yet handed on
+  for (int t = 0; t < m; ++t) {
+    const std::int64_t k = k0 + blk.lane_pair[t];
+    for (; next < k; ++next) drop(next);
     history[k] = Vec3(blk.hx[t], blk.hy[t], blk.hz[t]);
     if constexpr ((F & kImplicitDashpot) != 0u) {
       dashpot_c[k] = blk.dashpot_c[t];
@@ -239,11 +307,13 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
       if (blk.touching[t] != 0) contact_normal[k] = Vec3(blk.nx[t], blk.ny[t], blk.nz[t]);
     }
     take(k, t);
+    next = k + 1;
   }
+  for (; next < k0 + len; ++next) drop(next);
 }
 
-template <unsigned F>
-void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairResults& results,
+template <unsigned F, bool Filter>
+void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, PairResults& results,
                       ForceStats& stats, int threads) {
   const PartialSlipTangential& tan = laws.tangential;
   const LawConstants c{laws.hertz.contact_modulus_pa,
@@ -281,7 +351,7 @@ void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, P
     double run_roll = 0.0;
     PairBlock blk;
     for (std::int64_t block = 0; block < blocks; ++block) {
-      run_block<F>(c, st, list, blk, block * kBlock, block_length(block), [&](std::int64_t k, int t) {
+      run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), max_ov, contacts, [&](std::int64_t k, int t) {
         const std::int32_t a = pi[k], b = pj[k];
         if (a != run_i) {
           if (run_i >= 0) {
@@ -301,9 +371,7 @@ void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, P
         run_nxfs += nxfs;
         sum_roll[b] += blk.roll[t];
         run_roll += blk.roll[t];
-        contacts += blk.touching[t];
-        max_ov = std::max(max_ov, blk.overlap_fraction[t]);
-      });
+      }, [](std::int64_t) {});
     }
     if (run_i >= 0) {
       sum_f[run_i] = run_f;
@@ -318,18 +386,26 @@ void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, P
       PairBlock blk;
 #pragma omp for schedule(static)
       for (std::int64_t block = 0; block < blocks; ++block) {
-        run_block<F>(c, st, list, blk, block * kBlock, block_length(block), [&](std::int64_t k, int t) {
+        run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), max_ov, contacts, [&](std::int64_t k, int t) {
           out[k].force = Vec3(blk.fx[t], blk.fy[t], blk.fz[t]);
           out[k].n_cross_fs = Vec3(blk.tx[t], blk.ty[t], blk.tz[t]);
           out[k].rolling = blk.roll[t];
-          contacts += blk.touching[t];
-          max_ov = std::max(max_ov, blk.overlap_fraction[t]);
-        });
+        }, [&](std::int64_t k) { out[k] = PairOut{Vec3::Zero(), Vec3::Zero(), 0.0}; });
       }
     }
   }
   stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
   stats.contacts += contacts;
+}
+
+// The range test first or not: the same results, only the cost differs (ForceInputs).
+template <unsigned F>
+void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairResults& results,
+                      ForceStats& stats, int threads) {
+  if (in.range_test_first)
+    pair_kernel_run<F, true>(laws, in, list, results, stats, threads);
+  else
+    pair_kernel_run<F, false>(laws, in, list, results, stats, threads);
 }
 
 template <std::size_t... I>

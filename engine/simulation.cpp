@@ -102,7 +102,8 @@ bool Simulation::pair_listed(std::int32_t i, std::int32_t j) const {
 void Simulation::evaluate_forces(double dt_history) {
   const bool at_start = dt_history == 0.0;
   ForceInputs in{&p_, at_start ? p_.velocity.data() : v_pred_.data(),
-                 at_start ? p_.angular_velocity.data() : w_pred_.data(), gravity_, dt_history};
+                 at_start ? p_.angular_velocity.data() : w_pred_.data(), gravity_, dt_history,
+                 (pair_flags_ & kVanDerWaals) == 0u || laws_.vdw.cutoff_gap_m < skin_};
   stats_ = ForceStats{};
   pair_kernel_(laws_, in, list_, pair_results_, stats_, threads_);
   sum_kernel_(laws_, in, list_, pair_results_, floor_history_, p_, stats_, threads_);

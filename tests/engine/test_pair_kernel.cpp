@@ -90,5 +90,51 @@ TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
   EXPECT_GT(apart, 1000);
 }
 
+// ForceInputs::range_test_first drops the pairs beyond the force range before the laws; it
+// is a cost hint only: every output the same bits as without it, for 1 and 2 threads.
+TEST(PairKernel, RangeTestFirstChangesNoBit) {
+  const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6));
+  const Laws laws = make_laws(s);
+  const double dt = 2e-9;
+  int dropped = 0;
+  for (unsigned flags = 0; flags < kAllLaws; ++flags) {
+    for (int threads : {1, 2}) {
+      Case direct = random_pairs(150, 101 + flags);
+      direct.list.dashpot_coefficient.assign(direct.list.size(), 7.0);  // stale values, overwritten
+      Case tested = direct;
+      ForceInputs in{&direct.p, direct.p.velocity.data(), direct.p.angular_velocity.data(), Vec3::Zero(), dt};
+      PairResults r0, r1;
+      ForceStats s0, s1;
+      pair_kernel(flags)(laws, in, direct.list, r0, s0, threads);
+      in.particles = &tested.p;
+      in.velocity = tested.p.velocity.data();
+      in.angular_velocity = tested.p.angular_velocity.data();
+      in.range_test_first = true;
+      pair_kernel(flags)(laws, in, tested.list, r1, s1, threads);
+      const double cutoff = (flags & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
+      for (std::size_t k = 0; k < direct.list.size(); ++k) {
+        const int a = direct.list.i[k];
+        const ContactGeometry g = pair_geometry(direct.p, direct.p.velocity.data(),
+                                                direct.p.angular_velocity.data(), a, direct.list.j[k], 0.0, 0.0);
+        if (g.gap_m > cutoff) ++dropped;
+        EXPECT_EQ(tested.list.history[k], direct.list.history[k]) << "flags " << flags << ", pair " << k;
+        EXPECT_EQ(tested.list.dashpot_coefficient[k], direct.list.dashpot_coefficient[k]) << "flags " << flags;
+        if (threads == 1) {
+          EXPECT_EQ(r1.force[a], r0.force[a]) << "flags " << flags << ", pair " << k;
+          EXPECT_EQ(r1.n_cross_fs[a], r0.n_cross_fs[a]) << "flags " << flags;
+          EXPECT_EQ(r1.rolling[a], r0.rolling[a]) << "flags " << flags;
+        } else {
+          EXPECT_EQ(r1.per_pair[k].force, r0.per_pair[k].force) << "flags " << flags << ", pair " << k;
+          EXPECT_EQ(r1.per_pair[k].n_cross_fs, r0.per_pair[k].n_cross_fs) << "flags " << flags;
+          EXPECT_EQ(r1.per_pair[k].rolling, r0.per_pair[k].rolling) << "flags " << flags;
+        }
+      }
+      EXPECT_EQ(s1.contacts, s0.contacts) << "flags " << flags;
+      EXPECT_EQ(s1.max_overlap_fraction, s0.max_overlap_fraction) << "flags " << flags;
+    }
+  }
+  EXPECT_GT(dropped, 1000);  // the drop path was taken
+}
+
 }  // namespace
 }  // namespace packsim
