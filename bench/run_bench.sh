@@ -96,11 +96,35 @@ done
 
 # ---- 3. LIGGGHTS on the coarse scene, and packsim for the same steps and dt ------------------
 if (( quick )); then lsteps=20000; lchunk=10000; else lsteps=400000; lchunk=50000; fi
+rest_windows=12  # 0.61 s of simulated time: packsim's own run is at rest after 9 windows
 say "run_bench: LIGGGHTS, $lsteps steps"
 lres=$("$here/liggghts/run_liggghts.sh" -o "$out/liggghts" -n $lsteps -c $lchunk 2>> "$log" | tail -n 1) || lres=""
 say "$lres"
 lg_loop=$(kv liggghts_loop_s "$lres"); lg_wall=$(kv liggghts_wall_s "$lres")
 lg_ns=$(kv liggghts_ns_per_particle_step "$lres")
+# The same LIGGGHTS scene run in packsim's rest windows, packsim's rest criterion applied at
+# the end of each (full mode only): its run to the same definition of "at rest".
+# This machine's speed drifts by tens of per cent within minutes, so packsim's whole settling
+# run is repeated right before and right after it and the ratio uses the mean of the two.
+lg_rest_loop="" lg_rest_steps="" lg_rest_window="" settle_around=()
+settle_again() {
+  local line
+  line=$("$packsim" run "$scene" "${novdw[@]}" --threads 1 --quiet -o "$out/coarse_1024_again.h5")
+  say "$line"
+  settle_around+=("$(sed -n 's/.* \([0-9.]*\) s wall.*/\1/p' <<< "$line")")
+}
+if (( ! quick )) && [[ -n $settle_wall ]]; then
+  say "run_bench: packsim's whole settling run again, before the LIGGGHTS run to rest"
+  settle_again
+  say "run_bench: LIGGGHTS in packsim's rest windows, $rest_windows windows"
+  rres=$("$here/liggghts/run_liggghts.sh" -o "$out/liggghts_windows" -w $rest_windows 2>> "$log" | tail -n 1) || rres=""
+  say "$rres"
+  lg_rest_window=$(kv liggghts_rest_window "$rres")
+  lg_rest_loop=$(kv liggghts_rest_loop_s "$rres"); lg_rest_steps=$(kv liggghts_rest_steps "$rres")
+  say "run_bench: packsim's whole settling run again, after it"
+  settle_again
+fi
+settle_mean=$( (( ${#settle_around[@]} == 2 )) && awk -v a="${settle_around[0]}" -v b="${settle_around[1]}" 'BEGIN { printf "%.3f", (a + b) / 2 }' || true)
 say "run_bench: packsim, the same $lsteps steps of dt = 7e-7 s from its initial column, 1 thread"
 pres=$("$packsim" bench "$scene" "${novdw[@]}" --set time_step.value_s=7e-7 --threads 1 --steps $lsteps)
 say "$pres"
@@ -134,6 +158,11 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0)
   echo "packsim, the same $lsteps steps (dt 7e-7 s): ${same_wall} s, ${same_ns} ns/particle-step; ratio packsim/LIGGGHTS loop $(ratio "$same_wall" "$lg_loop")"
   if [[ -n $settle_wall ]]; then
     echo "packsim whole settling run: ${settle_steps} steps, ${settle_wall} s, ${settle_ns} ns/particle-step; ratio to the LIGGGHTS run $(ratio "$settle_wall" "$lg_loop") (target <= 0.333)"
+    if [[ -n $lg_rest_loop ]]; then
+      echo "LIGGGHTS to packsim's rest criterion: at rest after window ${lg_rest_window} (${lg_rest_steps} steps), loop ${lg_rest_loop} s; packsim's whole settling run right before and after it ${settle_around[*]} s; ratio of their mean to it $(ratio "$settle_mean" "$lg_rest_loop") (the same rule for both; target <= 0.333)"
+    elif [[ -n $lg_rest_window ]]; then
+      echo "LIGGGHTS to packsim's rest criterion: not at rest within $rest_windows windows (no ratio)"
+    fi
   fi
   (( quick )) && echo "(--quick: N = 1024 only, partially settled state, LIGGGHTS in free fall only)"
 } | tee "$out/table.md"
@@ -143,4 +172,5 @@ for d in 1000 1; do for n in "${sizes[@]}"; do for t in 1 2; do
 for k in "${far_intervals[@]}"; do for n in "${sizes[@]}"; do
   printf ' ns_1um_far%s_N%s_t1=%s' "$k" "$n" "${ns[far$k,$n,1]}"; done; done
 printf ' liggghts_loop_s=%s packsim_same_steps_s=%s ratio_same_steps=%s' "${lg_loop:-}" "$same_wall" "$(ratio "$same_wall" "$lg_loop")"
-printf ' packsim_settle_s=%s packsim_settle_steps=%s ratio_settle=%s\n' "${settle_wall:-}" "${settle_steps:-}" "$(ratio "$settle_wall" "$lg_loop")"
+printf ' packsim_settle_s=%s packsim_settle_steps=%s ratio_settle=%s' "${settle_wall:-}" "${settle_steps:-}" "$(ratio "$settle_wall" "$lg_loop")"
+printf ' liggghts_rest_steps=%s liggghts_rest_loop_s=%s ratio_settle_same_rule=%s\n' "${lg_rest_steps:-}" "${lg_rest_loop:-}" "$(ratio "$settle_mean" "$lg_rest_loop")"

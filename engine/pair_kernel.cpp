@@ -6,7 +6,10 @@
 // sticking, a fresh spring or not): ≈ 37 ns per contact of a settled 1000 µm bed. Here a block
 // of pairs is gathered into arrays (structure of arrays), every law is evaluated for all of
 // them in one branch-free loop that the compiler vectorises (a per-lane choice instead of a
-// branch), and the results are scattered back in pair order.
+// branch), and the results are scattered back in pair order. Where the van der Waals cut-off
+// is shorter than the skin (any scene without it; d ≥ 20 µm in the paper's scene), the pairs
+// beyond the force range are dropped before the gather (run_block): a third of a settled
+// bed's listed pairs, nearly all of them in a free fall.
 //
 // Same bits: each lane performs the IEEE operations of the scalar laws (forces/*.hpp as
 // composed by evaluate() in interactions.cpp) in the same order, and -ffp-contract=off keeps
