@@ -102,6 +102,11 @@ lres=$("$here/liggghts/run_liggghts.sh" -o "$out/liggghts" -n $lsteps -c $lchunk
 say "$lres"
 lg_loop=$(kv liggghts_loop_s "$lres"); lg_wall=$(kv liggghts_wall_s "$lres")
 lg_ns=$(kv liggghts_ns_per_particle_step "$lres")
+say "run_bench: packsim, the same $lsteps steps of dt = 7e-7 s from its initial column, 1 thread"
+pres=$("$packsim" bench "$scene" "${novdw[@]}" --set time_step.value_s=7e-7 --threads 1 --steps $lsteps)
+say "$pres"
+same_wall=$(kv bench_wall_s "$pres"); same_ns=$(kv bench_ns_per_particle_step "$pres")
+
 # The same LIGGGHTS scene run in packsim's rest windows, packsim's rest criterion applied at
 # the end of each (full mode only): its run to the same definition of "at rest".
 # This machine's speed drifts by tens of per cent within minutes, so packsim's whole settling
@@ -125,10 +130,6 @@ if (( ! quick )) && [[ -n $settle_wall ]]; then
   settle_again
 fi
 settle_mean=$( (( ${#settle_around[@]} == 2 )) && awk -v a="${settle_around[0]}" -v b="${settle_around[1]}" 'BEGIN { printf "%.3f", (a + b) / 2 }' || true)
-say "run_bench: packsim, the same $lsteps steps of dt = 7e-7 s from its initial column, 1 thread"
-pres=$("$packsim" bench "$scene" "${novdw[@]}" --set time_step.value_s=7e-7 --threads 1 --steps $lsteps)
-say "$pres"
-same_wall=$(kv bench_wall_s "$pres"); same_ns=$(kv bench_ns_per_particle_step "$pres")
 
 # ---- report ---------------------------------------------------------------------------------------
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0) print "n/a"; else printf "%.3f", a / b }'; }
