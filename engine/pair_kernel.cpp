@@ -58,14 +58,17 @@ struct LawConstants {
   double cutoff_gap_m;        // van der Waals cut-off, 0 without van der Waals
 };
 
-// The laws of F for the first `len` pairs of the block. Each line mirrors one of the scalar
-// laws; where they branch, this selects. Discarded lanes may compute NaN (0/0 of a fresh
-// spring, √ of a negative u while sliding): no traps are assumed (-fno-trapping-math).
 // The contacts and the largest overlap fraction of a block, over its first `valid` lanes.
 struct BlockStats {
   double max_overlap_fraction;
   std::int64_t contacts;
 };
+
+// The laws of F for the first `len` lanes of the block: `valid` pairs, then copies of lane 0
+// that pad `len` to a multiple of the vector width (their results are not read). Each line
+// mirrors one of the scalar laws; where they branch, this selects. Discarded lanes may compute
+// NaN (0/0 of a fresh spring, √ of a negative u while sliding): no traps are assumed
+// (-fno-trapping-math).
 
 template <unsigned F>
 [[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] BlockStats evaluate_block(
@@ -220,7 +223,9 @@ void pack_state(const ForceInputs& in, std::vector<PairState>& state) {
 // the free fall nearly no listed pair touches. The test is the block's own (the same dist²
 // against the same range², so the same decision); a pair it drops would have left the block
 // with zero force, torque and rolling term and an erased history, which is what skip and the
-// caller's sums see now (adding +0 leaves a sum's bits as they were).
+// caller's sums see now. Leaving out a +0 term changes no bit: x + (+0) differs from x only for
+// x = −0, and a sum that starts at +0 is never −0 (in round-to-nearest a + b is −0 only if
+// both are, and an exact cancellation gives +0).
 template <unsigned F, bool Filter, class Take, class Skip>
 inline void run_block(const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
                       std::int64_t k0, int len, double& max_ov, std::int64_t& contacts, Take&& take,
