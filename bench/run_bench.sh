@@ -45,6 +45,9 @@ kv() { sed -n "s/.*\b$1=\([^ ]*\).*/\1/p" <<< "$2" | tail -n 1; }
 
 say() { echo "$*" >&2; echo "$*" >> "$log"; }
 
+# the wall time (s) from the summary line of a packsim run
+run_wall() { sed -n 's/.* \([0-9.]*\) s wall.*/\1/p' <<< "$1"; }
+
 # ---- 1. the whole settling run (coarse, N = 1024, 1 thread) = the representative state --------
 settle_wall="" settle_steps="" settle_ns=""
 if [[ -z $packing ]]; then
@@ -55,7 +58,7 @@ if [[ -z $packing ]]; then
   else
     say "run_bench: whole settling run, 1000 um, N = 1024, 1 thread -> $packing"
     line=$("$packsim" run "$scene" "${novdw[@]}" --threads 1 --quiet -o "$packing")
-    settle_wall=$(sed -n 's/.* \([0-9.]*\) s wall.*/\1/p' <<< "$line")
+    settle_wall=$(run_wall "$line")
     settle_steps=$(sed -n 's/.* after \([0-9]*\) steps.*/\1/p' <<< "$line")
     settle_ns=$(sed -n 's/.*(\([0-9.]*\) ns per particle-step).*/\1/p' <<< "$line")
   fi
@@ -116,7 +119,7 @@ settle_again() {
   local line
   line=$("$packsim" run "$scene" "${novdw[@]}" --threads 1 --quiet -o "$out/coarse_1024_again.h5")
   say "$line"
-  settle_around+=("$(sed -n 's/.* \([0-9.]*\) s wall.*/\1/p' <<< "$line")")
+  settle_around+=("$(run_wall "$line")")
 }
 if (( ! quick )) && [[ -n $settle_wall ]]; then
   say "run_bench: packsim's whole settling run again, before the LIGGGHTS run to rest"
