@@ -69,7 +69,6 @@ struct BlockStats {
 // mirrors one of the scalar laws; where they branch, this selects. Discarded lanes may compute
 // NaN (0/0 of a fresh spring, √ of a negative u while sliding): no traps are assumed
 // (-fno-trapping-math).
-
 template <unsigned F>
 [[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] BlockStats evaluate_block(
     PairBlock& __restrict blk, int len, int valid, const LawConstants c) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """When the LIGGGHTS run came to rest by packsim's criterion (standard library only).
 
-Usage: rest_step.py OUTDIR --chunk STEPS [--diameter 1e-3] [--gravity 9.81]
+Usage: rest_step.py OUTDIR --chunk STEPS [--dt 7e-7] [--diameter 1e-3] [--gravity 9.81]
                    [--displacement-tolerance 1e-3] [--speed-tolerance 1e-3]
 
 OUTDIR holds a windows-mode run of in.coarse_1000um (`-var windows 1`): window_0.dump before
