@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include <omp.h>
+
 namespace packsim {
 
 unsigned law_flags(const ForceSwitches& on, bool clip, bool present, bool implicit_dashpot) {
@@ -87,41 +89,57 @@ HertzDashpot kernel_hertz(const Laws& laws) {
   return HertzDashpot{laws.hertz.contact_modulus_pa, laws.hertz.damping_s, (F & kClipTension) != 0u};
 }
 
+// The last pass of the sum kernel, over all particles at once: F = (pair and floor sum) + m g,
+// T = −R (Σ n̂ × F_s), M_r = μ_r R Σ|F_n|, for particles [lo, hi) (flat component arrays).
+// Each line is the operation the per-particle form performed, in its order (the same bits).
+[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void finish_sums(
+    const double* __restrict f, const double* __restrict nxfs, const double* __restrict roll,
+    const double* __restrict mass, const double* __restrict R, const Vec3 gravity, double mu_r,
+    double* __restrict force, double* __restrict torque, double* __restrict rolling_torque,
+    std::int64_t lo, std::int64_t hi) {
+  const double gx = gravity.x(), gy = gravity.y(), gz = gravity.z();
+#pragma omp simd
+  for (std::int64_t a = lo; a < hi; ++a) {
+    force[3 * a] = f[3 * a] + mass[a] * gx;
+    force[3 * a + 1] = f[3 * a + 1] + mass[a] * gy;
+    force[3 * a + 2] = f[3 * a + 2] + mass[a] * gz;
+    const double minus_r = -R[a];
+    torque[3 * a] = minus_r * nxfs[3 * a];
+    torque[3 * a + 1] = minus_r * nxfs[3 * a + 1];
+    torque[3 * a + 2] = minus_r * nxfs[3 * a + 2];
+    rolling_torque[a] = mu_r * R[a] * roll[a];
+  }
+}
+
+// Three passes: (1) with several threads, each particle's pairs summed in CSR order into the
+// per-particle totals that one thread's pair kernel leaves (PairResults); (2) the floor force
+// of the particles within its range, added to those totals; (3) gravity and the torques, for
+// every particle in one vector loop. Why not one loop per particle, as before: the floor acts
+// on the bottom layer only (92 of 1024 in a settled bed), and its scalar laws and the branch
+// on the gap, guessed wrong where the labels of floor particles are scattered, kept the
+// whole loop scalar. The order of every sum is unchanged, hence the bits.
 template <unsigned F>
-[[gnu::flatten]] void sum_kernel_impl(const Laws& laws_in, const ForceInputs& in, const PairList& list, const PairResults& results,
+[[gnu::flatten]] void sum_kernel_impl(const Laws& laws_in, const ForceInputs& in, const PairList& list, PairResults& results,
                      std::vector<Vec3>& floor_history, Particles& p, ForceStats& stats, int threads) {
   // A local copy: the stores through p and floor_history cannot alias it, so the compiler may
   // hoist the laws' per-run constants out of the particle loop.
   const Laws laws = laws_in;
   const HertzDashpot hertz = kernel_hertz<F>(laws);
-  const Vec3* x = p.position.data();
-  const double* R = p.radius.data();
-  const double* mass = p.mass.data();
-  const Vec3* v = in.velocity;
-  const Vec3* w = in.angular_velocity;
-  const std::int32_t* start = list.start.data();
-  const std::int32_t* middle = list.middle.data();
-  const std::int32_t* entry = list.entry.data();
-  const bool direct = threads == 1;
-  const PairOut* out = results.per_pair.data();
-  Vec3* fhist = floor_history.data();
-  const Vec3 gravity = in.gravity;
-  const double cutoff = (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
-  const double mu_r = laws.rolling.rolling_friction;
-  const double dt = in.dt_history;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
-  double max_ov = 0.0;
-  std::int64_t contacts = 0;
-  const auto particle = [&](std::int64_t a, double& max_ov, std::int64_t& contacts) {
-    Vec3 f = Vec3::Zero(), nxfs = Vec3::Zero();
-    double roll = 0.0;
-    if (direct) {  // summed by the pair kernel, in the order below
-      f = results.force[a];
-      nxfs = results.n_cross_fs[a];
-      roll = results.rolling[a];
-    } else {
+  if (threads != 1) {
+    results.force.resize(p.size());
+    results.n_cross_fs.resize(p.size());
+    results.rolling.resize(p.size());
+    const std::int32_t* start = list.start.data();
+    const std::int32_t* middle = list.middle.data();
+    const std::int32_t* entry = list.entry.data();
+    const PairOut* out = results.per_pair.data();
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::int64_t a = 0; a < n; ++a) {
       // The particle's pairs in increasing pair order: the same sum for any thread count.
       // First those where it is j (force −F), then those where it is i (+F).
+      Vec3 f = Vec3::Zero(), nxfs = Vec3::Zero();
+      double roll = 0.0;
       for (std::int32_t q = start[a]; q < middle[a]; ++q) {
         const PairOut& o = out[entry[q]];
         f -= o.force;
@@ -134,45 +152,80 @@ template <unsigned F>
         nxfs += o.n_cross_fs;
         roll += o.rolling;
       }
+      results.force[a] = f;
+      results.n_cross_fs[a] = nxfs;
+      results.rolling[a] = roll;
     }
-    if constexpr ((F & (kNormal | kVanDerWaals)) != 0u) {
-      const double gap = x[a].z() - R[a];  // floor at z = 0
-      if (gap <= cutoff) {
-        ContactGeometry g;
-        g.normal = Vec3::UnitZ();
-        g.overlap_m = -gap;
-        g.gap_m = gap;
-        g.radius_i_m = R[a];
-        g.radius_j_m = kInfinity;
-        g.effective_radius_m = R[a];
-        g.effective_mass_kg = mass[a];
-        if (g.overlap_m > 0.0) {
-          fill_velocities(g, v[a], Vec3::Zero(), w[a], Vec3::Zero(), true);
-          ++contacts;
-          max_ov = std::max(max_ov, g.overlap_m / R[a]);
-        } else {
-          g.relative_velocity.setZero();
-          g.normal_velocity = 0.0;
-          g.tangential_velocity.setZero();
-        }
-        const PairForces pf = evaluate<F, true>(laws, hertz, g, fhist[a], dt);
-        f += pf.normal + pf.tangential + pf.vdw;
-        nxfs += g.normal.cross(pf.tangential);
-        if constexpr ((F & kRolling) != 0u) roll += pf.normal_abs;
+  }
+  Vec3* sum_f = results.force.data();
+  Vec3* sum_nxfs = results.n_cross_fs.data();
+  double* sum_roll = results.rolling.data();
+  double max_ov = 0.0;
+  std::int64_t contacts = 0;
+  if constexpr ((F & (kNormal | kVanDerWaals)) != 0u) {
+    const Vec3* x = p.position.data();
+    const double* R = p.radius.data();
+    const double* mass = p.mass.data();
+    const Vec3* v = in.velocity;
+    const Vec3* w = in.angular_velocity;
+    Vec3* fhist = floor_history.data();
+    const double cutoff = (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
+    const double dt = in.dt_history;
+    // The particles within the floor's range, listed without a branch; the others' floor
+    // history is erased.
+    std::vector<std::int32_t>& near_floor = results.near_floor;
+    near_floor.resize(p.size());
+    std::int64_t m = 0;
+    for (std::int64_t a = 0; a < n; ++a) {
+      const bool in_range = x[a].z() - R[a] <= cutoff;  // floor at z = 0
+      near_floor[m] = static_cast<std::int32_t>(a);
+      m += in_range ? 1 : 0;
+      for (int c = 0; c < 3; ++c) fhist[a][c] = in_range ? fhist[a][c] : 0.0;
+    }
+    const auto floor_force = [&](std::int64_t c, double& max_ov, std::int64_t& contacts) {
+      const std::int32_t a = near_floor[c];
+      ContactGeometry g;
+      g.normal = Vec3::UnitZ();
+      g.gap_m = x[a].z() - R[a];
+      g.overlap_m = -g.gap_m;
+      g.radius_i_m = R[a];
+      g.radius_j_m = kInfinity;
+      g.effective_radius_m = R[a];
+      g.effective_mass_kg = mass[a];
+      if (g.overlap_m > 0.0) {
+        fill_velocities(g, v[a], Vec3::Zero(), w[a], Vec3::Zero(), true);
+        ++contacts;
+        max_ov = std::max(max_ov, g.overlap_m / R[a]);
       } else {
-        fhist[a].setZero();
+        g.relative_velocity.setZero();
+        g.normal_velocity = 0.0;
+        g.tangential_velocity.setZero();
       }
-    }
-    f += mass[a] * gravity;
-    p.force[a] = f;
-    p.torque[a] = -R[a] * nxfs;
-    p.rolling_torque[a] = mu_r * R[a] * roll;
-  };
-  if (threads == 1) {  // not through the OpenMP runtime: a few µs a step at N = 1024
-    for (std::int64_t a = 0; a < n; ++a) particle(a, max_ov, contacts);
-  } else {
+      const PairForces pf = evaluate<F, true>(laws, hertz, g, fhist[a], dt);
+      sum_f[a] += pf.normal + pf.tangential + pf.vdw;
+      sum_nxfs[a] += g.normal.cross(pf.tangential);
+      if constexpr ((F & kRolling) != 0u) sum_roll[a] += pf.normal_abs;
+    };
+    if (threads == 1) {  // not through the OpenMP runtime: a few µs a step at N = 1024
+      for (std::int64_t c = 0; c < m; ++c) floor_force(c, max_ov, contacts);
+    } else {
 #pragma omp parallel for schedule(static) reduction(max : max_ov) reduction(+ : contacts) num_threads(threads)
-    for (std::int64_t a = 0; a < n; ++a) particle(a, max_ov, contacts);
+      for (std::int64_t c = 0; c < m; ++c) floor_force(c, max_ov, contacts);
+    }
+  }
+  const auto finish = [&](std::int64_t lo, std::int64_t hi) {
+    finish_sums(sum_f->data(), sum_nxfs->data(), sum_roll, p.mass.data(), p.radius.data(), in.gravity,
+                laws.rolling.rolling_friction, p.force.data()->data(), p.torque.data()->data(),
+                p.rolling_torque.data(), lo, hi);
+  };
+  if (threads == 1) {
+    finish(0, n);
+  } else {
+#pragma omp parallel num_threads(threads)
+    {
+      const int k = omp_get_thread_num(), t = omp_get_num_threads();
+      finish(n * k / t, n * (k + 1) / t);
+    }
   }
   stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
   stats.contacts += contacts;

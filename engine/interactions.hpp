@@ -84,8 +84,9 @@ struct PairState {
 // without the per-pair store and the second pass over it.
 struct PairResults {
   std::vector<PairOut> per_pair;        // threads > 1
-  std::vector<Vec3> force, n_cross_fs;  // threads == 1: Σ over each particle's pairs (±force)
-  std::vector<double> rolling;          // threads == 1: Σ rolling
+  std::vector<Vec3> force, n_cross_fs;  // Σ over each particle's pairs (±force): one thread's
+  std::vector<double> rolling;          // pair kernel, or the sum kernel from per_pair; Σ rolling
+  std::vector<std::int32_t> near_floor; // the sum kernel's: particles within the floor's range
   std::vector<PairState> partner_state; // the pair kernel's packed copy of its inputs
 };
 
@@ -112,9 +113,10 @@ struct ForceStats {
 using PairKernel = void (*)(const Laws&, const ForceInputs&, PairList&, PairResults& results,
                             ForceStats& stats, int threads);
 // Particle kernel: the sum of the particle's pairs (PairResults), then the floor force
-// (advancing floor_history) and gravity; stores particles.force/torque/rolling_torque. Does
-// not kick. `threads` must be the pair kernel's.
-using SumKernel = void (*)(const Laws&, const ForceInputs&, const PairList&, const PairResults& results,
+// (advancing floor_history) and gravity; stores particles.force/torque/rolling_torque (and
+// leaves the pair and floor sums in results.force, n_cross_fs, rolling). Does not kick.
+// `threads` must be the pair kernel's.
+using SumKernel = void (*)(const Laws&, const ForceInputs&, const PairList&, PairResults& results,
                            std::vector<Vec3>& floor_history, Particles& particles,
                            ForceStats& stats, int threads);
 
