@@ -93,21 +93,21 @@ HertzDashpot kernel_hertz(const Laws& laws) {
 // T = −R (Σ n̂ × F_s), M_r = μ_r R Σ|F_n|, for particles [lo, hi) (flat component arrays).
 // Each line is the operation the per-particle form performed, in its order (the same bits).
 [[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void finish_sums(
-    const double* __restrict f, const double* __restrict nxfs, const double* __restrict roll,
-    const double* __restrict mass, const double* __restrict R, const Vec3 gravity, double mu_r,
+    const PairSums* __restrict sums, const double* __restrict mass, const double* __restrict R, const Vec3 gravity, double mu_r,
     double* __restrict force, double* __restrict torque, double* __restrict rolling_torque,
     std::int64_t lo, std::int64_t hi) {
   const double gx = gravity.x(), gy = gravity.y(), gz = gravity.z();
 #pragma omp simd
   for (std::int64_t a = lo; a < hi; ++a) {
-    force[3 * a] = f[3 * a] + mass[a] * gx;
-    force[3 * a + 1] = f[3 * a + 1] + mass[a] * gy;
-    force[3 * a + 2] = f[3 * a + 2] + mass[a] * gz;
+    const PairSums& s = sums[a];
+    force[3 * a] = s.force.x() + mass[a] * gx;
+    force[3 * a + 1] = s.force.y() + mass[a] * gy;
+    force[3 * a + 2] = s.force.z() + mass[a] * gz;
     const double minus_r = -R[a];
-    torque[3 * a] = minus_r * nxfs[3 * a];
-    torque[3 * a + 1] = minus_r * nxfs[3 * a + 1];
-    torque[3 * a + 2] = minus_r * nxfs[3 * a + 2];
-    rolling_torque[a] = mu_r * R[a] * roll[a];
+    torque[3 * a] = minus_r * s.n_cross_fs.x();
+    torque[3 * a + 1] = minus_r * s.n_cross_fs.y();
+    torque[3 * a + 2] = minus_r * s.n_cross_fs.z();
+    rolling_torque[a] = mu_r * R[a] * s.rolling;
   }
 }
 
@@ -127,9 +127,7 @@ template <unsigned F>
   const HertzDashpot hertz = kernel_hertz<F>(laws);
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   if (threads != 1) {
-    results.force.resize(p.size());
-    results.n_cross_fs.resize(p.size());
-    results.rolling.resize(p.size());
+    results.sums.resize(p.size());
     const std::int32_t* start = list.start.data();
     const std::int32_t* middle = list.middle.data();
     const std::int32_t* entry = list.entry.data();
@@ -152,14 +150,10 @@ template <unsigned F>
         nxfs += o.n_cross_fs;
         roll += o.rolling;
       }
-      results.force[a] = f;
-      results.n_cross_fs[a] = nxfs;
-      results.rolling[a] = roll;
+      results.sums[a] = PairSums{f, nxfs, roll};
     }
   }
-  Vec3* sum_f = results.force.data();
-  Vec3* sum_nxfs = results.n_cross_fs.data();
-  double* sum_roll = results.rolling.data();
+  PairSums* sums = results.sums.data();
   double max_ov = 0.0;
   std::int64_t contacts = 0;
   if constexpr ((F & (kNormal | kVanDerWaals)) != 0u) {
@@ -202,9 +196,9 @@ template <unsigned F>
         g.tangential_velocity.setZero();
       }
       const PairForces pf = evaluate<F, true>(laws, hertz, g, fhist[a], dt);
-      sum_f[a] += pf.normal + pf.tangential + pf.vdw;
-      sum_nxfs[a] += g.normal.cross(pf.tangential);
-      if constexpr ((F & kRolling) != 0u) sum_roll[a] += pf.normal_abs;
+      sums[a].force += pf.normal + pf.tangential + pf.vdw;
+      sums[a].n_cross_fs += g.normal.cross(pf.tangential);
+      if constexpr ((F & kRolling) != 0u) sums[a].rolling += pf.normal_abs;
     };
     if (threads == 1) {  // not through the OpenMP runtime: a few µs a step at N = 1024
       for (std::int64_t c = 0; c < m; ++c) floor_force(c, max_ov, contacts);
@@ -214,7 +208,7 @@ template <unsigned F>
     }
   }
   const auto finish = [&](std::int64_t lo, std::int64_t hi) {
-    finish_sums(sum_f->data(), sum_nxfs->data(), sum_roll, p.mass.data(), p.radius.data(), in.gravity,
+    finish_sums(sums, p.mass.data(), p.radius.data(), in.gravity,
                 laws.rolling.rolling_friction, p.force.data()->data(), p.torque.data()->data(),
                 p.rolling_torque.data(), lo, hi);
   };

@@ -82,10 +82,16 @@ struct PairState {
 // by in pair order. The list is sorted by (i, j), so a particle meets its pairs as j before
 // its pairs as i, each in pair order: the CSR order, hence the same bits for any thread count,
 // without the per-pair store and the second pass over it.
+// One particle's sums over its pairs, in one cache line: one thread's pair kernel adds to a
+// partner's three sums with one line fetched instead of three.
+struct alignas(64) PairSums {
+  Vec3 force;       // Σ ±force (on i +force, on j −force), N
+  Vec3 n_cross_fs;  // Σ n̂ × F_s, N
+  double rolling;   // Σ |F_n| of the contacts with rolling friction, N
+};
 struct PairResults {
   std::vector<PairOut> per_pair;        // threads > 1
-  std::vector<Vec3> force, n_cross_fs;  // Σ over each particle's pairs (±force): one thread's
-  std::vector<double> rolling;          // pair kernel, or the sum kernel from per_pair; Σ rolling
+  std::vector<PairSums> sums;           // one thread's pair kernel, or the sum kernel's from per_pair
   std::vector<std::int32_t> near_floor; // the sum kernel's: particles within the floor's range
   std::vector<PairState> partner_state; // the pair kernel's packed copy of its inputs
 };
@@ -114,7 +120,7 @@ using PairKernel = void (*)(const Laws&, const ForceInputs&, PairList&, PairResu
                             ForceStats& stats, int threads);
 // Particle kernel: the sum of the particle's pairs (PairResults), then the floor force
 // (advancing floor_history) and gravity; stores particles.force/torque/rolling_torque (and
-// leaves the pair and floor sums in results.force, n_cross_fs, rolling). Does not kick.
+// leaves the pair and floor sums in results.sums). Does not kick.
 // `threads` must be the pair kernel's.
 using SumKernel = void (*)(const Laws&, const ForceInputs&, const PairList&, PairResults& results,
                            std::vector<Vec3>& floor_history, Particles& particles,

@@ -344,47 +344,32 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
     // in registers while its pairs go by (they are consecutive) and are stored when the next
     // i begins; they start from its pairs as j, all earlier in the list (i < j in every pair),
     // so the order of the sum is the CSR order.
-    const std::size_t n = in.particles->size();
-    results.force.assign(n, Vec3::Zero());
-    results.n_cross_fs.assign(n, Vec3::Zero());
-    results.rolling.assign(n, 0.0);
-    Vec3* sum_f = results.force.data();
-    Vec3* sum_nxfs = results.n_cross_fs.data();
-    double* sum_roll = results.rolling.data();
+    results.sums.assign(in.particles->size(), PairSums{Vec3::Zero(), Vec3::Zero(), 0.0});
+    PairSums* sums = results.sums.data();
     const std::int32_t* pi = list.i.data();
     const std::int32_t* pj = list.j.data();
     std::int32_t run_i = -1;
-    Vec3 run_f = Vec3::Zero(), run_nxfs = Vec3::Zero();
-    double run_roll = 0.0;
+    PairSums run{Vec3::Zero(), Vec3::Zero(), 0.0};
     PairBlock blk;
     for (std::int64_t block = 0; block < blocks; ++block) {
       run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), max_ov, contacts, [&](std::int64_t k, int t) {
         const std::int32_t a = pi[k], b = pj[k];
         if (a != run_i) {
-          if (run_i >= 0) {
-            sum_f[run_i] = run_f;
-            sum_nxfs[run_i] = run_nxfs;
-            sum_roll[run_i] = run_roll;
-          }
+          if (run_i >= 0) sums[run_i] = run;
           run_i = a;
-          run_f = sum_f[a];
-          run_nxfs = sum_nxfs[a];
-          run_roll = sum_roll[a];
+          run = sums[a];
         }
         const Vec3 force(blk.fx[t], blk.fy[t], blk.fz[t]), nxfs(blk.tx[t], blk.ty[t], blk.tz[t]);
-        sum_f[b] -= force;
-        run_f += force;
-        sum_nxfs[b] += nxfs;
-        run_nxfs += nxfs;
-        sum_roll[b] += blk.roll[t];
-        run_roll += blk.roll[t];
+        PairSums& sb = sums[b];
+        sb.force -= force;
+        run.force += force;
+        sb.n_cross_fs += nxfs;
+        run.n_cross_fs += nxfs;
+        sb.rolling += blk.roll[t];
+        run.rolling += blk.roll[t];
       }, [](std::int64_t) {});
     }
-    if (run_i >= 0) {
-      sum_f[run_i] = run_f;
-      sum_nxfs[run_i] = run_nxfs;
-      sum_roll[run_i] = run_roll;
-    }
+    if (run_i >= 0) sums[run_i] = run;
   } else {
     results.per_pair.resize(list.size());
     PairOut* out = results.per_pair.data();

@@ -68,21 +68,21 @@ TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
       const PairForces f = pair_forces(flags, false, laws, g, xi, dt);
       Vec3 expected = f.normal + f.tangential;
       if ((flags & kVanDerWaals) != 0u) expected += f.vdw;
-      const Vec3 got = results.force[a];  // the pair's force on a (each particle has one pair)
-      EXPECT_EQ((results.force[b] + got).norm(), 0.0) << "flags " << flags;  // Newton's third law
+      const Vec3 got = results.sums[a].force;  // the pair's force on a (each particle has one pair)
+      EXPECT_EQ((results.sums[b].force + got).norm(), 0.0) << "flags " << flags;  // Newton's third law
       if (g.overlap_m > 0.0) {
         ++touching;
         EXPECT_EQ(got, expected) << "flags " << flags << ", pair " << k;
         EXPECT_EQ(c.list.history[k], xi) << "flags " << flags << ", pair " << k;
-        EXPECT_EQ(results.n_cross_fs[a], g.normal.cross(f.tangential)) << "flags " << flags;
+        EXPECT_EQ(results.sums[a].n_cross_fs, g.normal.cross(f.tangential)) << "flags " << flags;
         const double roll = (flags & kRolling) != 0u ? f.normal_abs : 0.0;
-        EXPECT_EQ(results.rolling[a], roll) << "flags " << flags;
+        EXPECT_EQ(results.sums[a].rolling, roll) << "flags " << flags;
       } else {
         ++apart;
         EXPECT_LE((got - expected).norm(), 1e-15 * expected.norm())  // a few ulp
             << "flags " << flags << ", pair " << k;
         EXPECT_EQ(c.list.history[k], Vec3::Zero());
-        EXPECT_EQ(results.rolling[a], 0.0);
+        EXPECT_EQ(results.sums[a].rolling, 0.0);
       }
     }
   }
@@ -120,9 +120,9 @@ TEST(PairKernel, RangeTestFirstChangesNoBit) {
         EXPECT_EQ(tested.list.history[k], direct.list.history[k]) << "flags " << flags << ", pair " << k;
         EXPECT_EQ(tested.list.dashpot_coefficient[k], direct.list.dashpot_coefficient[k]) << "flags " << flags;
         if (threads == 1) {
-          EXPECT_EQ(r1.force[a], r0.force[a]) << "flags " << flags << ", pair " << k;
-          EXPECT_EQ(r1.n_cross_fs[a], r0.n_cross_fs[a]) << "flags " << flags;
-          EXPECT_EQ(r1.rolling[a], r0.rolling[a]) << "flags " << flags;
+          EXPECT_EQ(r1.sums[a].force, r0.sums[a].force) << "flags " << flags << ", pair " << k;
+          EXPECT_EQ(r1.sums[a].n_cross_fs, r0.sums[a].n_cross_fs) << "flags " << flags;
+          EXPECT_EQ(r1.sums[a].rolling, r0.sums[a].rolling) << "flags " << flags;
         } else {
           EXPECT_EQ(r1.per_pair[k].force, r0.per_pair[k].force) << "flags " << flags << ", pair " << k;
           EXPECT_EQ(r1.per_pair[k].n_cross_fs, r0.per_pair[k].n_cross_fs) << "flags " << flags;
