@@ -68,11 +68,15 @@ struct PairOut {
 
 // What the pair kernel reads of each particle, packed: one or two cache lines per partner
 // instead of one per array (the partners j of a particle are scattered in memory).
-struct PairState {
+// The range test reads position and radius only: they come first, so that they lie in one
+// cache line for every record (96-byte records aligned to 32 bytes start at 0 or 32 bytes
+// into a line).
+struct alignas(32) PairState {
   double x, y, z;     // position, m
+  double r;           // radius, m
   double vx, vy, vz;  // contact velocity (ForceInputs::velocity), m/s
   double rwx, rwy, rwz;  // radius × contact angular velocity, m/s (the pair's R_a ω_a + R_b ω_b)
-  double r, m;        // radius, m; mass, kg
+  double m;           // mass, kg
   double unused;      // pads the record to 96 bytes
 };
 

@@ -208,7 +208,7 @@ void pack_state(const ForceInputs& in, std::vector<PairState>& state) {
     const Vec3& v = in.velocity[a];
     const Vec3& w = in.angular_velocity[a];
     const double r = p.radius[a];
-    state[a] = {x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), r * w.x(), r * w.y(), r * w.z(), r, p.mass[a], 0.0};
+    state[a] = {x.x(), x.y(), x.z(), r, v.x(), v.y(), v.z(), r * w.x(), r * w.y(), r * w.z(), p.mass[a], 0.0};
   }
 }
 
