@@ -24,6 +24,7 @@ packsim_test(test_implicit_dashpot)
 packsim_test(test_dashpot_network)
 packsim_test(test_dashpot_cg)
 packsim_test(test_pair_kernel)
+packsim_test(test_sum_kernel)
 packsim_test(test_neighbour_list)
 packsim_test(test_far_interval)  # van_der_waals.far_update_interval_steps
 # Force-law helper: add test_force_* here.
