@@ -78,8 +78,12 @@ template <unsigned F>
   constexpr bool kRoll = (F & kRolling) != 0u, kNorm = (F & kNormal) != 0u;
   double max_ov = 0.0;
   std::int64_t contacts = 0;
+  // A 64-bit lane index: compared with `valid` it is a vector value, and as a 32-bit int it
+  // made the compiler pick 16 lanes a pass (its narrowest type), leaving blocks of 8 (and
+  // the last 8 of 24, 40, 56) to a scalar epilogue, a third of this function's time.
+  const std::int64_t n_valid = valid;
 #pragma omp simd reduction(max : max_ov) reduction(+ : contacts)
-  for (int t = 0; t < len; ++t) {
+  for (std::int64_t t = 0; t < len; ++t) {
     const double rx = blk.rx[t], ry = blk.ry[t], rz = blk.rz[t], ra = blk.ra[t], rb = blk.rb[t];
     const double dist2 = (rx * rx + ry * ry) + rz * rz;
     const double rsum = ra + rb, range = rsum + c.cutoff_gap_m;
@@ -194,7 +198,7 @@ template <unsigned F>
     }
     // (Padding lanes, t ≥ valid, repeat lane 0: they may not count twice; a maximum is unmoved.)
     max_ov = std::max(max_ov, touch ? overlap / std::min(ra, rb) : 0.0);
-    contacts += touch && t < valid ? 1 : 0;
+    contacts += touch && t < n_valid ? 1 : 0;
     if constexpr (kImp) blk.touching[t] = touch ? 1 : 0;
   }
   return {max_ov, contacts};
