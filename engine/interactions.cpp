@@ -90,12 +90,13 @@ HertzDashpot kernel_hertz(const Laws& laws) {
 }
 
 // The last pass of the sum kernel, over all particles at once: F = (pair and floor sum) + m g,
-// T = −R (Σ n̂ × F_s), M_r = μ_r R Σ|F_n|, for particles [lo, hi) (flat component arrays).
-// Each line is the operation the per-particle form performed, in its order (the same bits).
+// T = −R (Σ n̂ × F_s), M_r = μ_r R Σ|F_n|, for particles [lo, hi), from PairSums into flat
+// component arrays. Each line is the operation the per-particle form performed, in its order
+// (the same bits).
 [[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void finish_sums(
-    const PairSums* __restrict sums, const double* __restrict mass, const double* __restrict R, const Vec3 gravity, double mu_r,
-    double* __restrict force, double* __restrict torque, double* __restrict rolling_torque,
-    std::int64_t lo, std::int64_t hi) {
+    const PairSums* __restrict sums, const double* __restrict mass, const double* __restrict R,
+    const Vec3 gravity, double mu_r, double* __restrict force, double* __restrict torque,
+    double* __restrict rolling_torque, std::int64_t lo, std::int64_t hi) {
   const double gx = gravity.x(), gy = gravity.y(), gz = gravity.z();
 #pragma omp simd
   for (std::int64_t a = lo; a < hi; ++a) {

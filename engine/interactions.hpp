@@ -80,12 +80,6 @@ struct alignas(32) PairState {
   double unused;      // pads the record to 96 bytes
 };
 
-// Where the pair kernel leaves its results for the sum kernel (both size what they use).
-// Several threads: per pair, summed by each particle in CSR order (its pairs as j, then as i,
-// each in pair order). One thread: summed straight into per-particle totals as the pairs go
-// by in pair order. The list is sorted by (i, j), so a particle meets its pairs as j before
-// its pairs as i, each in pair order: the CSR order, hence the same bits for any thread count,
-// without the per-pair store and the second pass over it.
 // One particle's sums over its pairs, in one cache line: one thread's pair kernel adds to a
 // partner's three sums with one line fetched instead of three.
 struct alignas(64) PairSums {
@@ -93,6 +87,13 @@ struct alignas(64) PairSums {
   Vec3 n_cross_fs;  // Σ n̂ × F_s, N
   double rolling;   // Σ |F_n| of the contacts with rolling friction, N
 };
+
+// Where the pair kernel leaves its results for the sum kernel (both size what they use).
+// Several threads: per pair, summed by each particle in CSR order (its pairs as j, then as i,
+// each in pair order). One thread: summed straight into per-particle totals as the pairs go
+// by in pair order. The list is sorted by (i, j), so a particle meets its pairs as j before
+// its pairs as i, each in pair order: the CSR order, hence the same bits for any thread count,
+// without the per-pair store and the second pass over it.
 struct PairResults {
   std::vector<PairOut> per_pair;        // threads > 1
   std::vector<PairSums> sums;           // one thread's pair kernel, or the sum kernel's from per_pair
