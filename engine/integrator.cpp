@@ -13,6 +13,8 @@
 
 #include <omp.h>
 
+#include "thread_share.hpp"
+
 namespace packsim {
 namespace {
 
@@ -114,11 +116,6 @@ template <bool Kick>
   return {max_d2, bad};
 }
 
-// The particles of thread `k` of `threads` (contiguous, as schedule(static) would give).
-inline std::pair<std::int64_t, std::int64_t> share(std::int64_t n, int k, int threads) {
-  return {n * k / threads, n * (k + 1) / threads};
-}
-
 template <bool Kick>
 FirstHalfResult drift_stage(Particles& p, const Vec3* reference, double dt, double prediction,
                             Vec3* v_pred, Vec3* w_pred, int threads) {
@@ -135,7 +132,7 @@ FirstHalfResult drift_stage(Particles& p, const Vec3* reference, double dt, doub
   int bad = 0;
 #pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
   {
-    const auto [lo, hi] = share(s.n, omp_get_thread_num(), omp_get_num_threads());
+    const auto [lo, hi] = thread_share(s.n, omp_get_thread_num(), omp_get_num_threads());
     const RangeResult r = drift_range<Kick>(s, h, dt, hp, ref, vp, wp, lo, hi);
     max_d2 = std::max(max_d2, r.max_d2);
     bad |= r.bad;
@@ -154,7 +151,7 @@ void kick_half(Particles& p, double dt, int threads) {
   }
 #pragma omp parallel num_threads(threads)
   {
-    const auto [lo, hi] = share(s.n, omp_get_thread_num(), omp_get_num_threads());
+    const auto [lo, hi] = thread_share(s.n, omp_get_thread_num(), omp_get_num_threads());
     kick_range(s, h, lo, hi);
   }
 }

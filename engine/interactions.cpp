@@ -8,6 +8,8 @@
 
 #include <omp.h>
 
+#include "thread_share.hpp"
+
 namespace packsim {
 
 unsigned law_flags(const ForceSwitches& on, bool clip, bool present, bool implicit_dashpot) {
@@ -160,7 +162,6 @@ template <unsigned F>
   if constexpr ((F & (kNormal | kVanDerWaals)) != 0u) {
     const Vec3* x = p.position.data();
     const double* R = p.radius.data();
-    const double* mass = p.mass.data();
     const Vec3* v = in.velocity;
     const Vec3* w = in.angular_velocity;
     Vec3* fhist = floor_history.data();
@@ -179,22 +180,10 @@ template <unsigned F>
     }
     const auto floor_force = [&](std::int64_t c, double& max_ov, std::int64_t& contacts) {
       const std::int32_t a = near_floor[c];
-      ContactGeometry g;
-      g.normal = Vec3::UnitZ();
-      g.gap_m = x[a].z() - R[a];
-      g.overlap_m = -g.gap_m;
-      g.radius_i_m = R[a];
-      g.radius_j_m = kInfinity;
-      g.effective_radius_m = R[a];
-      g.effective_mass_kg = mass[a];
+      const ContactGeometry g = floor_geometry(p, v, w, a);  // (velocities unused apart)
       if (g.overlap_m > 0.0) {
-        fill_velocities(g, v[a], Vec3::Zero(), w[a], Vec3::Zero(), true);
         ++contacts;
         max_ov = std::max(max_ov, g.overlap_m / R[a]);
-      } else {
-        g.relative_velocity.setZero();
-        g.normal_velocity = 0.0;
-        g.tangential_velocity.setZero();
       }
       const PairForces pf = evaluate<F, true>(laws, hertz, g, fhist[a], dt);
       sums[a].force += pf.normal + pf.tangential + pf.vdw;
@@ -218,8 +207,8 @@ template <unsigned F>
   } else {
 #pragma omp parallel num_threads(threads)
     {
-      const int k = omp_get_thread_num(), t = omp_get_num_threads();
-      finish(n * k / t, n * (k + 1) / t);
+      const auto [lo, hi] = thread_share(n, omp_get_thread_num(), omp_get_num_threads());
+      finish(lo, hi);
     }
   }
   stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
