@@ -93,8 +93,8 @@ HertzDashpot kernel_hertz(const Laws& laws) {
 
 // The last pass of the sum kernel, over all particles at once: F = (pair and floor sum) + m g,
 // T = −R (Σ n̂ × F_s), M_r = μ_r R Σ|F_n|, for particles [lo, hi), from PairSums into flat
-// component arrays. Each line is the operation the per-particle form performed, in its order
-// (the same bits).
+// component arrays. The operations and their order are those the engine has always used
+// (m g added last, −R times the sum): another order would change the bits of every run.
 [[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void finish_sums(
     const PairSums* __restrict sums, const double* __restrict mass, const double* __restrict R,
     const Vec3 gravity, double mu_r, double* __restrict force, double* __restrict torque,
@@ -117,10 +117,10 @@ HertzDashpot kernel_hertz(const Laws& laws) {
 // Three passes: (1) with several threads, each particle's pairs summed in CSR order into the
 // per-particle totals that one thread's pair kernel leaves (PairResults); (2) the floor force
 // of the particles within its range, added to those totals; (3) gravity and the torques, for
-// every particle in one vector loop. Why not one loop per particle, as before: the floor acts
-// on the bottom layer only (92 of 1024 in a settled bed), and its scalar laws and the branch
-// on the gap, guessed wrong where the labels of floor particles are scattered, kept the
-// whole loop scalar. The order of every sum is unchanged, hence the bits.
+// every particle in one vector loop. Why not one loop per particle (the earlier form): the
+// floor acts on the bottom layer only (92 of 1024 in a settled bed), and its scalar laws and
+// the branch on the gap, guessed wrong where the labels of floor particles are scattered,
+// kept the whole loop scalar. The order of every sum is unchanged, hence the bits.
 template <unsigned F>
 [[gnu::flatten]] void sum_kernel_impl(const Laws& laws_in, const ForceInputs& in, const PairList& list, PairResults& results,
                      std::vector<Vec3>& floor_history, Particles& p, ForceStats& stats, int threads) {
