@@ -5,6 +5,7 @@ add_library(packsim_core STATIC
   time_step.cpp
   initial_state.cpp
   neighbour_list.cpp
+  far_kernel.cpp
   interactions.cpp
   pair_kernel.cpp
   integrator.cpp

@@ -139,6 +139,7 @@ SumKernel sum_kernel(unsigned floor_flags);
 // to particles.force after the sum kernel, and calls this only when the scene has particle
 // van der Waals on (otherwise no far pair has a force). One thread: each pair is evaluated
 // once, its two ends summed in the same order as the several-thread path's: the same bits.
+// In far_kernel.cpp.
 void far_van_der_waals(const VanDerWaals& vdw, const PairList& list, const Particles& particles,
                        int threads, std::vector<Vec3>& far_force);
 

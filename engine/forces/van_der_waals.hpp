@@ -34,6 +34,26 @@ struct VanDerWaals {
     return (hamaker_j * (64.0 / 6.0)) * r3 * (h + ri + rj) / (a * a * b * b * divisor);
   }
 
+  // |F_v| / |r| from the squared centre distance r² (m²), without a square root: with
+  // S = Ri + Rj, h + S = |r|, h (h + 2S) = r² − S² and h (h + 2S) + 4 Ri Rj = r² − (Ri − Rj)²,
+  // so Eq. 8 over |r| is (64 H_a/6) Ri³Rj³ / [(r² − S²)² (r² − (Ri − Rj)²)²]. The far pairs'
+  // kernel (no square root, one division). Valid for h ≥ h_min only: the caller keeps the
+  // clamped pairs for pair_magnitude_over. Rounding: r² − S² carries ≈ r²/(h (h + 2S)) ulp,
+  // ≈ 6 at the skin's gap of 0.1 d, 1 at 1.7 d; the far pairs lie between (test_van_der_waals).
+  struct SquaredDistanceForm {
+    double sum_sq_m2 = 0.0;         // (Ri + Rj)²
+    double difference_sq_m2 = 0.0;  // (Ri − Rj)²
+    double numerator = 0.0;         // (64 H_a/6) Ri³Rj³
+    double over(double dist_sq_m2) const {
+      const double a = dist_sq_m2 - sum_sq_m2, b = dist_sq_m2 - difference_sq_m2;
+      return numerator / (a * a * b * b);
+    }
+  };
+  // Its constants for radii r1 ≤ r2 (in that order, so both ends of a pair get the same bits).
+  SquaredDistanceForm squared_distance_form(double r1, double r2) const {
+    return {(r1 + r2) * (r1 + r2), (r2 - r1) * (r2 - r1), (hamaker_j * (64.0 / 6.0)) * (r1 * r1 * r1 * r2 * r2 * r2)};
+  }
+
   // |F_v| between a sphere of radius Ri and the flat floor at gap h, N; no cut-off applied.
   double floor_magnitude(double ri, double gap_m) const {
     const double h = std::max(gap_m, min_separation_m);

@@ -86,6 +86,34 @@ TEST(ForceVdW, Eq8AgainstLongDoubleFormula) {
   }
 }
 
+// The far kernel's form, (64 H_a/6) Ri³Rj³ / [(r² − S²)² (r² − (Ri − Rj)²)²], is Eq. 8 over
+// |r| with h = |r| − S, without a square root. Its rounding: r² − S² carries ≈ 3 ε r² of
+// absolute error from r² and S², so ≈ 6 ε r²/(h (h + 2S)) relative once squared, on top of
+// ~12 roundings with no cancellation. The bound below is that, ε = 2⁻⁵³, doubled; it is
+// ≈ 1e-15 at the far pairs' gaps (≥ the skin, 0.1 d) and grows only where the pair kernel,
+// not this form, is used (h → 0).
+TEST(ForceVdW, SquaredDistanceFormIsEq8OverTheDistance) {
+  const Material mat;
+  const auto law = law_of(mat);
+  constexpr double eps = 1.1102230246251565e-16;
+  for (const Size& s : kSizes) {
+    const double r = 0.5 * s.diameter;
+    for (double rj_over_ri : {1.0, 0.37, 2.9}) {
+      const double rj = rj_over_ri * r, r1 = std::min(r, rj), r2 = std::max(r, rj), S = r1 + r2;
+      const auto form = law.squared_distance_form(r1, r2);
+      for (double h = 1e-4 * r; h <= 10.0 * r; h *= 1.9) {
+        const double dist = S + h;  // the exact centre distance of this test (a double)
+        const long double gap = static_cast<long double>(dist) - static_cast<long double>(S);
+        const double ref = double(eq8_ref(mat.hamaker_j, r1, r2, gap) / static_cast<long double>(dist));
+        const double amplification = dist * dist / (h * (h + 2.0 * S));
+        const double bound = 2.0 * eps * (12.0 + 6.0 * amplification);
+        EXPECT_NEAR(form.over(dist * dist) / ref, 1.0, bound)
+            << s.name << " Rj/Ri " << rj_over_ri << " h/R " << h / r << " (bound " << bound << ")";
+      }
+    }
+  }
+}
+
 TEST(ForceVdW, Eq8IsTheDerivativeOfTheHamakerEnergy) {
   const Material mat;
   const auto law = law_of(mat);

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "initial_state.hpp"
+#include "interactions.hpp"
 #include "test_support.hpp"
 
 namespace packsim {
@@ -114,6 +115,76 @@ TEST(NeighbourList, SplitListsGiveTheBruteForceVanDerWaalsSum) {
   for (std::size_t a = 0; a < p.size(); ++a)
     EXPECT_LT((p.force[a] - expected[a]).norm(), 1e-12 * scale)
         << "particle " << a << ": " << p.force[a].transpose() << " N, expected " << expected[a].transpose();
+}
+
+// The far kernel's path for unequal radii (each pair's law built from both radii) against
+// the same brute-force sum: the column of dense_fine_scene with every radius shrunk by a
+// random 0–10 % (no overlap can appear), so each pair has its own Ri, Rj.
+TEST(NeighbourList, UnequalRadiiGiveTheBruteForceVanDerWaalsSum) {
+  const Scene s = dense_fine_scene();
+  Particles column = initial_column(s);
+  for (std::size_t a = 0; a < column.size(); ++a)
+    column.radius[a] *= 1.0 - 0.1 * static_cast<double>((a * 7919) % 101) / 100.0;
+  Simulation sim(s, column);
+  const Particles& p = sim.particles();
+  ASSERT_NE(p.radius[0], p.radius[1]);
+  const double L = s.width_diameters * s.diameter_m;
+  const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, *s.vdw_cutoff_gap_m};
+  ASSERT_EQ(sim.last_stats().contacts, 0);
+  double scale = 0.0;
+  std::vector<Vec3> expected(p.size(), Vec3::Zero());
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    expected[a] = p.mass[a] * Vec3(0.0, 0.0, -s.gravity_m_s2);
+    expected[a].z() -= vdw.floor(p.radius[a], p.position[a].z() - p.radius[a]);
+    for (std::size_t b = 0; b < p.size(); ++b) {
+      if (a == b) continue;
+      Vec3 r = p.position[a] - p.position[b];
+      r.x() -= L * std::round(r.x() / L);
+      r.y() -= L * std::round(r.y() / L);
+      const double f = vdw.pair(p.radius[a], p.radius[b], r.norm() - p.radius[a] - p.radius[b]);
+      expected[a] -= f * r.normalized();
+      scale = std::max(scale, f);
+    }
+  }
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t a = 0; a < p.size(); ++a)
+    EXPECT_LT((p.force[a] - expected[a]).norm(), 1e-12 * scale) << "particle " << a;
+}
+
+// Two spheres listed as a far pair (by hand: the kernel alone), moved closer than h_min, as a
+// far pair could in principle get before the next build: the kernel takes Eq. 8 with the
+// clamp (its value at h_min), not the squared-distance form (which would diverge at contact);
+// beyond the cut-off it gives nothing; one and two threads give the same bits.
+TEST(NeighbourList, FarKernelClampsBelowMinimumSeparationAndCutsOff) {
+  const double R = 0.5e-6, hmin = 4e-10;
+  const VanDerWaals vdw{6.5e-20, hmin, 1.7e-6};
+  PairList list;
+  list.box_m = 1.0;
+  list.far_start = {0, 1, 2};
+  list.far_j = {1, 0};
+  list.far_image = {PairList::far_image_code(0, 0), PairList::far_image_code(0, 0)};
+  for (const double gap : {0.5 * hmin, 0.0, hmin, 1e-8, 1.69e-6, 1.71e-6}) {
+    Particles p;
+    p.add(Vec3(0.0, 0.0, 0.0), R, 2500.0);
+    p.add(Vec3(2.0 * R + gap, 0.0, 0.0), R, 2500.0);
+    std::vector<Vec3> one, two;
+    far_van_der_waals(vdw, list, p, 1, one);
+    far_van_der_waals(vdw, list, p, 2, two);
+    const double expected = vdw.pair(R, R, gap);  // attraction: particle 0 pulled to +x
+    if (expected == 0.0) {
+      EXPECT_EQ(one[0].x(), 0.0) << "gap " << gap;
+    } else {
+      // Below h_min Eq. 8 itself (≲ 1e-15); above, the squared-distance form's bound
+      // (test_force_vdw): at h = h_min it is 2e-12, the rounding of r² − (2R)² at a gap of
+      // 4e-4 R.
+      const double d = 2.0 * R + gap, amplification = d * d / (gap * (gap + 4.0 * R));
+      const double bound = gap < hmin ? 1e-14 : 2.2e-16 * (12.0 + 6.0 * amplification);
+      EXPECT_NEAR(one[0].x() / expected, 1.0, bound) << "gap " << gap;
+    }
+    EXPECT_EQ(one[1].x(), -one[0].x()) << "gap " << gap;
+    EXPECT_EQ(one[0], two[0]) << "gap " << gap;
+    EXPECT_EQ(one[1], two[1]) << "gap " << gap;
+  }
 }
 
 }  // namespace
