@@ -289,12 +289,16 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
     }
   }
   loop_.started = false;  // a later run() starts afresh, as before checkpoints existed
+  const double loop_wall = wall_base + std::chrono::duration<double>(clock::now() - wall0).count();
   rebuild();  // wrap x, y into [0, L) for the output (history carried, nothing else changes)
   const double wall = wall_base + std::chrono::duration<double>(clock::now() - wall0).count();
   out.steps = steps_ - first_step;
   out.simulated_time_s = time_s();
   out.wall_time_s = wall;
-  out.particle_steps_per_s = wall > 0.0 ? static_cast<double>(out.steps) * static_cast<double>(p_.size()) / wall : 0.0;
+  // The rate of the steps: without the closing rebuild, which at 1 µm and N = 8192 costs as
+  // much as ≈ 200 steps and would bias a short benchmark.
+  out.particle_steps_per_s =
+      loop_wall > 0.0 ? static_cast<double>(out.steps) * static_cast<double>(p_.size()) / loop_wall : 0.0;
   const double m0 = p_.mass.empty() ? 0.0 : p_.mass[0];
   out.final_kinetic_energy_per_particle_mgd =
       p_.size() ? kinetic_energy_j() / (static_cast<double>(p_.size()) * m0 * g * d) : 0.0;
