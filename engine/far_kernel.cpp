@@ -13,7 +13,7 @@
 // work.
 //
 // A block of a row goes in three passes: the differences and their squares (indexed loads),
-// the magnitudes in a vector loop, then the sums in list order. Tried and slower on this
+// the terms in a vector loop, then the sums in list order. Tried and slower on this
 // machine (engine/README.md, "Speed"): one fused scalar pass (it waits on each division),
 // AVX-512 gathers, whole rows from both ends in eight partial sums (twice the indexed loads).
 #include <algorithm>
@@ -63,22 +63,34 @@ struct FarPairLaw {
   }
 };
 
-// The magnitudes of `len` entries in a cloned vector loop: GCC vectorises it, and the
-// divisions of the lanes overlap. The law comes as scalars: as a struct argument GCC left the
-// loop scalar.
-[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] void far_magnitudes(
-    const double* __restrict d2, double* __restrict m, std::int64_t len, double sum_sq_m2,
-    double difference_sq_m2, double numerator, double cutoff_sq_m2) {
-#pragma omp simd
-  for (std::int64_t t = 0; t < len; ++t)
-    m[t] = FarPairLaw::unclamped(d2[t], sum_sq_m2, difference_sq_m2, numerator, cutoff_sq_m2);
+// The terms g = (|F_v|/|r|) r of `len` entries in a cloned vector loop (GCC vectorises it,
+// and the divisions of the lanes overlap); returns how many entries are closer than h_min
+// (far_row redoes those with the clamp). The law comes as scalars and the closeness as a
+// count: as a struct argument, or with an || or min reduction, GCC left the loop scalar.
+[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] std::int64_t far_terms(
+    const double* __restrict rx, const double* __restrict ry, const double* __restrict rz,
+    const double* __restrict d2, double* __restrict gx, double* __restrict gy, double* __restrict gz,
+    std::int64_t len, double sum_sq_m2, double difference_sq_m2, double numerator, double cutoff_sq_m2,
+    double clamp_sq_m2) {
+  std::int64_t close = 0;
+#pragma omp simd reduction(+ : close)
+  for (std::int64_t t = 0; t < len; ++t) {
+    const double m = FarPairLaw::unclamped(d2[t], sum_sq_m2, difference_sq_m2, numerator, cutoff_sq_m2);
+    gx[t] = m * rx[t];
+    gy[t] = m * ry[t];
+    gz[t] = m * rz[t];
+    close += static_cast<std::int64_t>(d2[t] < clamp_sq_m2);
+  }
+  return close;
 }
 
 constexpr int kFarBlock = 64;
 
-// One block of a row: differences x_a − x_b + shift, their squares, |F_v|/|r|.
+// One block of a row: differences x_a − x_b + shift, their squares, the terms
+// g = (|F_v|/|r|) r (the force on a is −g).
 struct FarBlock {
-  alignas(64) double rx[kFarBlock], ry[kFarBlock], rz[kFarBlock], d2[kFarBlock], m[kFarBlock];
+  alignas(64) double rx[kFarBlock], ry[kFarBlock], rz[kFarBlock], d2[kFarBlock];
+  alignas(64) double gx[kFarBlock], gy[kFarBlock], gz[kFarBlock];
 };
 
 // What the rows share.
@@ -114,16 +126,27 @@ inline void far_row(const FarInputs& in, std::int32_t a, std::int32_t q0, std::i
       blk.rz[t] = rz;
       blk.d2[t] = rx * rx + ry * ry + rz * rz;
     }
-    if constexpr (EqualRadii)
-      far_magnitudes(blk.d2, blk.m, len, e.form.sum_sq_m2, e.form.difference_sq_m2, e.form.numerator, e.cutoff_sq_m2);
+    if constexpr (EqualRadii) {
+      if (far_terms(blk.rx, blk.ry, blk.rz, blk.d2, blk.gx, blk.gy, blk.gz, len, e.form.sum_sq_m2,
+                    e.form.difference_sq_m2, e.form.numerator, e.cutoff_sq_m2, e.clamp_sq_m2) != 0) [[unlikely]]
+        for (int t = 0; t < len; ++t)
+          if (blk.d2[t] < e.clamp_sq_m2) {
+            const double m = e.clamped(blk.d2[t]);
+            blk.gx[t] = m * blk.rx[t];
+            blk.gy[t] = m * blk.ry[t];
+            blk.gz[t] = m * blk.rz[t];
+          }
+    } else {
+      for (int t = 0; t < len; ++t) {
+        const double m = FarPairLaw(in.vdw, in.R[a], in.R[nb[b0 + t]]).over(blk.d2[t]);
+        blk.gx[t] = m * blk.rx[t];
+        blk.gy[t] = m * blk.ry[t];
+        blk.gz[t] = m * blk.rz[t];
+      }
+    }
     for (int t = 0; t < len; ++t) {
       const std::int32_t b = nb[b0 + t];
-      double m;
-      if constexpr (EqualRadii)
-        m = blk.d2[t] < e.clamp_sq_m2 ? e.clamped(blk.d2[t]) : blk.m[t];
-      else
-        m = FarPairLaw(in.vdw, in.R[a], in.R[b]).over(blk.d2[t]);
-      const double gx = m * blk.rx[t], gy = m * blk.ry[t], gz = m * blk.rz[t];
+      const double gx = blk.gx[t], gy = blk.gy[t], gz = blk.gz[t];
       fx -= gx;
       fy -= gy;
       fz -= gz;
