@@ -88,12 +88,13 @@ TEST(NeighbourList, FarShiftsDecodeToTheMinimumImage) {
   EXPECT_GT(across_y, 100);
 }
 
-TEST(NeighbourList, SplitListsGiveTheBruteForceVanDerWaalsSum) {
-  const Scene s = dense_fine_scene();
-  Simulation sim(s, initial_column(s));  // forces evaluated at construction: no contact yet
+// The forces of a column without contacts by brute force (gravity, the floor's and every
+// pair's Eq. 8 over the minimum image), checked against the simulation's: sums of ≤ 60 terms
+// in another order, so a few ulp of the largest pair force.
+void expect_brute_force_van_der_waals_sum(const Scene& s, const Simulation& sim) {
   const Particles& p = sim.particles();
-  const double L = s.width_diameters * s.diameter_m, cutoff = *s.vdw_cutoff_gap_m;
-  const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, cutoff};
+  const double L = s.width_diameters * s.diameter_m;
+  const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, *s.vdw_cutoff_gap_m};
   ASSERT_EQ(sim.last_stats().contacts, 0);
   double scale = 0.0;  // the largest pair force, for the tolerance
   std::vector<Vec3> expected(p.size(), Vec3::Zero());
@@ -111,44 +112,28 @@ TEST(NeighbourList, SplitListsGiveTheBruteForceVanDerWaalsSum) {
     }
   }
   ASSERT_GT(scale, 0.0);
-  // Sums of ≤ 60 terms in another order: a few ulp of the largest term.
   for (std::size_t a = 0; a < p.size(); ++a)
     EXPECT_LT((p.force[a] - expected[a]).norm(), 1e-12 * scale)
         << "particle " << a << ": " << p.force[a].transpose() << " N, expected " << expected[a].transpose();
 }
 
+TEST(NeighbourList, SplitListsGiveTheBruteForceVanDerWaalsSum) {
+  const Scene s = dense_fine_scene();
+  const Simulation sim(s, initial_column(s));  // forces evaluated at construction: no contact yet
+  expect_brute_force_van_der_waals_sum(s, sim);
+}
+
 // The far kernel's path for unequal radii (each pair's law built from both radii) against
 // the same brute-force sum: the column of dense_fine_scene with every radius shrunk by a
-// random 0–10 % (no overlap can appear), so each pair has its own Ri, Rj.
+// pseudo-random 0–10 % (no overlap can appear), so each pair has its own Ri, Rj.
 TEST(NeighbourList, UnequalRadiiGiveTheBruteForceVanDerWaalsSum) {
   const Scene s = dense_fine_scene();
   Particles column = initial_column(s);
   for (std::size_t a = 0; a < column.size(); ++a)
     column.radius[a] *= 1.0 - 0.1 * static_cast<double>((a * 7919) % 101) / 100.0;
-  Simulation sim(s, column);
-  const Particles& p = sim.particles();
-  ASSERT_NE(p.radius[0], p.radius[1]);
-  const double L = s.width_diameters * s.diameter_m;
-  const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, *s.vdw_cutoff_gap_m};
-  ASSERT_EQ(sim.last_stats().contacts, 0);
-  double scale = 0.0;
-  std::vector<Vec3> expected(p.size(), Vec3::Zero());
-  for (std::size_t a = 0; a < p.size(); ++a) {
-    expected[a] = p.mass[a] * Vec3(0.0, 0.0, -s.gravity_m_s2);
-    expected[a].z() -= vdw.floor(p.radius[a], p.position[a].z() - p.radius[a]);
-    for (std::size_t b = 0; b < p.size(); ++b) {
-      if (a == b) continue;
-      Vec3 r = p.position[a] - p.position[b];
-      r.x() -= L * std::round(r.x() / L);
-      r.y() -= L * std::round(r.y() / L);
-      const double f = vdw.pair(p.radius[a], p.radius[b], r.norm() - p.radius[a] - p.radius[b]);
-      expected[a] -= f * r.normalized();
-      scale = std::max(scale, f);
-    }
-  }
-  ASSERT_GT(scale, 0.0);
-  for (std::size_t a = 0; a < p.size(); ++a)
-    EXPECT_LT((p.force[a] - expected[a]).norm(), 1e-12 * scale) << "particle " << a;
+  const Simulation sim(s, column);
+  ASSERT_NE(sim.particles().radius[0], sim.particles().radius[1]);
+  expect_brute_force_van_der_waals_sum(s, sim);
 }
 
 // Two spheres listed as a far pair (by hand: the kernel alone), moved closer than h_min, as a
