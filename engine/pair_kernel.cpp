@@ -21,7 +21,10 @@
 #include <cstdint>
 #include <utility>
 
+#include <omp.h>
+
 #include "interactions.hpp"
+#include "thread_share.hpp"
 
 namespace packsim {
 namespace {
@@ -204,10 +207,10 @@ template <unsigned F>
   return {max_ov, contacts};
 }
 
-void pack_state(const ForceInputs& in, std::vector<PairState>& state) {
+// Particles [lo, hi) into `state` (sized N).
+void pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std::int64_t hi) {
   const Particles& p = *in.particles;
-  state.resize(p.size());
-  for (std::size_t a = 0; a < p.size(); ++a) {
+  for (std::int64_t a = lo; a < hi; ++a) {
     const Vec3& x = p.position[a];
     const Vec3& v = in.velocity[a];
     const Vec3& w = in.angular_velocity[a];
@@ -339,11 +342,13 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
   const auto block_length = [np](std::int64_t block) {
     return static_cast<int>(std::min<std::int64_t>(kBlock, np - block * kBlock));
   };
-  pack_state(in, results.partner_state);
-  const PairState* st = results.partner_state.data();
+  results.partner_state.resize(in.particles->size());
+  PairState* packed = results.partner_state.data();
+  const PairState* st = packed;
   double max_ov = 0.0;
   std::int64_t contacts = 0;
   if (threads == 1) {
+    pack_state(in, packed, 0, static_cast<std::int64_t>(in.particles->size()));
     // Summed per particle as the pairs go by (PairResults). The totals of the current i stay
     // in registers while its pairs go by (they are consecutive) and are stored when the next
     // i begins; they start from its pairs as j, all earlier in the list (i < j in every pair),
@@ -379,6 +384,12 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
     PairOut* out = results.per_pair.data();
 #pragma omp parallel num_threads(threads) reduction(max : max_ov) reduction(+ : contacts)
     {
+      // Each thread packs its share of the particles (serial, the other thread waited a
+      // twelfth of a step at N = 8192), then all blocks need all of them.
+      const auto [lo, hi] = thread_share(static_cast<std::int64_t>(in.particles->size()), omp_get_thread_num(),
+                                         omp_get_num_threads());
+      pack_state(in, packed, lo, hi);
+#pragma omp barrier
       PairBlock blk;
 #pragma omp for schedule(static)
       for (std::int64_t block = 0; block < blocks; ++block) {
