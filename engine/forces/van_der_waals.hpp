@@ -39,7 +39,7 @@ struct VanDerWaals {
   // so Eq. 8 over |r| is (64 H_a/6) Ri³Rj³ / [(r² − S²)² (r² − (Ri − Rj)²)²]. The far pairs'
   // kernel (no square root, one division). Valid for h ≥ h_min only: the caller keeps the
   // clamped pairs for pair_magnitude_over. Rounding: r² − S² carries ≈ r²/(h (h + 2S)) ulp,
-  // ≈ 6 at the skin's gap of 0.1 d, 1 at 1.7 d; the far pairs lie between (test_van_der_waals).
+  // ≈ 6 at the skin's gap of 0.1 d, 1 at 1.7 d; the far pairs lie between (test_force_vdw).
   struct SquaredDistanceForm {
     double sum_sq_m2 = 0.0;         // (Ri + Rj)²
     double difference_sq_m2 = 0.0;  // (Ri − Rj)²
