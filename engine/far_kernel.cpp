@@ -17,8 +17,10 @@
 // machine (engine/README.md, "Speed"): one fused scalar pass (it waits on each division),
 // AVX-512 gathers, whole rows from both ends in eight partial sums (twice the indexed loads).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include <omp.h>
 
