@@ -46,12 +46,11 @@ struct FarPairLaw {
     cutoff_sq_m2 = (r1 + r2 + v.cutoff_gap_m) * (r1 + r2 + v.cutoff_gap_m);
     clamp_sq_m2 = (r1 + r2 + v.min_separation_m) * (r1 + r2 + v.min_separation_m);
   }
-  // The cut-off as a factor of the numerator: with the test after the division (a select or a
-  // product) GCC moved the division into a branch and left the vector loop scalar.
+  // The tested form itself, the cut-off as its numerator's factor (see `keep`).
   static double unclamped(double dist_sq_m2, double sum_sq_m2, double difference_sq_m2, double numerator,
                           double cutoff_sq_m2) {
-    const double a = dist_sq_m2 - sum_sq_m2, b = dist_sq_m2 - difference_sq_m2;
-    return (numerator * static_cast<double>(dist_sq_m2 <= cutoff_sq_m2)) / (a * a * b * b);
+    return VanDerWaals::SquaredDistanceForm{sum_sq_m2, difference_sq_m2, numerator}.over(
+        dist_sq_m2, static_cast<double>(dist_sq_m2 <= cutoff_sq_m2));
   }
   double unclamped(double dist_sq_m2) const {
     return unclamped(dist_sq_m2, form.sum_sq_m2, form.difference_sq_m2, form.numerator, cutoff_sq_m2);

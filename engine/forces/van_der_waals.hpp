@@ -44,9 +44,11 @@ struct VanDerWaals {
     double sum_sq_m2 = 0.0;         // (Ri + Rj)²
     double difference_sq_m2 = 0.0;  // (Ri − Rj)²
     double numerator = 0.0;         // (64 H_a/6) Ri³Rj³
-    double over(double dist_sq_m2) const {
+    // `keep` scales the numerator: the far kernel passes 1 or 0 for the cut-off, so that the
+    // test comes before the division (after it, GCC made it a branch around the division).
+    double over(double dist_sq_m2, double keep = 1.0) const {
       const double a = dist_sq_m2 - sum_sq_m2, b = dist_sq_m2 - difference_sq_m2;
-      return numerator / (a * a * b * b);
+      return (numerator * keep) / (a * a * b * b);
     }
   };
   // Its constants for radii r1 ≤ r2 (in that order, so both ends of a pair get the same bits).
