@@ -92,6 +92,12 @@ constexpr int kFarBlock = 64;
 struct FarBlock {
   alignas(64) double rx[kFarBlock], ry[kFarBlock], rz[kFarBlock], d2[kFarBlock];
   alignas(64) double gx[kFarBlock], gy[kFarBlock], gz[kFarBlock];
+  // Entry t's term from its |F_v|/|r| (the scalar paths; far_terms does the same per lane).
+  void set_term(int t, double m) {
+    gx[t] = m * rx[t];
+    gy[t] = m * ry[t];
+    gz[t] = m * rz[t];
+  }
 };
 
 // What the rows share.
@@ -131,19 +137,9 @@ inline void far_row(const FarInputs& in, std::int32_t a, std::int32_t q0, std::i
       if (far_terms(blk.rx, blk.ry, blk.rz, blk.d2, blk.gx, blk.gy, blk.gz, len, e.form.sum_sq_m2,
                     e.form.difference_sq_m2, e.form.numerator, e.cutoff_sq_m2, e.clamp_sq_m2) != 0) [[unlikely]]
         for (int t = 0; t < len; ++t)
-          if (blk.d2[t] < e.clamp_sq_m2) {
-            const double m = e.clamped(blk.d2[t]);
-            blk.gx[t] = m * blk.rx[t];
-            blk.gy[t] = m * blk.ry[t];
-            blk.gz[t] = m * blk.rz[t];
-          }
+          if (blk.d2[t] < e.clamp_sq_m2) blk.set_term(t, e.clamped(blk.d2[t]));
     } else {
-      for (int t = 0; t < len; ++t) {
-        const double m = FarPairLaw(in.vdw, in.R[a], in.R[nb[b0 + t]]).over(blk.d2[t]);
-        blk.gx[t] = m * blk.rx[t];
-        blk.gy[t] = m * blk.ry[t];
-        blk.gz[t] = m * blk.rz[t];
-      }
+      for (int t = 0; t < len; ++t) blk.set_term(t, FarPairLaw(in.vdw, in.R[a], in.R[nb[b0 + t]]).over(blk.d2[t]));
     }
     for (int t = 0; t < len; ++t) {
       const std::int32_t b = nb[b0 + t];
