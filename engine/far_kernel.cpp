@@ -12,8 +12,9 @@
 // same bits as every particle summing its whole row (the several-thread path), for half the
 // work.
 //
-// A block of a row goes in three passes: the differences and their squares (indexed loads),
-// the terms in a vector loop, then the sums in list order. Tried and slower on this
+// A block of a row goes in three passes: the differences and their squares (indexed loads,
+// a position or a shift one 4-lane value: four_lanes.hpp), |F_v|/|r| in a vector loop, then
+// the terms and their sums in list order. Tried and slower on this
 // machine (engine/README.md, "Speed"): one fused scalar pass (it waits on each division),
 // AVX-512 gathers, whole rows from both ends in eight partial sums (twice the indexed loads).
 #include <algorithm>
@@ -24,6 +25,7 @@
 
 #include <omp.h>
 
+#include "four_lanes.hpp"
 #include "interactions.hpp"
 #include "thread_share.hpp"
 
@@ -64,22 +66,17 @@ struct FarPairLaw {
   }
 };
 
-// The terms g = (|F_v|/|r|) r of `len` entries in a cloned vector loop (GCC vectorises it,
-// and the divisions of the lanes overlap); returns how many entries are closer than h_min
-// (far_row redoes those with the clamp). The law comes as scalars and the closeness as a
-// count: as a struct argument, or with an || or min reduction, GCC left the loop scalar.
-[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] std::int64_t far_terms(
-    const double* __restrict rx, const double* __restrict ry, const double* __restrict rz,
-    const double* __restrict d2, double* __restrict gx, double* __restrict gy, double* __restrict gz,
-    std::int64_t len, double sum_sq_m2, double difference_sq_m2, double numerator, double cutoff_sq_m2,
-    double clamp_sq_m2) {
+// |F_v|/|r| of `len` entries in a cloned vector loop (GCC vectorises it, and the divisions
+// of the lanes overlap); returns how many entries are closer than h_min (far_row redoes those
+// with the clamp). The law comes as scalars and the closeness as a count: as a struct
+// argument, or with an || or min reduction, GCC left the loop scalar.
+[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] std::int64_t far_magnitudes(
+    const double* __restrict d2, double* __restrict m, std::int64_t len, double sum_sq_m2,
+    double difference_sq_m2, double numerator, double cutoff_sq_m2, double clamp_sq_m2) {
   std::int64_t close = 0;
 #pragma omp simd reduction(+ : close)
   for (std::int64_t t = 0; t < len; ++t) {
-    const double m = FarPairLaw::unclamped(d2[t], sum_sq_m2, difference_sq_m2, numerator, cutoff_sq_m2);
-    gx[t] = m * rx[t];
-    gy[t] = m * ry[t];
-    gz[t] = m * rz[t];
+    m[t] = FarPairLaw::unclamped(d2[t], sum_sq_m2, difference_sq_m2, numerator, cutoff_sq_m2);
     close += static_cast<std::int64_t>(d2[t] < clamp_sq_m2);
   }
   return close;
@@ -87,116 +84,154 @@ struct FarPairLaw {
 
 constexpr int kFarBlock = 64;
 
-// One block of a row: differences x_a − x_b + shift, their squares, the terms
-// g = (|F_v|/|r|) r (the force on a is −g).
+// One block of a row: differences r = x_a − x_b + shift (lane 3 unused), their squares, and
+// |F_v|/|r| (the force on a is −(|F_v|/|r|) r).
 struct FarBlock {
-  alignas(64) double rx[kFarBlock], ry[kFarBlock], rz[kFarBlock], d2[kFarBlock];
-  alignas(64) double gx[kFarBlock], gy[kFarBlock], gz[kFarBlock];
-  // Entry t's term from its |F_v|/|r| (the scalar paths; far_terms does the same per lane).
-  void set_term(int t, double m) {
-    gx[t] = m * rx[t];
-    gy[t] = m * ry[t];
-    gz[t] = m * rz[t];
-  }
+  Slot r[kFarBlock];
+  alignas(64) double d2[kFarBlock], m[kFarBlock];
 };
 
-// What the rows share.
+// What the rows share: positions and shifts as Slots. The shifts' z lane is −0: z + (−0) is
+// z for every z, so r_z has the bits of x_a,z − x_b,z.
 struct FarInputs {
   const PairList& list;
-  const Vec3* x;
+  const Slot* x;
   const double* R;
-  std::array<PairList::FarShift, 9> shift;
+  std::array<Slot, 9> shift;
   VanDerWaals vdw;
   FarPairLaw equal;  // the law of a monosized bed (radii R[0], R[0])
 };
 
-// Σ −(|F_v|/|r|) r over far list entries q0 .. q1 of particle a, in list order, added to
-// (fx, fy, fz); with `Scatter` each term is also added to its partner's running sum (+m r).
+// f + Σ −(|F_v|/|r|) r over far list entries q0 .. q1 of particle a, in list order;
+// with `Scatter` each term is also added to its partner's running sum (+m r).
 // `EqualRadii`: every radius is R[0] (a monosized bed), so one law serves every pair;
 // otherwise each pair's is built in the scalar pass (the same operations).
-template <bool Scatter, bool EqualRadii>
-inline void far_row(const FarInputs& in, std::int32_t a, std::int32_t q0, std::int32_t q1, double& fx, double& fy,
-                    double& fz, Vec3* sums, FarBlock& blk) {
+template <class L, bool Scatter, bool EqualRadii>
+[[gnu::always_inline]] inline L far_row(const FarInputs& in, std::int32_t a, std::int32_t q0, std::int32_t q1, L f,
+                                        Slot* sums, FarBlock& blk) {
   const std::int32_t* nb = in.list.far_j.data();
   const std::uint8_t* image = in.list.far_image.data();
-  const Vec3* x = in.x;
+  const Slot* x = in.x;
   const FarPairLaw& e = in.equal;
-  const double xa = x[a].x(), ya = x[a].y(), za = x[a].z();
+  const L xa = load<L>(x[a]);
   for (std::int32_t b0 = q0; b0 < q1; b0 += kFarBlock) {
     const int len = std::min<std::int32_t>(kFarBlock, q1 - b0);
     for (int t = 0; t < len; ++t) {
-      const std::int32_t b = nb[b0 + t];
-      const PairList::FarShift& sh = in.shift[image[b0 + t]];
-      const double rx = xa - x[b].x() + sh.x, ry = ya - x[b].y() + sh.y, rz = za - x[b].z();
-      blk.rx[t] = rx;
-      blk.ry[t] = ry;
-      blk.rz[t] = rz;
-      blk.d2[t] = rx * rx + ry * ry + rz * rz;
+      const L r = (xa - load<L>(x[nb[b0 + t]])) + load<L>(in.shift[image[b0 + t]]);
+      store(blk.r[t], r);
+      const L sq = r * r;
+      blk.d2[t] = (lane(sq, 0) + lane(sq, 1)) + lane(sq, 2);
     }
     if constexpr (EqualRadii) {
-      if (far_terms(blk.rx, blk.ry, blk.rz, blk.d2, blk.gx, blk.gy, blk.gz, len, e.form.sum_sq_m2,
-                    e.form.difference_sq_m2, e.form.numerator, e.cutoff_sq_m2, e.clamp_sq_m2) != 0) [[unlikely]]
+      if (far_magnitudes(blk.d2, blk.m, len, e.form.sum_sq_m2, e.form.difference_sq_m2, e.form.numerator,
+                         e.cutoff_sq_m2, e.clamp_sq_m2) != 0) [[unlikely]]
         for (int t = 0; t < len; ++t)
-          if (blk.d2[t] < e.clamp_sq_m2) blk.set_term(t, e.clamped(blk.d2[t]));
+          if (blk.d2[t] < e.clamp_sq_m2) blk.m[t] = e.clamped(blk.d2[t]);
     } else {
-      for (int t = 0; t < len; ++t) blk.set_term(t, FarPairLaw(in.vdw, in.R[a], in.R[nb[b0 + t]]).over(blk.d2[t]));
+      for (int t = 0; t < len; ++t) blk.m[t] = FarPairLaw(in.vdw, in.R[a], in.R[nb[b0 + t]]).over(blk.d2[t]);
     }
     for (int t = 0; t < len; ++t) {
-      const std::int32_t b = nb[b0 + t];
-      const double gx = blk.gx[t], gy = blk.gy[t], gz = blk.gz[t];
-      fx -= gx;
-      fy -= gy;
-      fz -= gz;
-      if constexpr (Scatter) {
-        Vec3& s = sums[b];  // b's term −m (−r) = +m r
-        s.x() += gx;
-        s.y() += gy;
-        s.z() += gz;
+      const L g = blk.m[t] * load<L>(blk.r[t]);
+      f -= g;
+      if constexpr (Scatter) {  // b's term −m (−r) = +m r
+        Slot& s = sums[nb[b0 + t]];
+        store(s, load<L>(s) + g);
       }
     }
   }
+  return f;
+}
+
+// The positions as Slots (x, y, z, 0), and the sums' scratch, kept between steps.
+struct FarScratch {
+  std::vector<Slot> x, sums;
+};
+
+// One thread: every particle's row from its first partner above it, each term scattered.
+template <class L, bool EqualRadii>
+[[gnu::always_inline]] inline void far_half_rows(const FarInputs& in, std::int32_t n, FarScratch& scratch,
+                                                 Vec3* sums) {
+  const std::int32_t* start = in.list.far_start.data();
+  const std::int32_t* nb = in.list.far_j.data();
+  scratch.sums.assign(static_cast<std::size_t>(n), Slot{});
+  Slot* s = scratch.sums.data();
+  FarBlock blk;
+  for (std::int32_t a = 0; a < n; ++a) {
+    const std::int32_t first = static_cast<std::int32_t>(std::upper_bound(nb + start[a], nb + start[a + 1], a) - nb);
+    // Started from the partners i < a.
+    const L f = far_row<L, true, EqualRadii>(in, a, first, start[a + 1], load<L>(s[a]), s, blk);
+    sums[a] = Vec3(lane(f, 0), lane(f, 1), lane(f, 2));  // complete: later particles add only to partners > them
+  }
+}
+
+// Several threads: the whole rows of particles [lo, hi), each thread its share.
+template <class L, bool EqualRadii>
+[[gnu::always_inline]] inline void far_full_rows(const FarInputs& in, std::int64_t lo, std::int64_t hi, Vec3* sums) {
+  const std::int32_t* start = in.list.far_start.data();
+  FarBlock blk;
+  for (std::int64_t a = lo; a < hi; ++a) {
+    const auto i = static_cast<std::int32_t>(a);
+    const L f = far_row<L, false, EqualRadii>(in, i, start[i], start[i + 1], load<L>(Slot{}), nullptr, blk);
+    sums[a] = Vec3(lane(f, 0), lane(f, 1), lane(f, 2));
+  }
+}
+
+// Both for this processor: Wide4 where it has AVX2 (these two are built for it), else Pair4.
+// (The dispatch is per call, not per parallel region: the region's outlined body would not
+// inherit an AVX2 target.)
+template <bool EqualRadii>
+[[gnu::noinline, gnu::target("avx2")]] void far_half_rows_avx2(const FarInputs& in, std::int32_t n,
+                                                               FarScratch& scratch, Vec3* sums) {
+  far_half_rows<Wide4, EqualRadii>(in, n, scratch, sums);
+}
+template <bool EqualRadii>
+[[gnu::noinline, gnu::target("avx2")]] void far_full_rows_avx2(const FarInputs& in, std::int64_t lo, std::int64_t hi,
+                                                               Vec3* sums) {
+  far_full_rows<Wide4, EqualRadii>(in, lo, hi, sums);
 }
 
 template <bool EqualRadii>
-void far_sums(const FarInputs& in, std::int32_t n, int threads, std::vector<Vec3>& sums) {
-  const std::int32_t* start = in.list.far_start.data();
-  const std::int32_t* nb = in.list.far_j.data();
+void far_sums(const FarInputs& in, std::int32_t n, int threads, FarScratch& scratch, std::vector<Vec3>& sums,
+              FarLanes lanes) {
+  static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
+  const bool avx2 = cpu_avx2 && lanes == FarLanes::for_cpu;
+  sums.resize(static_cast<std::size_t>(n));
+  Vec3* out = sums.data();
   if (threads == 1) {
-    sums.assign(static_cast<std::size_t>(n), Vec3::Zero());
-    FarBlock blk;
-    for (std::int32_t a = 0; a < n; ++a) {
-      double fx = sums[a].x(), fy = sums[a].y(), fz = sums[a].z();  // from the partners i < a
-      const std::int32_t first = static_cast<std::int32_t>(std::upper_bound(nb + start[a], nb + start[a + 1], a) - nb);
-      far_row<true, EqualRadii>(in, a, first, start[a + 1], fx, fy, fz, sums.data(), blk);
-      sums[a] = Vec3(fx, fy, fz);  // complete: later particles add only to partners > them
-    }
+    if (avx2)
+      far_half_rows_avx2<EqualRadii>(in, n, scratch, out);
+    else
+      far_half_rows<Pair4, EqualRadii>(in, n, scratch, out);
     return;
   }
-  sums.resize(static_cast<std::size_t>(n));
 #pragma omp parallel num_threads(threads)
   {
     const auto [lo, hi] = thread_share(n, omp_get_thread_num(), omp_get_num_threads());
-    FarBlock blk;
-    for (std::int64_t a = lo; a < hi; ++a) {
-      const auto i = static_cast<std::int32_t>(a);
-      double fx = 0.0, fy = 0.0, fz = 0.0;
-      far_row<false, EqualRadii>(in, i, start[i], start[i + 1], fx, fy, fz, nullptr, blk);
-      sums[a] = Vec3(fx, fy, fz);
-    }
+    if (avx2)
+      far_full_rows_avx2<EqualRadii>(in, lo, hi, out);
+    else
+      far_full_rows<Pair4, EqualRadii>(in, lo, hi, out);
   }
 }
 
 }  // namespace
 
 void far_van_der_waals(const VanDerWaals& vdw, const PairList& list, const Particles& p, int threads,
-                       std::vector<Vec3>& sums) {
+                       std::vector<Vec3>& sums, FarLanes lanes) {
   const std::int32_t n = static_cast<std::int32_t>(p.size());
   const double r0 = n > 0 ? p.radius[0] : 0.0;
-  const FarInputs in{list, p.position.data(), p.radius.data(), list.far_shift_table(), vdw, FarPairLaw(vdw, r0, r0)};
+  // Per calling thread (each Simulation steps in one thread): no allocation after the first step.
+  thread_local FarScratch scratch;
+  scratch.x.resize(static_cast<std::size_t>(n));
+  for (std::int32_t a = 0; a < n; ++a) scratch.x[a] = Slot{{p.position[a].x(), p.position[a].y(), p.position[a].z(), 0.0}};
+  std::array<Slot, 9> shift{};
+  const std::array<PairList::FarShift, 9> table = list.far_shift_table();
+  for (int c = 0; c < 9; ++c) shift[c] = Slot{{table[c].x, table[c].y, -0.0, 0.0}};
+  const FarInputs in{list, scratch.x.data(), p.radius.data(), shift, vdw, FarPairLaw(vdw, r0, r0)};
   if (std::all_of(p.radius.begin(), p.radius.end(), [&](double r) { return r == r0; }))
-    far_sums<true>(in, n, threads, sums);
+    far_sums<true>(in, n, threads, scratch, sums, lanes);
   else
-    far_sums<false>(in, n, threads, sums);
+    far_sums<false>(in, n, threads, scratch, sums, lanes);
 }
 
 }  // namespace packsim

@@ -139,9 +139,11 @@ SumKernel sum_kernel(unsigned floor_flags);
 // to particles.force after the sum kernel, and calls this only when the scene has particle
 // van der Waals on (otherwise no far pair has a force). One thread: each pair is evaluated
 // once, its two ends summed in the same order as the several-thread path's: the same bits.
-// In far_kernel.cpp.
+// In far_kernel.cpp. `lanes`: the kernel's 4-wide AVX2 form where the processor has it, or
+// always the portable 2-wide form; the two give the same bits (a test compares them).
+enum class FarLanes { for_cpu, portable };
 void far_van_der_waals(const VanDerWaals& vdw, const PairList& list, const Particles& particles,
-                       int threads, std::vector<Vec3>& far_force);
+                       int threads, std::vector<Vec3>& far_force, FarLanes lanes = FarLanes::for_cpu);
 
 // Runtime-dispatched single evaluation for diagnostics (outside the hot loop): the same
 // templates as the kernels. `history` is advanced by dt_history (pass a copy to leave it).

@@ -136,6 +136,38 @@ TEST(NeighbourList, UnequalRadiiGiveTheBruteForceVanDerWaalsSum) {
   expect_brute_force_van_der_waals_sum(s, sim);
 }
 
+// The far kernel's two vector forms (4-wide AVX2 where the processor has it, the portable
+// 2-wide one) give the same bits, on 1 and 2 threads, monosized and with unequal radii: each
+// lane does the scalar operation, so only a lane mixed up or a term summed out of order could
+// tell them apart. (Without AVX2 both calls take the portable form: the test then checks
+// only the thread counts.)
+TEST(NeighbourList, FarKernelVectorFormsGiveTheSameBits) {
+  const Scene s = dense_fine_scene();
+  const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, *s.vdw_cutoff_gap_m};
+  for (const bool unequal : {false, true}) {
+    Particles column = initial_column(s);
+    if (unequal)
+      for (std::size_t a = 0; a < column.size(); ++a)
+        column.radius[a] *= 1.0 - 0.1 * static_cast<double>((a * 7919) % 101) / 100.0;
+    const Simulation sim(s, column);
+    const Particles& p = sim.particles();
+    const PairList& list = sim.pairs();
+    ASSERT_GT(list.far_size(), 20 * p.size());
+    std::vector<Vec3> reference;
+    far_van_der_waals(vdw, list, p, 1, reference, FarLanes::portable);
+    for (const int threads : {1, 2})
+      for (const FarLanes lanes : {FarLanes::for_cpu, FarLanes::portable}) {
+        std::vector<Vec3> sums;
+        far_van_der_waals(vdw, list, p, threads, sums, lanes);
+        ASSERT_EQ(sums.size(), p.size());
+        for (std::size_t a = 0; a < p.size(); ++a)
+          ASSERT_EQ(sums[a], reference[a]) << "particle " << a << ", " << threads << " threads, "
+                                           << (lanes == FarLanes::portable ? "portable" : "for_cpu")
+                                           << (unequal ? ", unequal radii" : "");
+      }
+  }
+}
+
 // Two spheres listed as a far pair (by hand: the kernel alone), moved closer than h_min, as a
 // far pair could in principle get before the next build: the kernel takes Eq. 8 with the
 // clamp (its value at h_min), not the squared-distance form (which would diverge at contact);

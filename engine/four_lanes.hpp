@@ -1,0 +1,58 @@
+// Four doubles (x, y, z, 0) moved and added as one value: Wide4 (one AVX register) or Pair4
+// (two SSE2 registers), both stored as a Slot.
+//
+// Why: a kernel that gathers positions by index spends most of its instructions loading and
+// storing coordinates one at a time; as one value a position or a shift is one load. Each
+// lane does the IEEE operation the scalar code would, so both forms give the same bits:
+//  - Wide4 (GCC's vector extension) in code built for AVX2 (gnu::target("avx2"));
+//  - Pair4 elsewhere: without AVX GCC lowers a Wide4 to memory operations, slower than scalar
+//    code.
+// A kernel picks one per call (__builtin_cpu_supports); lane 3 is padding.
+#pragma once
+#include <cstring>
+
+namespace packsim {
+
+using Wide4 = double __attribute__((vector_size(32)));
+// GCC warns that a Wide4 argument or result would be passed differently with AVX than without:
+// every function that takes one is inlined into a kernel built for AVX2, so no call passes one.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+using Lane2 = double __attribute__((vector_size(16)));
+struct Pair4 {
+  Lane2 xy, zw;
+  friend Pair4 operator+(Pair4 a, Pair4 b) { return {a.xy + b.xy, a.zw + b.zw}; }
+  friend Pair4 operator-(Pair4 a, Pair4 b) { return {a.xy - b.xy, a.zw - b.zw}; }
+  friend Pair4 operator*(Pair4 a, Pair4 b) { return {a.xy * b.xy, a.zw * b.zw}; }
+  friend Pair4 operator*(double m, Pair4 b) { return {m * b.xy, m * b.zw}; }
+  Pair4& operator+=(Pair4 b) { return *this = *this + b; }
+  Pair4& operator-=(Pair4 b) { return *this = *this - b; }
+};
+
+inline double lane(const Wide4& v, int c) { return v[c]; }
+inline double lane(const Pair4& v, int c) { return c < 2 ? v.xy[c] : v.zw[c - 2]; }
+
+// The memory form (32-byte aligned: without AVX enabled GCC aligns a Wide4 to 16 bytes only,
+// and std::vector ignores an alignment attribute on its element type).
+struct alignas(32) Slot {
+  double c[4];
+};
+
+template <class L>
+inline L load(const Slot& s);
+template <>
+inline Wide4 load<Wide4>(const Slot& s) {
+  Wide4 v;
+  std::memcpy(&v, s.c, sizeof v);
+  return v;
+}
+template <>
+inline Pair4 load<Pair4>(const Slot& s) {  // (through memcpy GCC kept Pair4 values in memory)
+  return {Lane2{s.c[0], s.c[1]}, Lane2{s.c[2], s.c[3]}};
+}
+inline void store(Slot& s, const Wide4& v) { std::memcpy(s.c, &v, sizeof v); }
+inline void store(Slot& s, const Pair4& v) {
+  s.c[0] = v.xy[0], s.c[1] = v.xy[1], s.c[2] = v.zw[0], s.c[3] = v.zw[1];
+}
+
+}  // namespace packsim
