@@ -219,7 +219,11 @@ void far_sums(const FarInputs& in, std::int32_t n, int threads, FarScratch& scra
 void far_van_der_waals(const VanDerWaals& vdw, const PairList& list, const Particles& p, int threads,
                        std::vector<Vec3>& sums, FarLanes lanes) {
   const std::int32_t n = static_cast<std::int32_t>(p.size());
-  const double r0 = n > 0 ? p.radius[0] : 0.0;
+  if (list.far_j.empty()) {  // (d ≥ 20 µm at the defaults: no far pair; the copy below was 4 % of a step)
+    sums.assign(static_cast<std::size_t>(n), Vec3::Zero());
+    return;
+  }
+  const double r0 = p.radius[0];
   // Per calling thread (each Simulation steps in one thread): no allocation after the first step.
   thread_local FarScratch scratch;
   scratch.x.resize(static_cast<std::size_t>(n));
