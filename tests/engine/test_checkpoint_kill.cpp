@@ -28,13 +28,14 @@ namespace {
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
-// 128 spheres of 1 mm, every law on, 0.05 s simulated (≈ 91 000 steps, 1-3 s wall here),
-// a checkpoint every 0.2 s of wall time.
+// 128 spheres of 1 mm, every law on, 0.05 s simulated (≈ 91 000 steps, 0.2–3 s wall on the
+// machines seen), a checkpoint every 0.02 s of wall time: at 0.2 s (before) a run on a fast
+// machine ended before its first checkpoint and three tests here failed.
 std::vector<std::string> run_args(const std::string& out, bool resume, int threads = 1,
                                   const std::string& max_time_s = "0.05") {
   std::vector<std::string> a = {PACKSIM_EXE, "run", std::string(PACKSIM_SOURCE_DIR) + "/scenes/paper.yaml",
                                 "-o", out, "--quiet", "--set", "particles.count=128",
-                                "--set", "end.max_time_s=" + max_time_s, "--set", "run.checkpoint_interval_wall_s=0.2",
+                                "--set", "end.max_time_s=" + max_time_s, "--set", "run.checkpoint_interval_wall_s=0.02",
                                 "--threads", std::to_string(threads)};
   if (resume) a.push_back("--resume");
   return a;
