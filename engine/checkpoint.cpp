@@ -384,6 +384,11 @@ struct CheckpointAccess {
         if (l.far_start[q + 1] < l.far_start[q]) fail("/pairs/far_start is not monotonic at particle " + std::to_string(q));
       for (std::int64_t e : l.far_j)
         if (!in(e, 0, N)) fail("/pairs/far_j holds a particle index out of range");
+      for (std::int64_t q = 0; q < N; ++q)
+        for (std::int32_t e = l.far_start[q]; e < l.far_start[q + 1]; ++e)
+          if (l.far_j[e] == q || (e > l.far_start[q] && l.far_j[e] <= l.far_j[e - 1]))
+            fail("/pairs/far_j: the row of particle " + std::to_string(q) + " is not sorted or lists itself");
+      l.index_far_rows();
     }
     Group gr(file, "run", false);
     const std::int64_t steps = attr_int(gr.id, "/run", "steps");

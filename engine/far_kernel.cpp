@@ -21,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include <omp.h>
@@ -142,6 +143,54 @@ template <class L, bool Scatter, bool EqualRadii>
   return f;
 }
 
+// far_row for a monosized bed with AVX2 in one pass: four entries at a time, their
+// differences transposed into x, y, z lanes, so r², the cut-off and |F_v|/|r| are one vector
+// operation for four pairs (one division) and nothing goes through the block. The same
+// operations on each pair as far_row's three passes, the sums in the same order: the same bits.
+template <bool Scatter>
+[[gnu::always_inline]] inline Wide4 far_row_wide(const FarInputs& in, std::int32_t a, std::int32_t q0, std::int32_t q1,
+                                                 Wide4 f, Slot* sums) {
+  const std::int32_t* nb = in.list.far_j.data();
+  const std::uint8_t* image = in.list.far_image.data();
+  const Slot* x = in.x;
+  const FarPairLaw& e = in.equal;
+  const Wide4 xa = load<Wide4>(x[a]);
+  const Wide4 beyond = {2.0 * std::sqrt(e.cutoff_sq_m2), 0.0, 0.0, 0.0};  // a row's missing lanes: no force
+  for (std::int32_t q = q0; q < q1; q += 4) {
+    const int len = std::min<std::int32_t>(4, q1 - q);
+    Wide4 r[4];
+    for (int k = 0; k < 4; ++k)
+      r[k] = k < len ? (xa - load<Wide4>(x[nb[q + k]])) + load<Wide4>(in.shift[image[q + k]]) : beyond;
+    Wide4 rx, ry, rz;
+    transpose(r, rx, ry, rz);
+    const Wide4 d2 = (rx * rx + ry * ry) + rz * rz;
+    Wide4 m = e.form.over(d2, one_where(d2 <= e.cutoff_sq_m2));
+    const Mask4 close = d2 < e.clamp_sq_m2;
+    if ((close[0] | close[1] | close[2] | close[3]) != 0) [[unlikely]]
+      for (int k = 0; k < len; ++k)
+        if (close[k] != 0) m[k] = e.clamped(d2[k]);
+    for (int k = 0; k < len; ++k) {
+      const Wide4 g = m[k] * r[k];
+      f -= g;
+      if constexpr (Scatter) {  // b's term −m (−r) = +m r
+        Slot& s = sums[nb[q + k]];
+        store(s, load<Wide4>(s) + g);
+      }
+    }
+  }
+  return f;
+}
+
+// far_row, or far_row_wide where it applies.
+template <class L, bool Scatter, bool EqualRadii>
+[[gnu::always_inline]] inline L far_row_best(const FarInputs& in, std::int32_t a, std::int32_t q0, std::int32_t q1, L f,
+                                             Slot* sums, FarBlock& blk) {
+  if constexpr (EqualRadii && std::is_same_v<L, Wide4>)
+    return far_row_wide<Scatter>(in, a, q0, q1, f, sums);
+  else
+    return far_row<L, Scatter, EqualRadii>(in, a, q0, q1, f, sums, blk);
+}
+
 // The positions as Slots (x, y, z, 0), and the sums' scratch, kept between steps.
 struct FarScratch {
   std::vector<Slot> x, sums;
@@ -152,14 +201,13 @@ template <class L, bool EqualRadii>
 [[gnu::always_inline]] inline void far_half_rows(const FarInputs& in, std::int32_t n, FarScratch& scratch,
                                                  Vec3* sums) {
   const std::int32_t* start = in.list.far_start.data();
-  const std::int32_t* nb = in.list.far_j.data();
+  const std::int32_t* middle = in.list.far_middle.data();
   scratch.sums.assign(static_cast<std::size_t>(n), Slot{});
   Slot* s = scratch.sums.data();
   FarBlock blk;
   for (std::int32_t a = 0; a < n; ++a) {
-    const std::int32_t first = static_cast<std::int32_t>(std::upper_bound(nb + start[a], nb + start[a + 1], a) - nb);
     // Started from the partners i < a.
-    const L f = far_row<L, true, EqualRadii>(in, a, first, start[a + 1], load<L>(s[a]), s, blk);
+    const L f = far_row_best<L, true, EqualRadii>(in, a, middle[a], start[a + 1], load<L>(s[a]), s, blk);
     sums[a] = Vec3(lane(f, 0), lane(f, 1), lane(f, 2));  // complete: later particles add only to partners > them
   }
 }
@@ -171,7 +219,7 @@ template <class L, bool EqualRadii>
   FarBlock blk;
   for (std::int64_t a = lo; a < hi; ++a) {
     const auto i = static_cast<std::int32_t>(a);
-    const L f = far_row<L, false, EqualRadii>(in, i, start[i], start[i + 1], load<L>(Slot{}), nullptr, blk);
+    const L f = far_row_best<L, false, EqualRadii>(in, i, start[i], start[i + 1], load<L>(Slot{}), nullptr, blk);
     sums[a] = Vec3(lane(f, 0), lane(f, 1), lane(f, 2));
   }
 }

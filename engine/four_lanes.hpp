@@ -29,6 +29,8 @@ struct Pair4 {
   Pair4& operator-=(Pair4 b) { return *this = *this - b; }
 };
 
+using Mask4 = long long __attribute__((vector_size(32)));  // a Wide4 comparison: −1 or 0 per lane
+
 inline double lane(const Wide4& v, int c) { return v[c]; }
 inline double lane(const Pair4& v, int c) { return c < 2 ? v.xy[c] : v.zw[c - 2]; }
 
@@ -37,6 +39,21 @@ inline double lane(const Pair4& v, int c) { return c < 2 ? v.xy[c] : v.zw[c - 2]
 struct alignas(32) Slot {
   double c[4];
 };
+
+// Four Wide4 rows (x, y, z, ·) as their columns x, y, z.
+inline void transpose(const Wide4 (&r)[4], Wide4& x, Wide4& y, Wide4& z) {
+  const Wide4 xz01 = __builtin_shuffle(r[0], r[1], Mask4{0, 4, 2, 6}), y01 = __builtin_shuffle(r[0], r[1], Mask4{1, 5, 3, 7});
+  const Wide4 xz23 = __builtin_shuffle(r[2], r[3], Mask4{0, 4, 2, 6}), y23 = __builtin_shuffle(r[2], r[3], Mask4{1, 5, 3, 7});
+  x = __builtin_shuffle(xz01, xz23, Mask4{0, 1, 4, 5});
+  z = __builtin_shuffle(xz01, xz23, Mask4{2, 3, 6, 7});
+  y = __builtin_shuffle(y01, y23, Mask4{0, 1, 4, 5});
+}
+
+// 1.0 where `m` is true, 0.0 elsewhere.
+inline Wide4 one_where(Mask4 m) {
+  const Wide4 one = {1.0, 1.0, 1.0, 1.0};
+  return reinterpret_cast<Wide4>(m & reinterpret_cast<Mask4>(one));
+}
 
 template <class L>
 inline L load(const Slot& s);

@@ -132,6 +132,7 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
   list.far_start.swap(far_start);
   list.far_j.swap(far_j);
   list.far_image.swap(far_image);
+  list.index_far_rows();
   list.box_m = L;
 
   std::vector<Vec3> history;

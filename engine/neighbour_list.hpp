@@ -46,6 +46,7 @@ struct PairList {
   // kept as a one-byte image code (far_shift_table() decodes it): at 1 µm the far list is ~45
   // entries a particle and most of what a step reads, and two doubles made it 4 times larger.
   std::vector<std::int32_t> far_start, far_j;
+  std::vector<std::int32_t> far_middle;  // p's first entry with j > p (a one-thread step starts there)
   std::vector<std::uint8_t> far_image;  // (k_x + 1) + 3 (k_y + 1), shift = −k L, k = round(r/L)
   double box_m = 0.0;                   // L, m (the far shifts' unit)
 
@@ -67,6 +68,17 @@ struct PairList {
     return t;
   }
   static std::uint8_t far_image_code(int kx, int ky) { return static_cast<std::uint8_t>((kx + 1) + 3 * (ky + 1)); }
+
+  // far_middle from far_start and far_j (each row sorted, without p itself).
+  void index_far_rows() {
+    const std::size_t n = far_start.empty() ? 0 : far_start.size() - 1;
+    far_middle.resize(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      std::int32_t q = far_start[p];
+      while (q < far_start[p + 1] && far_j[q] < static_cast<std::int32_t>(p)) ++q;
+      far_middle[p] = q;
+    }
+  }
 
   std::size_t size() const { return i.size(); }            // near pairs
   std::size_t far_size() const { return far_j.size() / 2; }  // far pairs (each listed twice)

@@ -46,8 +46,10 @@ struct VanDerWaals {
     double numerator = 0.0;         // (64 H_a/6) Ri³Rj³
     // `keep` scales the numerator: the far kernel passes 1 or 0 for the cut-off, so that the
     // test comes before the division (after it, GCC made it a branch around the division).
-    double over(double dist_sq_m2, double keep = 1.0) const {
-      const double a = dist_sq_m2 - sum_sq_m2, b = dist_sq_m2 - difference_sq_m2;
+    // T: a double, or a vector of them (GCC's vector extension; the far kernel's lanes).
+    template <class T = double>
+    T over(T dist_sq_m2, T keep = T{} + 1.0) const {
+      const T a = dist_sq_m2 - sum_sq_m2, b = dist_sq_m2 - difference_sq_m2;
       return (numerator * keep) / (a * a * b * b);
     }
   };

@@ -180,6 +180,7 @@ TEST(NeighbourList, FarKernelClampsBelowMinimumSeparationAndCutsOff) {
   list.far_start = {0, 1, 2};
   list.far_j = {1, 0};
   list.far_image = {PairList::far_image_code(0, 0), PairList::far_image_code(0, 0)};
+  list.index_far_rows();
   for (const double gap : {0.5 * hmin, 0.0, hmin, 1e-8, 1.69e-6, 1.71e-6}) {
     Particles p;
     p.add(Vec3(0.0, 0.0, 0.0), R, 2500.0);
