@@ -12,12 +12,19 @@ namespace packsim {
 namespace {
 
 // Wrapped cell indices of offsets −1, 0, +1 along a periodic axis of n cells, without
-// repeats (n = 1 or 2 would otherwise visit a cell twice).
-std::vector<int> periodic_neighbours(int c, int n) {
-  std::vector<int> out;
+// repeats (n = 1 or 2 would otherwise visit a cell twice). A fixed array: as a std::vector
+// (12 allocations a particle a build) it was 3 % of a coarse settling run.
+struct CellRange {
+  int cell[3];
+  int count = 0;
+  const int* begin() const { return cell; }
+  const int* end() const { return cell + count; }
+};
+CellRange periodic_neighbours(int c, int n) {
+  CellRange out;
   for (int d = -1; d <= 1; ++d) {
     const int k = ((c + d) % n + n) % n;
-    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+    if (std::find(out.begin(), out.end(), k) == out.end()) out.cell[out.count++] = k;
   }
   return out;
 }
