@@ -3,7 +3,7 @@
 # and the 1 µm scene with it, N = 1024 and 8192, 1 and 2 threads, plus LIGGGHTS on the coarse
 # scene in the same run and the wall-time ratios. Definitions: bench/README.md.
 #
-#   bench/run_bench.sh [--quick] [-b PACKSIM] [-o OUTDIR] [-p PACKING.h5]
+#   bench/run_bench.sh [--quick] [-b PACKSIM] [-o OUTDIR] [-p PACKING.h5] [-c CPU]
 #
 # --quick    CI mode (< 3 min): N = 1024 only, fewer steps, a partially settled state
 #            (t = 0.2 s) instead of the settled bed, a 2e4-step LIGGGHTS run (free fall only:
@@ -12,6 +12,9 @@
 # -o OUTDIR  where packings and logs go (default results/bench/packsim, ignored by git)
 # -p FILE    use this packing as the representative state instead of making one (skips the
 #            whole settling run, so no settling ratio is printed)
+# -c CPU     run every one-thread command (packsim and LIGGGHTS) on this CPU (taskset): on a
+#            machine whose CPUs differ in speed (seen: one of two vCPUs 40 % slower, for hours)
+#            the ratios then compare like with like. Two-thread runs stay unpinned.
 # The table goes to stdout (and OUTDIR/table.md); the last line is key=value pairs.
 set -euo pipefail
 
@@ -21,13 +24,15 @@ packsim="$repo/build-engine/engine/packsim"
 out="$repo/results/bench/packsim"
 quick=0
 packing=""
+pin=()
 while (( $# )); do
   case $1 in
     --quick) quick=1 ;;
     -b) packsim=$2; shift ;;
     -o) out=$2; shift ;;
     -p) packing=$2; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -c) pin=(taskset -c "$2"); shift ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "run_bench.sh: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -54,10 +59,10 @@ if [[ -z $packing ]]; then
   packing="$out/coarse_1024.h5"
   if (( quick )); then
     say "run_bench: partially settled coarse state (t = 0.2 s) -> $packing"
-    line=$("$packsim" run "$scene" "${novdw[@]}" --set end.max_time_s=0.2 --threads 1 --quiet -o "$packing")
+    line=$("${pin[@]}" "$packsim" run "$scene" "${novdw[@]}" --set end.max_time_s=0.2 --threads 1 --quiet -o "$packing")
   else
     say "run_bench: whole settling run, 1000 um, N = 1024, 1 thread -> $packing"
-    line=$("$packsim" run "$scene" "${novdw[@]}" --threads 1 --quiet -o "$packing")
+    line=$("${pin[@]}" "$packsim" run "$scene" "${novdw[@]}" --threads 1 --quiet -o "$packing")
     settle_wall=$(run_wall "$line")
     settle_steps=$(sed -n 's/.* after \([0-9]*\) steps.*/\1/p' <<< "$line")
     settle_ns=$(sed -n 's/.*(\([0-9.]*\) ns per particle-step).*/\1/p' <<< "$line")
@@ -76,7 +81,8 @@ for d in 1000 1; do
       if [[ $d == 1000 ]]; then extra=("${novdw[@]}"); ps=$coarse_ps
       else extra=(--set particles.diameter_m=1e-6); ps=$fine_ps; fi
       steps=$(( ps / n ))
-      res=$("$packsim" bench "$scene" "${extra[@]}" --set particles.count=$n --threads $t \
+      one=(); (( t == 1 )) && one=("${pin[@]}")
+      res=$("${one[@]}" "$packsim" bench "$scene" "${extra[@]}" --set particles.count=$n --threads $t \
               --from "$packing" --tile $(( n / 1024 )) --steps $steps)
       say "$res"
       ns[$d,$n,$t]=$(kv bench_ns_per_particle_step "$res")
@@ -90,7 +96,7 @@ far_intervals=(4 16)
 for k in "${far_intervals[@]}"; do
   for n in "${sizes[@]}"; do
     steps=$(( fine_ps / n ))
-    res=$("$packsim" bench "$scene" --set particles.diameter_m=1e-6 --set van_der_waals.far_update_interval_steps=$k \
+    res=$("${pin[@]}" "$packsim" bench "$scene" --set particles.diameter_m=1e-6 --set van_der_waals.far_update_interval_steps=$k \
             --set particles.count=$n --threads 1 --from "$packing" --tile $(( n / 1024 )) --steps $steps)
     say "$res"
     ns[far$k,$n,1]=$(kv bench_ns_per_particle_step "$res")
@@ -101,12 +107,12 @@ done
 if (( quick )); then lsteps=20000; lchunk=10000; else lsteps=400000; lchunk=50000; fi
 rest_windows=12  # 0.61 s of simulated time: packsim's own run is at rest after 9 windows
 say "run_bench: LIGGGHTS, $lsteps steps"
-lres=$("$here/liggghts/run_liggghts.sh" -o "$out/liggghts" -n $lsteps -c $lchunk 2>> "$log" | tail -n 1) || lres=""
+lres=$("${pin[@]}" "$here/liggghts/run_liggghts.sh" -o "$out/liggghts" -n $lsteps -c $lchunk 2>> "$log" | tail -n 1) || lres=""
 say "$lres"
 lg_loop=$(kv liggghts_loop_s "$lres"); lg_wall=$(kv liggghts_wall_s "$lres")
 lg_ns=$(kv liggghts_ns_per_particle_step "$lres")
 say "run_bench: packsim, the same $lsteps steps of dt = 7e-7 s from its initial column, 1 thread"
-pres=$("$packsim" bench "$scene" "${novdw[@]}" --set time_step.value_s=7e-7 --threads 1 --steps $lsteps)
+pres=$("${pin[@]}" "$packsim" bench "$scene" "${novdw[@]}" --set time_step.value_s=7e-7 --threads 1 --steps $lsteps)
 say "$pres"
 same_wall=$(kv bench_wall_s "$pres"); same_ns=$(kv bench_ns_per_particle_step "$pres")
 
@@ -117,7 +123,7 @@ same_wall=$(kv bench_wall_s "$pres"); same_ns=$(kv bench_ns_per_particle_step "$
 lg_rest_loop="" lg_rest_steps="" lg_rest_window="" settle_around=()
 settle_again() {
   local line
-  line=$("$packsim" run "$scene" "${novdw[@]}" --threads 1 --quiet -o "$out/coarse_1024_again.h5")
+  line=$("${pin[@]}" "$packsim" run "$scene" "${novdw[@]}" --threads 1 --quiet -o "$out/coarse_1024_again.h5")
   say "$line"
   settle_around+=("$(run_wall "$line")")
 }
@@ -125,7 +131,7 @@ if (( ! quick )) && [[ -n $settle_wall ]]; then
   say "run_bench: packsim's whole settling run again, before the LIGGGHTS run to rest"
   settle_again
   say "run_bench: LIGGGHTS in packsim's rest windows, $rest_windows windows"
-  rres=$("$here/liggghts/run_liggghts.sh" -o "$out/liggghts_windows" -w $rest_windows 2>> "$log" | tail -n 1) || rres=""
+  rres=$("${pin[@]}" "$here/liggghts/run_liggghts.sh" -o "$out/liggghts_windows" -w $rest_windows 2>> "$log" | tail -n 1) || rres=""
   say "$rres"
   lg_rest_window=$(kv liggghts_rest_window "$rres")
   lg_rest_loop=$(kv liggghts_rest_loop_s "$rres"); lg_rest_steps=$(kv liggghts_rest_steps "$rres")
