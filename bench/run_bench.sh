@@ -174,7 +174,7 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0)
       echo "LIGGGHTS to packsim's rest criterion: not at rest within $rest_windows windows (no ratio)"
     fi
   fi
-  (( quick )) && echo "(--quick: N = 1024 only, partially settled state, LIGGGHTS in free fall only)"
+  if (( quick )); then echo "(--quick: N = 1024 only, partially settled state, LIGGGHTS in free fall only)"; fi
 } | tee "$out/table.md"
 printf 'bench_quick=%d' "$quick"
 for d in 1000 1; do for n in "${sizes[@]}"; do for t in 1 2; do
