@@ -172,15 +172,16 @@ template <unsigned F>
     double fx = fnx + fsx, fy = fny + fsy, fz = fnz + fsz;
     double ox = 0.0, oy = 0.0, oz = 0.0;  // apart but in range: Eq. 8 alone
     if constexpr (kVdw) {
+      // In contact |F_v| at h_min (along n̂), apart |F_v|/|r| (times r): one evaluation, its
+      // divisor chosen per lane (each lane's result is the one its case reads).
       const double gap = dist - rsum;
-      const double mag = c.vdw.pair_over(ra, rb, gap, 1.0);      // in contact: at h_min
-      fx += -mag * nx;
-      fy += -mag * ny;
-      fz += -mag * nz;
-      const double over = c.vdw.pair_over(ra, rb, gap, dist);    // apart: |F_v|/|r|
-      ox = -over * rx;
-      oy = -over * ry;
-      oz = -over * rz;
+      const double v = c.vdw.pair_over(ra, rb, gap, touch ? 1.0 : dist);
+      fx += -v * nx;
+      fy += -v * ny;
+      fz += -v * nz;
+      ox = -v * rx;
+      oy = -v * ry;
+      oz = -v * rz;
     }
     const bool apart_in_range = in_range && !touch;
     blk.fx[t] = touch ? fx : (kVdw && apart_in_range ? ox : 0.0);
