@@ -101,6 +101,7 @@ struct FarInputs {
   std::array<Slot, 9> shift;
   VanDerWaals vdw;
   FarPairLaw equal;  // the law of a monosized bed (radii R[0], R[0])
+  std::int32_t dummy;  // the slot after the last particle: at −1e10 m on every axis
 };
 
 // f + Σ −(|F_v|/|r|) r over far list entries q0 .. q1 of particle a, in list order;
@@ -155,25 +156,30 @@ template <bool Scatter>
   const Slot* x = in.x;
   const FarPairLaw& e = in.equal;
   const Wide4 xa = load<Wide4>(x[a]);
-  const Wide4 beyond = {2.0 * std::sqrt(e.cutoff_sq_m2), 0.0, 0.0, 0.0};  // a row's missing lanes: no force
+  const std::int32_t dummy = in.dummy;
   for (std::int32_t q = q0; q < q1; q += 4) {
-    const int len = std::min<std::int32_t>(4, q1 - q);
     Wide4 r[4];
-    for (int k = 0; k < 4; ++k)
-      r[k] = k < len ? (xa - load<Wide4>(x[nb[q + k]])) + load<Wide4>(in.shift[image[q + k]]) : beyond;
+    std::int32_t b[4];
+    for (int k = 0; k < 4; ++k) {
+      // A row's missing lanes take the dummy partner (far beyond the cut-off: m = +0, g = +0).
+      const bool in_row = q + k < q1;
+      b[k] = in_row ? nb[q + k] : dummy;
+      const std::uint8_t code = in_row ? image[q + k] : PairList::far_image_code(0, 0);
+      r[k] = (xa - load<Wide4>(x[b[k]])) + load<Wide4>(in.shift[code]);
+    }
     Wide4 rx, ry, rz;
     transpose(r, rx, ry, rz);
     const Wide4 d2 = (rx * rx + ry * ry) + rz * rz;
     Wide4 m = e.form.over(d2, one_where(d2 <= e.cutoff_sq_m2));
     const Mask4 close = d2 < e.clamp_sq_m2;
     if ((close[0] | close[1] | close[2] | close[3]) != 0) [[unlikely]]
-      for (int k = 0; k < len; ++k)
+      for (int k = 0; k < 4; ++k)
         if (close[k] != 0) m[k] = e.clamped(d2[k]);
-    for (int k = 0; k < len; ++k) {
+    for (int k = 0; k < 4; ++k) {  // (f − (+0) is f, to the bit)
       const Wide4 g = m[k] * r[k];
       f -= g;
       if constexpr (Scatter) {  // b's term −m (−r) = +m r
-        Slot& s = sums[nb[q + k]];
+        Slot& s = sums[b[k]];
         store(s, load<Wide4>(s) + g);
       }
     }
@@ -202,7 +208,7 @@ template <class L, bool EqualRadii>
                                                  Vec3* sums) {
   const std::int32_t* start = in.list.far_start.data();
   const std::int32_t* middle = in.list.far_middle.data();
-  scratch.sums.assign(static_cast<std::size_t>(n), Slot{});
+  scratch.sums.assign(static_cast<std::size_t>(n) + 1, Slot{});
   Slot* s = scratch.sums.data();
   FarBlock blk;
   for (std::int32_t a = 0; a < n; ++a) {
@@ -274,12 +280,14 @@ void far_van_der_waals(const VanDerWaals& vdw, const PairList& list, const Parti
   const double r0 = p.radius[0];
   // Per calling thread (each Simulation steps in one thread): no allocation after the first step.
   thread_local FarScratch scratch;
-  scratch.x.resize(static_cast<std::size_t>(n));
+  scratch.x.resize(static_cast<std::size_t>(n) + 1);
   for (std::int32_t a = 0; a < n; ++a) scratch.x[a] = Slot{{p.position[a].x(), p.position[a].y(), p.position[a].z(), 0.0}};
+  // The dummy partner: r = x_a + 1e10 m > 0 on every axis, so m r = +0 in every lane.
+  scratch.x[n] = Slot{{-1e10, -1e10, -1e10, 0.0}};
   std::array<Slot, 9> shift{};
   const std::array<PairList::FarShift, 9> table = list.far_shift_table();
   for (int c = 0; c < 9; ++c) shift[c] = Slot{{table[c].x, table[c].y, -0.0, 0.0}};
-  const FarInputs in{list, scratch.x.data(), p.radius.data(), shift, vdw, FarPairLaw(vdw, r0, r0)};
+  const FarInputs in{list, scratch.x.data(), p.radius.data(), shift, vdw, FarPairLaw(vdw, r0, r0), n};
   if (std::all_of(p.radius.begin(), p.radius.end(), [&](double r) { return r == r0; }))
     far_sums<true>(in, n, threads, scratch, sums, lanes);
   else
