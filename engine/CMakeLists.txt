@@ -32,4 +32,6 @@ target_link_libraries(packsim PRIVATE packsim_core)
 # (no reassociation); this is not -ffast-math. -ffp-contract=off: the AVX-512 clone of that
 # kernel (target_clones) would otherwise fuse multiply-adds and differ in the last bits from
 # the SSE2 and AVX2 ones; without it, a run gives the same numbers on any x86-64.
-target_compile_options(packsim_core PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
+# PUBLIC: code in headers compiled elsewhere (bench_state.hpp, in main.cpp) follows the same
+# rules; with CXXFLAGS=-mfma the tiled bench state had differed in its last bits.
+target_compile_options(packsim_core PUBLIC -fno-math-errno -fno-trapping-math -ffp-contract=off)
