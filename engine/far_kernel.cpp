@@ -12,11 +12,13 @@
 // same bits as every particle summing its whole row (the several-thread path), for half the
 // work.
 //
-// A block of a row goes in three passes: the differences and their squares (indexed loads,
-// a position or a shift one 4-lane value: four_lanes.hpp), |F_v|/|r| in a vector loop, then
-// the terms and their sums in list order. Tried and slower on this
-// machine (engine/README.md, "Speed"): one fused scalar pass (it waits on each division),
-// AVX-512 gathers, whole rows from both ends in eight partial sums (twice the indexed loads).
+// A position, a shift, a term and a running sum are each one 4-lane value (four_lanes.hpp).
+// A monosized bed on a processor with AVX2 goes four entries at a time in one pass
+// (far_row_wide); otherwise a block of a row goes in three passes: the differences and their
+// squares (indexed loads), |F_v|/|r| in a vector loop, then the terms and their sums in list
+// order. Tried and slower (engine/README.md, "Speed"): one fused scalar pass (it waits on each
+// division), AVX-512 gathers, whole rows from both ends in eight partial sums (twice the
+// indexed loads), prefetching the partners, computing the next group before this one's sums.
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -13,7 +13,7 @@ namespace {
 
 // Wrapped cell indices of offsets −1, 0, +1 along a periodic axis of n cells, without
 // repeats (n = 1 or 2 would otherwise visit a cell twice). A fixed array: as a std::vector
-// (12 allocations a particle a build) it was 3 % of a coarse settling run.
+// (12 allocations a particle a build) its malloc and free were 2.6 % of a coarse settling run.
 struct CellRange {
   int cell[3];
   int count = 0;

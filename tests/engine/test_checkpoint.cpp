@@ -107,6 +107,8 @@ TEST(Checkpoint, ResumedRunGivesTheSameBits) {
   }
 }
 
+std::string refusal(const std::string& path, const Scene& s);  // below: read_checkpoint's message
+
 // At 1 µm most listed pairs are far ones, many across the periodic faces: their list (kept
 // with one-byte shift codes, stored as metres) must come back exactly, and the run with it.
 TEST(Checkpoint, AFineBedsFarPairsComeBackExactly) {
@@ -127,12 +129,29 @@ TEST(Checkpoint, AFineBedsFarPairsComeBackExactly) {
   EXPECT_EQ(b.pairs().far_start, at_checkpoint.far_start);
   EXPECT_EQ(b.pairs().far_j, at_checkpoint.far_j);
   EXPECT_EQ(b.pairs().far_image, at_checkpoint.far_image);
+  EXPECT_EQ(b.pairs().far_middle, at_checkpoint.far_middle);  // derived at the read
   EXPECT_EQ(b.pairs().box_m, at_checkpoint.box_m);
   const auto& image = at_checkpoint.far_image;
   EXPECT_LT(std::count(image.begin(), image.end(), PairList::far_image_code(0, 0)),
             static_cast<std::ptrdiff_t>(image.size()));  // some entries cross a face
   b.run();  // the remaining ≈ 5 000 steps on those lists: the same bits as the unbroken run
   EXPECT_EQ(b.state_hash(), a.state_hash());
+  // The far kernel relies on each row being sorted (a one-thread step starts a row at its
+  // first partner above the particle): a row out of order is refused, naming the dataset.
+  const std::string unsorted = temp("fine-unsorted.ckpt");
+  std::filesystem::copy_file(path, unsorted, std::filesystem::copy_options::overwrite_existing);
+  {
+    const hid_t f = H5Fopen(unsorted.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(f, "/pairs/far_j", H5P_DEFAULT);
+    std::vector<std::int32_t> j(at_checkpoint.far_j.size());
+    H5Dread(set, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, j.data());
+    std::swap(j[0], j[1]);  // particle 0's row has dozens of entries
+    H5Dwrite(set, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, j.data());
+    H5Dclose(set);
+    H5Fclose(f);
+  }
+  const std::string m = refusal(unsorted, s);
+  EXPECT_NE(m.find(": damaged checkpoint: /pairs/far_j: the row of particle 0 is not sorted"), std::string::npos) << m;
 }
 
 // A library user may checkpoint between runs, not only at a step boundary inside one.
