@@ -23,7 +23,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
 #include <vector>
 
 #include <omp.h>
@@ -150,53 +149,60 @@ template <class L, bool Scatter, bool EqualRadii>
 // differences transposed into x, y, z lanes, so r², the cut-off and |F_v|/|r| are one vector
 // operation for four pairs (one division) and nothing goes through the block. The same
 // operations on each pair as far_row's three passes, the sums in the same order: the same bits.
+// Four entries of a row (partners b, image codes `code`): their terms summed in order into f
+// and scattered. Built for AVX2, as its only caller.
 template <bool Scatter>
-[[gnu::always_inline]] inline Wide4 far_row_wide(const FarInputs& in, std::int32_t a, std::int32_t q0, std::int32_t q1,
-                                                 Wide4 f, Slot* sums) {
-  const std::int32_t* nb = in.list.far_j.data();
-  const std::uint8_t* image = in.list.far_image.data();
-  const Slot* x = in.x;
-  const FarPairLaw& e = in.equal;
-  const Wide4 xa = load<Wide4>(x[a]);
-  const std::int32_t dummy = in.dummy;
-  for (std::int32_t q = q0; q < q1; q += 4) {
-    Wide4 r[4];
-    std::int32_t b[4];
-    for (int k = 0; k < 4; ++k) {
-      // A row's missing lanes take the dummy partner (far beyond the cut-off: m = +0, g = +0).
-      const bool in_row = q + k < q1;
-      b[k] = in_row ? nb[q + k] : dummy;
-      const std::uint8_t code = in_row ? image[q + k] : PairList::far_image_code(0, 0);
-      r[k] = (xa - load<Wide4>(x[b[k]])) + load<Wide4>(in.shift[code]);
-    }
-    Wide4 rx, ry, rz;
-    transpose(r, rx, ry, rz);
-    const Wide4 d2 = (rx * rx + ry * ry) + rz * rz;
-    Wide4 m = e.form.over(d2, one_where(d2 <= e.cutoff_sq_m2));
-    const Mask4 close = d2 < e.clamp_sq_m2;
-    if ((close[0] | close[1] | close[2] | close[3]) != 0) [[unlikely]]
-      for (int k = 0; k < 4; ++k)
-        if (close[k] != 0) m[k] = e.clamped(d2[k]);
-    for (int k = 0; k < 4; ++k) {  // (f − (+0) is f, to the bit)
-      const Wide4 g = m[k] * r[k];
-      f -= g;
-      if constexpr (Scatter) {  // b's term −m (−r) = +m r
-        Slot& s = sums[b[k]];
-        store(s, load<Wide4>(s) + g);
-      }
+[[gnu::always_inline, gnu::target("avx2")]] inline void far_group_wide(
+    const FarInputs& in, const Wide4& xa, const VanDerWaals::SquaredDistanceForm& form, double cutoff_sq,
+    double clamp_sq, const std::int32_t (&b)[4], const std::uint8_t (&code)[4], Wide4& f, Slot* sums) {
+  Wide4 r[4];
+  for (int k = 0; k < 4; ++k) r[k] = (xa - load<Wide4>(in.x[b[k]])) + load<Wide4>(in.shift[code[k]]);
+  Wide4 rx, ry, rz;
+  transpose(r, rx, ry, rz);
+  const Wide4 d2 = (rx * rx + ry * ry) + rz * rz;
+  Wide4 m = form.over(d2, one_where(d2 <= cutoff_sq));
+  const Mask4 close = d2 < clamp_sq;
+  if (any(close)) [[unlikely]]
+    for (int k = 0; k < 4; ++k)
+      if (close[k] != 0) m[k] = in.equal.clamped(d2[k]);
+  for (int k = 0; k < 4; ++k) {  // (f − (+0) is f, to the bit: the dummy's term)
+    const Wide4 g = m[k] * r[k];
+    f -= g;
+    if constexpr (Scatter) {  // b's term −m (−r) = +m r
+      Slot& s = sums[b[k]];
+      store(s, load<Wide4>(s) + g);
     }
   }
-  return f;
 }
 
-// far_row, or far_row_wide where it applies.
-template <class L, bool Scatter, bool EqualRadii>
-[[gnu::always_inline]] inline L far_row_best(const FarInputs& in, std::int32_t a, std::int32_t q0, std::int32_t q1, L f,
-                                             Slot* sums, FarBlock& blk) {
-  if constexpr (EqualRadii && std::is_same_v<L, Wide4>)
-    return far_row_wide<Scatter>(in, a, q0, q1, f, sums);
-  else
-    return far_row<L, Scatter, EqualRadii>(in, a, q0, q1, f, sums, blk);
+template <bool Scatter>
+[[gnu::always_inline, gnu::target("avx2")]] inline Wide4 far_row_wide(const FarInputs& in, std::int32_t a,
+                                                                      std::int32_t q0, std::int32_t q1, Wide4 f,
+                                                                      Slot* sums) {
+  const std::int32_t* nb = in.list.far_j.data();
+  const std::uint8_t* image = in.list.far_image.data();
+  // The law's constants as locals: read through `in`, they were loaded again for every group
+  // (the stores to the sums might have changed them, as far as the compiler knew).
+  const VanDerWaals::SquaredDistanceForm form = in.equal.form;
+  const double cutoff_sq = in.equal.cutoff_sq_m2, clamp_sq = in.equal.clamp_sq_m2;
+  const Wide4 xa = load<Wide4>(in.x[a]);
+  std::int32_t q = q0;
+  for (; q + 4 <= q1; q += 4) {
+    const std::int32_t b[4] = {nb[q], nb[q + 1], nb[q + 2], nb[q + 3]};
+    const std::uint8_t code[4] = {image[q], image[q + 1], image[q + 2], image[q + 3]};
+    far_group_wide<Scatter>(in, xa, form, cutoff_sq, clamp_sq, b, code, f, sums);
+  }
+  if (q < q1) {  // the row's last 1–3 entries, the missing lanes the dummy partner (m = +0)
+    std::int32_t b[4];
+    std::uint8_t code[4];
+    for (int k = 0; k < 4; ++k) {
+      const bool in_row = q + k < q1;
+      b[k] = in_row ? nb[q + k] : in.dummy;
+      code[k] = in_row ? image[q + k] : PairList::far_image_code(0, 0);
+    }
+    far_group_wide<Scatter>(in, xa, form, cutoff_sq, clamp_sq, b, code, f, sums);
+  }
+  return f;
 }
 
 // The positions as Slots (x, y, z, 0), and the sums' scratch, kept between steps.
@@ -215,7 +221,7 @@ template <class L, bool EqualRadii>
   FarBlock blk;
   for (std::int32_t a = 0; a < n; ++a) {
     // Started from the partners i < a.
-    const L f = far_row_best<L, true, EqualRadii>(in, a, middle[a], start[a + 1], load<L>(s[a]), s, blk);
+    const L f = far_row<L, true, EqualRadii>(in, a, middle[a], start[a + 1], load<L>(s[a]), s, blk);
     sums[a] = Vec3(lane(f, 0), lane(f, 1), lane(f, 2));  // complete: later particles add only to partners > them
   }
 }
@@ -227,23 +233,44 @@ template <class L, bool EqualRadii>
   FarBlock blk;
   for (std::int64_t a = lo; a < hi; ++a) {
     const auto i = static_cast<std::int32_t>(a);
-    const L f = far_row_best<L, false, EqualRadii>(in, i, start[i], start[i + 1], load<L>(Slot{}), nullptr, blk);
+    const L f = far_row<L, false, EqualRadii>(in, i, start[i], start[i + 1], load<L>(Slot{}), nullptr, blk);
     sums[a] = Vec3(lane(f, 0), lane(f, 1), lane(f, 2));
   }
 }
 
-// Both for this processor: Wide4 where it has AVX2 (these two are built for it), else Pair4.
-// (The dispatch is per call, not per parallel region: the region's outlined body would not
-// inherit an AVX2 target.)
+// Both for this processor: Wide4 where it has AVX2 (these two are built for it), else Pair4;
+// a monosized bed's rows through far_row_wide. (The dispatch is per call, not per parallel
+// region: the region's outlined body would not inherit an AVX2 target. The two loops are
+// written again for far_row_wide: a function built for AVX2 inlines only into another.)
 template <bool EqualRadii>
 [[gnu::noinline, gnu::target("avx2")]] void far_half_rows_avx2(const FarInputs& in, std::int32_t n,
                                                                FarScratch& scratch, Vec3* sums) {
-  far_half_rows<Wide4, EqualRadii>(in, n, scratch, sums);
+  if constexpr (EqualRadii) {
+    const std::int32_t* start = in.list.far_start.data();
+    const std::int32_t* middle = in.list.far_middle.data();
+    scratch.sums.assign(static_cast<std::size_t>(n) + 1, Slot{});
+    Slot* s = scratch.sums.data();
+    for (std::int32_t a = 0; a < n; ++a) {
+      const Wide4 f = far_row_wide<true>(in, a, middle[a], start[a + 1], load<Wide4>(s[a]), s);
+      sums[a] = Vec3(f[0], f[1], f[2]);
+    }
+  } else {
+    far_half_rows<Wide4, false>(in, n, scratch, sums);
+  }
 }
 template <bool EqualRadii>
 [[gnu::noinline, gnu::target("avx2")]] void far_full_rows_avx2(const FarInputs& in, std::int64_t lo, std::int64_t hi,
                                                                Vec3* sums) {
-  far_full_rows<Wide4, EqualRadii>(in, lo, hi, sums);
+  if constexpr (EqualRadii) {
+    const std::int32_t* start = in.list.far_start.data();
+    for (std::int64_t a = lo; a < hi; ++a) {
+      const auto i = static_cast<std::int32_t>(a);
+      const Wide4 f = far_row_wide<false>(in, i, start[i], start[i + 1], Wide4{0.0, 0.0, 0.0, 0.0}, nullptr);
+      sums[a] = Vec3(f[0], f[1], f[2]);
+    }
+  } else {
+    far_full_rows<Wide4, false>(in, lo, hi, sums);
+  }
 }
 
 template <bool EqualRadii>

@@ -49,6 +49,13 @@ inline void transpose(const Wide4 (&r)[4], Wide4& x, Wide4& y, Wide4& z) {
   y = __builtin_shuffle(y01, y23, Mask4{0, 1, 4, 5});
 }
 
+// Whether any lane of `m` is true: one test of the lanes' sign bits (vmovmskpd). For the
+// AVX2 kernels only (built for AVX: it inlines into them); written as m[0] | … | m[3], GCC
+// went through the stack.
+[[gnu::target("avx"), gnu::always_inline]] inline bool any(Mask4 m) {
+  return __builtin_ia32_movmskpd256(reinterpret_cast<Wide4>(m)) != 0;
+}
+
 // 1.0 where `m` is true, 0.0 elsewhere.
 inline Wide4 one_where(Mask4 m) {
   const Wide4 one = {1.0, 1.0, 1.0, 1.0};
