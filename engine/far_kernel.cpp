@@ -145,10 +145,6 @@ template <class L, bool Scatter, bool EqualRadii>
   return f;
 }
 
-// far_row for a monosized bed with AVX2 in one pass: four entries at a time, their
-// differences transposed into x, y, z lanes, so r², the cut-off and |F_v|/|r| are one vector
-// operation for four pairs (one division) and nothing goes through the block. The same
-// operations on each pair as far_row's three passes, the sums in the same order: the same bits.
 // Four entries of a row (partners b, image codes `code`): their terms summed in order into f
 // and scattered. Built for AVX2, as its only caller.
 template <bool Scatter>
@@ -175,6 +171,10 @@ template <bool Scatter>
   }
 }
 
+// far_row for a monosized bed with AVX2 in one pass: four entries at a time, their
+// differences transposed into x, y, z lanes, so r², the cut-off and |F_v|/|r| are one vector
+// operation for four pairs (one division) and nothing goes through the block. The same
+// operations on each pair as far_row's three passes, the sums in the same order: the same bits.
 template <bool Scatter>
 [[gnu::always_inline, gnu::target("avx2")]] inline Wide4 far_row_wide(const FarInputs& in, std::int32_t a,
                                                                       std::int32_t q0, std::int32_t q1, Wide4 f,

@@ -123,14 +123,19 @@ TEST(NeighbourList, SplitListsGiveTheBruteForceVanDerWaalsSum) {
   expect_brute_force_van_der_waals_sum(s, sim);
 }
 
+// Every radius shrunk by a pseudo-random 0–10 % (no overlap can appear), so that each pair
+// has its own Ri, Rj.
+void shrink_radii(Particles& column) {
+  for (std::size_t a = 0; a < column.size(); ++a)
+    column.radius[a] *= 1.0 - 0.1 * static_cast<double>((a * 7919) % 101) / 100.0;
+}
+
 // The far kernel's path for unequal radii (each pair's law built from both radii) against
-// the same brute-force sum: the column of dense_fine_scene with every radius shrunk by a
-// pseudo-random 0–10 % (no overlap can appear), so each pair has its own Ri, Rj.
+// the same brute-force sum: the column of dense_fine_scene with shrink_radii.
 TEST(NeighbourList, UnequalRadiiGiveTheBruteForceVanDerWaalsSum) {
   const Scene s = dense_fine_scene();
   Particles column = initial_column(s);
-  for (std::size_t a = 0; a < column.size(); ++a)
-    column.radius[a] *= 1.0 - 0.1 * static_cast<double>((a * 7919) % 101) / 100.0;
+  shrink_radii(column);
   const Simulation sim(s, column);
   ASSERT_NE(sim.particles().radius[0], sim.particles().radius[1]);
   expect_brute_force_van_der_waals_sum(s, sim);
@@ -146,9 +151,7 @@ TEST(NeighbourList, FarKernelVectorFormsGiveTheSameBits) {
   const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, *s.vdw_cutoff_gap_m};
   for (const bool unequal : {false, true}) {
     Particles column = initial_column(s);
-    if (unequal)
-      for (std::size_t a = 0; a < column.size(); ++a)
-        column.radius[a] *= 1.0 - 0.1 * static_cast<double>((a * 7919) % 101) / 100.0;
+    if (unequal) shrink_radii(column);
     const Simulation sim(s, column);
     const Particles& p = sim.particles();
     const PairList& list = sim.pairs();
