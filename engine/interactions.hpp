@@ -111,6 +111,9 @@ struct ForceInputs {
   // Cost hint, no effect on the results: the pair kernel first drops the listed pairs beyond
   // the force range (worth it when many are: the cut-off gap smaller than the list's skin).
   bool range_test_first = false;
+  // For the tests: the range test one pair at a time even where the processor has AVX2 (the
+  // two forms give the same bits).
+  bool portable_range_test = false;
 };
 
 // Reductions of one evaluation (order-independent: maxima and integer counts).

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <utility>
 
+#include <immintrin.h>
 #include <omp.h>
 
 #include "interactions.hpp"
@@ -220,6 +221,103 @@ void pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std::i
   }
 }
 
+// The range test of run_block: pairs k0 .. k0 + len within the force range written to the
+// block's lanes 0, 1, … (their differences rx, ry, rz and lane_pair), in pair order; returns
+// how many. Two forms, the same decisions and the same stored bits (the same operations on
+// each pair): one pair at a time, and four (AVX2: positions and radii as one load per
+// particle, the four kept lanes compacted by a table instead of one store per pair and lane).
+struct RangeTest {
+  const PairState* state;
+  const std::int32_t* pi;
+  const std::int32_t* pj;
+  const double* shx;
+  const double* shy;
+  double cutoff_gap_m;
+
+  // Pairs t0 .. len of the block, the first m lanes already written. Without a branch: every
+  // pair is written to lane m, and m moves on only if it is in range.
+  int one_at_a_time(PairBlock& blk, std::int64_t k0, int m, int t0, int len) const {
+    for (int t = t0; t < len; ++t) {
+      const std::int64_t k = k0 + t;
+      const PairState& A = state[pi[k]];
+      const PairState& B = state[pj[k]];
+      const double rx = (A.x - B.x) + shx[k], ry = (A.y - B.y) + shy[k], rz = A.z - B.z;
+      const double dist2 = (rx * rx + ry * ry) + rz * rz;
+      const double range = (A.r + B.r) + cutoff_gap_m;
+      blk.rx[m] = rx;
+      blk.ry[m] = ry;
+      blk.rz[m] = rz;
+      blk.lane_pair[m] = t;
+      m += dist2 <= range * range ? 1 : 0;
+    }
+    return m;
+  }
+
+  [[gnu::target("avx2"), gnu::noinline]] int four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const;
+};
+
+// For each 4-bit mask of kept lanes: the kept lanes first (as 32-bit halves of doubles, for
+// vpermd), their lane numbers, and their count.
+struct Compaction {
+  alignas(32) std::int32_t halves[8];
+  alignas(16) std::int32_t lanes[4];
+  int count;
+};
+constexpr std::array<Compaction, 16> compaction_table() {
+  std::array<Compaction, 16> table{};
+  for (int mask = 0; mask < 16; ++mask) {
+    int n = 0;
+    for (int lane = 0; lane < 4; ++lane)
+      if ((mask >> lane & 1) != 0) {
+        table[mask].halves[2 * n] = 2 * lane;
+        table[mask].halves[2 * n + 1] = 2 * lane + 1;
+        table[mask].lanes[n] = lane;
+        ++n;
+      }
+    table[mask].count = n;
+  }
+  return table;
+}
+constexpr std::array<Compaction, 16> kCompaction = compaction_table();
+
+// The lanes of v in the order `halves` gives (Compaction::halves).
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d compact(__m256d v, __m256i halves) {
+  return _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(v), halves));
+}
+
+// A group of four stores whole vectors at lane m (m ≤ t, so lanes m .. m + 3 < len ≤ kBlock):
+// the lanes past the kept ones are overwritten by the next group or never read.
+int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
+  const __m256d cutoff = _mm256_set1_pd(cutoff_gap_m);
+  int m = 0, t = 0;
+  for (; t + 4 <= len; t += 4) {
+    const std::int64_t k = k0 + t;
+    __m256d e[4];  // (x_a − x_b, y_a − y_b, z_a − z_b, R_a + R_b) per pair
+    for (int q = 0; q < 4; ++q) {
+      const __m256d a = _mm256_load_pd(&state[pi[k + q]].x), b = _mm256_load_pd(&state[pj[k + q]].x);
+      e[q] = _mm256_blend_pd(_mm256_sub_pd(a, b), _mm256_add_pd(a, b), 0b1000);
+    }
+    const __m256d lo01 = _mm256_unpacklo_pd(e[0], e[1]), hi01 = _mm256_unpackhi_pd(e[0], e[1]);
+    const __m256d lo23 = _mm256_unpacklo_pd(e[2], e[3]), hi23 = _mm256_unpackhi_pd(e[2], e[3]);
+    const __m256d rx = _mm256_add_pd(_mm256_permute2f128_pd(lo01, lo23, 0x20), _mm256_loadu_pd(shx + k));
+    const __m256d ry = _mm256_add_pd(_mm256_permute2f128_pd(hi01, hi23, 0x20), _mm256_loadu_pd(shy + k));
+    const __m256d rz = _mm256_permute2f128_pd(lo01, lo23, 0x31);
+    const __m256d range = _mm256_add_pd(_mm256_permute2f128_pd(hi01, hi23, 0x31), cutoff);
+    const __m256d dist2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)),
+                                        _mm256_mul_pd(rz, rz));
+    const int kept = _mm256_movemask_pd(_mm256_cmp_pd(dist2, _mm256_mul_pd(range, range), _CMP_LE_OQ));
+    const Compaction& to = kCompaction[kept];
+    const __m256i halves = _mm256_load_si256(reinterpret_cast<const __m256i*>(to.halves));
+    _mm256_storeu_pd(blk.rx + m, compact(rx, halves));
+    _mm256_storeu_pd(blk.ry + m, compact(ry, halves));
+    _mm256_storeu_pd(blk.rz + m, compact(rz, halves));
+    const __m128i lanes = _mm_load_si128(reinterpret_cast<const __m128i*>(to.lanes));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(blk.lane_pair + m), _mm_add_epi32(lanes, _mm_set1_epi32(t)));
+    m += to.count;
+  }
+  return one_at_a_time(blk, k0, m, t, len);
+}
+
 // Pairs k0 .. k0 + len of the list: those within the force range go into `blk` (compacted,
 // in pair order), are evaluated, and each hands its results to `take(k, t)` (t: its lane in
 // `blk`); the others have no force, their history is erased and `skip(k)` is called. Both in
@@ -235,8 +333,8 @@ void pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std::i
 // both are, and an exact cancellation gives +0).
 template <unsigned F, bool Filter, class Take, class Skip>
 inline void run_block(const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
-                      std::int64_t k0, int len, double& max_ov, std::int64_t& contacts, Take&& take,
-                      Skip&& skip) {
+                      std::int64_t k0, int len, bool portable_range_test, double& max_ov, std::int64_t& contacts,
+                      Take&& take, Skip&& skip) {
   const std::int32_t* pi = list.i.data();
   const std::int32_t* pj = list.j.data();
   const double* shx = list.shift_x.data();
@@ -244,21 +342,9 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
   const Vec3* hist = list.history.data();
   int m = 0;
   if constexpr (Filter) {
-    // Range test and compaction without a branch: every pair is written to lane m, and m
-    // moves on only if it is in range.
-    for (int t = 0; t < len; ++t) {
-      const std::int64_t k = k0 + t;
-      const PairState& A = state[pi[k]];
-      const PairState& B = state[pj[k]];
-      const double rx = (A.x - B.x) + shx[k], ry = (A.y - B.y) + shy[k], rz = A.z - B.z;
-      const double dist2 = (rx * rx + ry * ry) + rz * rz;
-      const double range = (A.r + B.r) + c.cutoff_gap_m;
-      blk.rx[m] = rx;
-      blk.ry[m] = ry;
-      blk.rz[m] = rz;
-      blk.lane_pair[m] = t;
-      m += dist2 <= range * range ? 1 : 0;
-    }
+    static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
+    const RangeTest test{state, pi, pj, shx, shy, c.cutoff_gap_m};
+    m = cpu_avx2 && !portable_range_test ? test.four_at_a_time(blk, k0, len) : test.one_at_a_time(blk, k0, 0, 0, len);
   } else {
     m = len;
   }
@@ -362,7 +448,7 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
     PairSums run{Vec3::Zero(), Vec3::Zero(), 0.0};
     PairBlock blk;
     for (std::int64_t block = 0; block < blocks; ++block) {
-      run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), max_ov, contacts, [&](std::int64_t k, int t) {
+      run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
         const std::int32_t a = pi[k], b = pj[k];
         if (a != run_i) {
           if (run_i >= 0) sums[run_i] = run;
@@ -394,7 +480,7 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
       PairBlock blk;
 #pragma omp for schedule(static)
       for (std::int64_t block = 0; block < blocks; ++block) {
-        run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), max_ov, contacts, [&](std::int64_t k, int t) {
+        run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
           out[k].force = Vec3(blk.fx[t], blk.fy[t], blk.fz[t]);
           out[k].n_cross_fs = Vec3(blk.tx[t], blk.ty[t], blk.tz[t]);
           out[k].rolling = blk.roll[t];

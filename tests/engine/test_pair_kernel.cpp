@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "interactions.hpp"
 #include "test_support.hpp"
@@ -91,14 +92,16 @@ TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
 }
 
 // ForceInputs::range_test_first drops the pairs beyond the force range before the laws; it
-// is a cost hint only: every output the same bits as without it, for 1 and 2 threads.
+// is a cost hint only: every output the same bits as without it, for 1 and 2 threads, and
+// for both forms of the range test (four pairs at a time with AVX2, one at a time).
 TEST(PairKernel, RangeTestFirstChangesNoBit) {
   const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6));
   const Laws laws = make_laws(s);
   const double dt = 2e-9;
   int dropped = 0;
   for (unsigned flags = 0; flags < kAllLaws; ++flags) {
-    for (int threads : {1, 2}) {
+    for (const auto& [threads, portable] :
+         {std::pair{1, false}, std::pair{1, true}, std::pair{2, false}, std::pair{2, true}}) {
       Case direct = random_pairs(150, 101 + flags);
       direct.list.dashpot_coefficient.assign(direct.list.size(), 7.0);  // stale values, overwritten
       Case tested = direct;
@@ -110,6 +113,7 @@ TEST(PairKernel, RangeTestFirstChangesNoBit) {
       in.velocity = tested.p.velocity.data();
       in.angular_velocity = tested.p.angular_velocity.data();
       in.range_test_first = true;
+      in.portable_range_test = portable;
       pair_kernel(flags)(laws, in, tested.list, r1, s1, threads);
       const double cutoff = (flags & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
       for (std::size_t k = 0; k < direct.list.size(); ++k) {
