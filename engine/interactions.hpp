@@ -71,12 +71,13 @@ struct PairOut {
 // The range test reads position and radius only: they come first, so that they lie in one
 // cache line for every record (96-byte records aligned to 32 bytes start at 0 or 32 bytes
 // into a line).
+// Three 4-double quarters, each one AVX load (the AVX2 range test and gather read them so).
 struct alignas(32) PairState {
   double x, y, z;     // position, m
   double r;           // radius, m
   double vx, vy, vz;  // contact velocity (ForceInputs::velocity), m/s
-  double rwx, rwy, rwz;  // radius × contact angular velocity, m/s (the pair's R_a ω_a + R_b ω_b)
   double m;           // mass, kg
+  double rwx, rwy, rwz;  // radius × contact angular velocity, m/s (the pair's R_a ω_a + R_b ω_b)
   double unused;      // pads the record to 96 bytes
 };
 

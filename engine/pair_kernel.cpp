@@ -217,7 +217,7 @@ void pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std::i
     const Vec3& v = in.velocity[a];
     const Vec3& w = in.angular_velocity[a];
     const double r = p.radius[a];
-    state[a] = {x.x(), x.y(), x.z(), r, v.x(), v.y(), v.z(), r * w.x(), r * w.y(), r * w.z(), p.mass[a], 0.0};
+    state[a] = {x.x(), x.y(), x.z(), r, v.x(), v.y(), v.z(), p.mass[a], r * w.x(), r * w.y(), r * w.z(), 0.0};
   }
 }
 
@@ -254,6 +254,12 @@ struct RangeTest {
   }
 
   [[gnu::target("avx2"), gnu::noinline]] int four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const;
+
+  // The gather's v_a − v_b and R_a ω_a + R_b ω_b of lanes 0 .. m, four at a time (AVX2);
+  // returns how many lanes it did (a multiple of 4). Lane t is pair k0 + lane_pair[t]
+  // (`filtered`) or k0 + t.
+  [[gnu::target("avx2"), gnu::noinline]] int motion_four_at_a_time(PairBlock& blk, std::int64_t k0, int m,
+                                                                     bool filtered) const;
 };
 
 // For each 4-bit mask of kept lanes: the kept lanes first (as 32-bit halves of doubles, for
@@ -318,6 +324,33 @@ int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
   return one_at_a_time(blk, k0, m, t, len);
 }
 
+// Lanes 0, 1, 2 of four rows stored as three columns (32-byte aligned).
+[[gnu::target("avx2"), gnu::always_inline]] inline void store_columns(const __m256d (&r)[4], double* x, double* y,
+                                                                     double* z) {
+  const __m256d lo01 = _mm256_unpacklo_pd(r[0], r[1]), hi01 = _mm256_unpackhi_pd(r[0], r[1]);
+  const __m256d lo23 = _mm256_unpacklo_pd(r[2], r[3]), hi23 = _mm256_unpackhi_pd(r[2], r[3]);
+  _mm256_store_pd(x, _mm256_permute2f128_pd(lo01, lo23, 0x20));
+  _mm256_store_pd(y, _mm256_permute2f128_pd(hi01, hi23, 0x20));
+  _mm256_store_pd(z, _mm256_permute2f128_pd(lo01, lo23, 0x31));
+}
+
+int RangeTest::motion_four_at_a_time(PairBlock& blk, std::int64_t k0, int m, bool filtered) const {
+  int t = 0;
+  for (; t + 4 <= m; t += 4) {
+    __m256d v[4], s[4];  // (v_a − v_b, ·) and (R_a ω_a + R_b ω_b, ·) per pair
+    for (int q = 0; q < 4; ++q) {
+      const std::int64_t k = k0 + (filtered ? blk.lane_pair[t + q] : t + q);
+      const PairState& A = state[pi[k]];
+      const PairState& B = state[pj[k]];
+      v[q] = _mm256_sub_pd(_mm256_load_pd(&A.vx), _mm256_load_pd(&B.vx));
+      s[q] = _mm256_add_pd(_mm256_load_pd(&A.rwx), _mm256_load_pd(&B.rwx));
+    }
+    store_columns(v, blk.vx + t, blk.vy + t, blk.vz + t);
+    store_columns(s, blk.sx + t, blk.sy + t, blk.sz + t);
+  }
+  return t;
+}
+
 // Pairs k0 .. k0 + len of the list: those within the force range go into `blk` (compacted,
 // in pair order), are evaluated, and each hands its results to `take(k, t)` (t: its lane in
 // `blk`); the others have no force, their history is erased and `skip(k)` is called. Both in
@@ -341,13 +374,15 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
   const double* shy = list.shift_y.data();
   const Vec3* hist = list.history.data();
   int m = 0;
+  static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
+  const bool avx2 = cpu_avx2 && !portable_range_test;
+  const RangeTest test{state, pi, pj, shx, shy, c.cutoff_gap_m};
   if constexpr (Filter) {
-    static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
-    const RangeTest test{state, pi, pj, shx, shy, c.cutoff_gap_m};
-    m = cpu_avx2 && !portable_range_test ? test.four_at_a_time(blk, k0, len) : test.one_at_a_time(blk, k0, 0, 0, len);
+    m = avx2 ? test.four_at_a_time(blk, k0, len) : test.one_at_a_time(blk, k0, 0, 0, len);
   } else {
     m = len;
   }
+  const int moved = avx2 ? test.motion_four_at_a_time(blk, k0, m, Filter) : 0;
   for (int t = 0; t < m; ++t) {
     const int q = Filter ? blk.lane_pair[t] : t;
     const std::int64_t k = k0 + q;
@@ -365,12 +400,14 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
       blk.ma[t] = A.m;
       blk.mb[t] = B.m;
     }
-    blk.vx[t] = A.vx - B.vx;
-    blk.vy[t] = A.vy - B.vy;
-    blk.vz[t] = A.vz - B.vz;
-    blk.sx[t] = A.rwx + B.rwx;
-    blk.sy[t] = A.rwy + B.rwy;
-    blk.sz[t] = A.rwz + B.rwz;
+    if (t >= moved) {
+      blk.vx[t] = A.vx - B.vx;
+      blk.vy[t] = A.vy - B.vy;
+      blk.vz[t] = A.vz - B.vz;
+      blk.sx[t] = A.rwx + B.rwx;
+      blk.sy[t] = A.rwy + B.rwy;
+      blk.sz[t] = A.rwz + B.rwz;
+    }
     blk.hx[t] = hist[k].x();
     blk.hy[t] = hist[k].y();
     blk.hz[t] = hist[k].z();
