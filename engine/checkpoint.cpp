@@ -366,6 +366,7 @@ struct CheckpointAccess {
       }
       l.reach_m = attr_double(g.id, "/pairs", "reach_m");
       l.builds = attr_int(g.id, "/pairs", "builds");
+      l.identity = next_list_identity();
       const auto in = [](std::int64_t v, std::int64_t lo, std::int64_t hi) { return v >= lo && v < hi; };
       const std::int64_t N = static_cast<std::int64_t>(n), M = static_cast<std::int64_t>(m);
       for (std::int64_t k = 0; k < M; ++k)

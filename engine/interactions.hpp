@@ -89,6 +89,21 @@ struct alignas(64) PairSums {
   double rolling;   // Σ |F_n| of the contacts with rolling friction, N
 };
 
+// The near pairs that can be in force range while no particle has moved more than margin/4
+// since the check (range_test_first only): those within R_i + R_j + cut-off + margin then.
+// Two particles approach by less than margin/2 meanwhile, so every other pair stays out of
+// range, with zero force and an erased history, and the kernel skips it. A cache: it changes
+// no result (the pairs skipped are those the range test would drop), only which pairs are
+// looked at.
+struct ClosePairs {
+  const PairList* list = nullptr;   // the list it indexes, and its PairList::identity
+  std::uint64_t identity = 0;
+  bool per_pair_zeroed = false;     // the others' PairResults::per_pair entries are zero
+  std::vector<std::int32_t> pairs;  // in pair order
+  std::vector<double> reference;    // positions at the check, m (3 per particle)
+  double margin_m = 0.0;
+};
+
 // Where the pair kernel leaves its results for the sum kernel (both size what they use).
 // Several threads: per pair, summed by each particle in CSR order (its pairs as j, then as i,
 // each in pair order). One thread: summed straight into per-particle totals as the pairs go
@@ -100,6 +115,7 @@ struct PairResults {
   std::vector<PairSums> sums;           // one thread's pair kernel, or the sum kernel's from per_pair
   std::vector<std::int32_t> near_floor; // the sum kernel's: particles within the floor's range
   std::vector<PairState> partner_state; // the pair kernel's packed copy of its inputs
+  ClosePairs close;                     // the pair kernel's (range_test_first)
 };
 
 // Read-only inputs of a force evaluation at x(t+dt), with the contact velocities.

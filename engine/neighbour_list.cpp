@@ -2,6 +2,7 @@
 #include "neighbour_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -176,6 +177,12 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
   list.reference_position = p.position;
   list.reach_m = reach;
   ++list.builds;
+  list.identity = next_list_identity();
+}
+
+std::uint64_t next_list_identity() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
 }
 
 }  // namespace packsim

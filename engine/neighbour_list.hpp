@@ -53,6 +53,10 @@ struct PairList {
   std::vector<Vec3> reference_position;  // positions at the build (displacement check)
   double reach_m = 0.0;
   std::int64_t builds = 0;
+  // Unique to each build (rebuild_pair_list) and each restored list in this process, kept by
+  // copies; 0 for a list made by hand. What a cache of a list's pairs checks it against
+  // (builds alone repeats: a restored list has the count of the run it came from).
+  std::uint64_t identity = 0;
 
   // The shifts of a code, m: the −L round(r/L) the build computed, with a zero stored as +0;
   // r + (+0) has the bits of r + (−0) for every r but r = −0, for which the build's zero was
@@ -89,6 +93,9 @@ struct PairList {
 // Throws InstabilityError (stability.hpp) if a position is not finite.
 // Far pairs are listed only if `list_far` (the scene has particle van der Waals: otherwise
 // they carry no force, and a build looks at each pair from one end only).
+// A fresh PairList::identity (thread-safe).
+std::uint64_t next_list_identity();
+
 void rebuild_pair_list(PairList& list, Particles& particles, double box_length_m, double reach_m,
                        double skin_m, bool list_far);
 

@@ -7,9 +7,11 @@
 // of pairs is gathered into arrays (structure of arrays), every law is evaluated for all of
 // them in one branch-free loop that the compiler vectorises (a per-lane choice instead of a
 // branch), and the results are scattered back in pair order. Where the van der Waals cut-off
-// is shorter than the skin (any scene without it; d ≥ 20 µm in the paper's scene), the pairs
-// beyond the force range are dropped before the gather (run_block): a third of a settled
-// bed's listed pairs, nearly all of them in a free fall.
+// is shorter than the skin (any scene without it; d ≥ 20 µm in the paper's scene), only the
+// close pairs are gathered (ClosePairs, check_close_pairs): a settled 1000 µm bed lists 3.95
+// pairs a particle, 2.49 touch, 2.77 are close; in a free fall nearly no listed pair is.
+// The gather and the close pairs' range test go four pairs at a time where the processor has
+// AVX2 (one load per quarter of a PairState, the lanes transposed).
 //
 // Same bits: each lane performs the IEEE operations of the scalar laws (forces/*.hpp as
 // composed by evaluate() in interactions.cpp) in the same order, and -ffp-contract=off keeps
@@ -19,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
 
 #include <immintrin.h>
@@ -209,21 +212,56 @@ template <unsigned F>
   return {max_ov, contacts};
 }
 
-// Particles [lo, hi) into `state` (sized N).
-void pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std::int64_t hi) {
+// Particles [lo, hi) into `state` (sized N); with `reference` (3 per particle), returns the
+// largest |x − x_ref|², m².
+double pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std::int64_t hi,
+                  const double* reference) {
   const Particles& p = *in.particles;
+  double max_d2 = 0.0;
   for (std::int64_t a = lo; a < hi; ++a) {
     const Vec3& x = p.position[a];
     const Vec3& v = in.velocity[a];
     const Vec3& w = in.angular_velocity[a];
     const double r = p.radius[a];
     state[a] = {x.x(), x.y(), x.z(), r, v.x(), v.y(), v.z(), p.mass[a], r * w.x(), r * w.y(), r * w.z(), 0.0};
+    if (reference != nullptr) {
+      const double dx = x.x() - reference[3 * a], dy = x.y() - reference[3 * a + 1], dz = x.z() - reference[3 * a + 2];
+      max_d2 = std::max(max_d2, (dx * dx + dy * dy) + dz * dz);
+    }
   }
+  return max_d2;
 }
 
-// The range test of run_block: pairs k0 .. k0 + len within the force range written to the
-// block's lanes 0, 1, … (their differences rx, ry, rz and lane_pair), in pair order; returns
-// how many. Two forms, the same decisions and the same stored bits (the same operations on
+// ClosePairs::margin_m as a fraction of the smallest radius: the pairs it adds (0.28 a
+// particle in a settled 1000 µm bed at 0.01, on 2.49 touching and 3.95 listed) against how
+// often the particles' motion forces a new check.
+constexpr double kCloseMarginRadii = 0.01;
+
+// Whether `close` still holds for this list and these positions (max_moved_sq: the largest
+// squared displacement since its check; pack_state).
+bool close_pairs_hold(const ClosePairs& close, const PairList& list, std::int64_t n, double max_moved_sq) {
+  return close.list == &list && list.identity != 0 && close.identity == list.identity &&
+         close.reference.size() == static_cast<std::size_t>(3 * n) &&
+         max_moved_sq < 0.0625 * close.margin_m * close.margin_m;
+}
+
+// The positions' key for close_pairs_hold's displacement (nullptr: no valid reference).
+const double* close_reference(const ClosePairs& close, const PairList& list, std::int64_t n) {
+  return close_pairs_hold(close, list, n, 0.0) ? close.reference.data() : nullptr;
+}
+
+// Which pairs run_block evaluates: every pair of its range, or those listed (ClosePairs).
+enum class Lanes { all, listed };
+
+// The AVX2 forms of the range test and the gather, unless the caller asks for the portable ones.
+inline bool use_avx2(bool portable) {
+  static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
+  return cpu_avx2 && !portable;
+}
+
+// The range test of check_close_pairs: pairs k0 .. k0 + len within the force range (the
+// cut-off given with the margin added) written to the block's lanes 0, 1, … (their
+// differences rx, ry, rz and lane_pair), in pair order; returns how many. Two forms, the same decisions and the same stored bits (the same operations on
 // each pair): one pair at a time, and four (AVX2: positions and radii as one load per
 // particle, the four kept lanes compacted by a table instead of one store per pair and lane).
 struct RangeTest {
@@ -254,12 +292,6 @@ struct RangeTest {
   }
 
   [[gnu::target("avx2"), gnu::noinline]] int four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const;
-
-  // The gather's v_a − v_b and R_a ω_a + R_b ω_b of lanes 0 .. m, four at a time (AVX2);
-  // returns how many lanes it did (a multiple of 4). Lane t is pair k0 + lane_pair[t]
-  // (`filtered`) or k0 + t.
-  [[gnu::target("avx2"), gnu::noinline]] int motion_four_at_a_time(PairBlock& blk, std::int64_t k0, int m,
-                                                                     bool filtered) const;
 };
 
 // For each 4-bit mask of kept lanes: the kept lanes first (as 32-bit halves of doubles, for
@@ -334,73 +366,88 @@ int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
   _mm256_store_pd(z, _mm256_permute2f128_pd(lo01, lo23, 0x31));
 }
 
-int RangeTest::motion_four_at_a_time(PairBlock& blk, std::int64_t k0, int m, bool filtered) const {
+// run_block's gather, four lanes at a time (AVX2): r = x_a − x_b + shift, the radii,
+// v_a − v_b and R_a ω_a + R_b ω_b of lanes 0 .. m (lane t is pair k0 + lane_pair[t] if
+// `listed`, else k0 + t); returns how many lanes it did (a multiple of 4), the rest are
+// run_block's. The same operations on each pair as run_block's scalar loop.
+[[gnu::target("avx2"), gnu::noinline]] int gather_four_at_a_time(const PairState* state, const PairList& list,
+                                                                   PairBlock& blk, std::int64_t k0, int m,
+                                                                   bool listed) {
+  const std::int32_t* pi = list.i.data();
+  const std::int32_t* pj = list.j.data();
+  const double* shx = list.shift_x.data();
+  const double* shy = list.shift_y.data();
   int t = 0;
   for (; t + 4 <= m; t += 4) {
-    __m256d v[4], s[4];  // (v_a − v_b, ·) and (R_a ω_a + R_b ω_b, ·) per pair
+    __m256d d[4], v[4], s[4], b[4];  // (x_a − x_b, R_a), (v_a − v_b, ·), (R_a ω_a + R_b ω_b, ·), (x_b, R_b)
+    std::int64_t k[4];
     for (int q = 0; q < 4; ++q) {
-      const std::int64_t k = k0 + (filtered ? blk.lane_pair[t + q] : t + q);
-      const PairState& A = state[pi[k]];
-      const PairState& B = state[pj[k]];
+      k[q] = k0 + (listed ? blk.lane_pair[t + q] : t + q);
+      const PairState& A = state[pi[k[q]]];
+      const PairState& B = state[pj[k[q]]];
+      const __m256d a = _mm256_load_pd(&A.x);
+      b[q] = _mm256_load_pd(&B.x);
+      d[q] = _mm256_blend_pd(_mm256_sub_pd(a, b[q]), a, 0b1000);
       v[q] = _mm256_sub_pd(_mm256_load_pd(&A.vx), _mm256_load_pd(&B.vx));
       s[q] = _mm256_add_pd(_mm256_load_pd(&A.rwx), _mm256_load_pd(&B.rwx));
     }
+    const __m256d lo01 = _mm256_unpacklo_pd(d[0], d[1]), hi01 = _mm256_unpackhi_pd(d[0], d[1]);
+    const __m256d lo23 = _mm256_unpacklo_pd(d[2], d[3]), hi23 = _mm256_unpackhi_pd(d[2], d[3]);
+    const __m256d sx4 = listed ? _mm256_set_pd(shx[k[3]], shx[k[2]], shx[k[1]], shx[k[0]]) : _mm256_loadu_pd(shx + k[0]);
+    const __m256d sy4 = listed ? _mm256_set_pd(shy[k[3]], shy[k[2]], shy[k[1]], shy[k[0]]) : _mm256_loadu_pd(shy + k[0]);
+    _mm256_store_pd(blk.rx + t, _mm256_add_pd(_mm256_permute2f128_pd(lo01, lo23, 0x20), sx4));
+    _mm256_store_pd(blk.ry + t, _mm256_add_pd(_mm256_permute2f128_pd(hi01, hi23, 0x20), sy4));
+    _mm256_store_pd(blk.rz + t, _mm256_permute2f128_pd(lo01, lo23, 0x31));
+    _mm256_store_pd(blk.ra + t, _mm256_permute2f128_pd(hi01, hi23, 0x31));
+    const __m256d rb01 = _mm256_unpackhi_pd(b[0], b[1]), rb23 = _mm256_unpackhi_pd(b[2], b[3]);
+    _mm256_store_pd(blk.rb + t, _mm256_permute2f128_pd(rb01, rb23, 0x31));
     store_columns(v, blk.vx + t, blk.vy + t, blk.vz + t);
     store_columns(s, blk.sx + t, blk.sy + t, blk.sz + t);
   }
   return t;
 }
 
-// Pairs k0 .. k0 + len of the list: those within the force range go into `blk` (compacted,
-// in pair order), are evaluated, and each hands its results to `take(k, t)` (t: its lane in
-// `blk`); the others have no force, their history is erased and `skip(k)` is called. Both in
-// pair order.
+// Pairs k0 .. k0 + len of the list (Lanes::all), or the `len` pairs `listed` (k0 = 0,
+// Lanes::listed), are gathered into `blk`, evaluated, and each hands its results to
+// `take(k, t)` (t: its lane in `blk`), in pair order. A pair evaluated out of range gets zero
+// force, torque and rolling term and an erased history.
 //
-// Why the range test first: a settled 1000 µm bed lists 4.0 pairs per particle (skin 0.1 d)
-// of which 2.6 touch, and without van der Waals a pair out of contact has no force at all; in
-// the free fall nearly no listed pair touches. The test is the block's own (the same dist²
-// against the same range², so the same decision); a pair it drops would have left the block
-// with zero force, torque and rolling term and an erased history, which is what skip and the
-// caller's sums see now. Leaving out a +0 term changes no bit: x + (+0) differs from x only for
-// x = −0, and a sum that starts at +0 is never −0 (in round-to-nearest a + b is −0 only if
-// both are, and an exact cancellation gives +0).
-template <unsigned F, bool Filter, class Take, class Skip>
+// Why only the close pairs, where they are known: a pair left out is one the laws would have
+// given a zero force, torque and rolling term and an erased history (check_close_pairs erased
+// it, and it has stayed out of range since), which is what the caller's sums see now. Leaving
+// out a +0 term changes no bit: x + (+0) differs from x only for x = −0, and a sum that
+// starts at +0 is never −0 (in round-to-nearest a + b is −0 only if both are, and an exact
+// cancellation gives +0).
+template <unsigned F, Lanes Mode, class Take>
 inline void run_block(const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
-                      std::int64_t k0, int len, bool portable_range_test, double& max_ov, std::int64_t& contacts,
-                      Take&& take, Skip&& skip) {
+                      std::int64_t k0, int len, const std::int32_t* listed, bool portable_range_test,
+                      double& max_ov, std::int64_t& contacts, Take&& take) {
   const std::int32_t* pi = list.i.data();
   const std::int32_t* pj = list.j.data();
   const double* shx = list.shift_x.data();
   const double* shy = list.shift_y.data();
   const Vec3* hist = list.history.data();
-  int m = 0;
-  static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
-  const bool avx2 = cpu_avx2 && !portable_range_test;
-  const RangeTest test{state, pi, pj, shx, shy, c.cutoff_gap_m};
-  if constexpr (Filter) {
-    m = avx2 ? test.four_at_a_time(blk, k0, len) : test.one_at_a_time(blk, k0, 0, 0, len);
-  } else {
-    m = len;
-  }
-  const int moved = avx2 ? test.motion_four_at_a_time(blk, k0, m, Filter) : 0;
+  const int m = len;
+  if constexpr (Mode == Lanes::listed)
+    for (int t = 0; t < m; ++t) blk.lane_pair[t] = listed[t];
+  const int gathered =
+      use_avx2(portable_range_test) ? gather_four_at_a_time(state, list, blk, k0, m, Mode == Lanes::listed) : 0;
   for (int t = 0; t < m; ++t) {
-    const int q = Filter ? blk.lane_pair[t] : t;
+    const int q = Mode != Lanes::all ? blk.lane_pair[t] : t;
     const std::int64_t k = k0 + q;
     const PairState& A = state[pi[k]];
     const PairState& B = state[pj[k]];
-    if constexpr (!Filter) {
-      blk.rx[t] = (A.x - B.x) + shx[k];
-      blk.ry[t] = (A.y - B.y) + shy[k];
-      blk.rz[t] = A.z - B.z;
-      blk.lane_pair[t] = t;
-    }
-    blk.ra[t] = A.r;
-    blk.rb[t] = B.r;
+    if constexpr (Mode == Lanes::all) blk.lane_pair[t] = t;
     if constexpr ((F & kImplicitDashpot) != 0u) {
       blk.ma[t] = A.m;
       blk.mb[t] = B.m;
     }
-    if (t >= moved) {
+    if (t >= gathered) {
+      blk.rx[t] = (A.x - B.x) + shx[k];
+      blk.ry[t] = (A.y - B.y) + shy[k];
+      blk.rz[t] = A.z - B.z;
+      blk.ra[t] = A.r;
+      blk.rb[t] = B.r;
       blk.vx[t] = A.vx - B.vx;
       blk.vy[t] = A.vy - B.vy;
       blk.vz[t] = A.vz - B.vz;
@@ -429,15 +476,8 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
   Vec3* history = list.history.data();
   double* dashpot_c = list.dashpot_coefficient.data();
   Vec3* contact_normal = list.contact_normal.data();
-  const auto drop = [&](std::int64_t k) {
-    history[k].setZero();
-    if constexpr ((F & kImplicitDashpot) != 0u) dashpot_c[k] = 0.0;
-    skip(k);
-  };
-  std::int64_t next = k0;  // the first pair not yet handed on
   for (int t = 0; t < m; ++t) {
     const std::int64_t k = k0 + blk.lane_pair[t];
-    for (; next < k; ++next) drop(next);
     history[k] = Vec3(blk.hx[t], blk.hy[t], blk.hz[t]);
     if constexpr ((F & kImplicitDashpot) != 0u) {
       dashpot_c[k] = blk.dashpot_c[t];
@@ -445,9 +485,44 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
       if (blk.touching[t] != 0) contact_normal[k] = Vec3(blk.nx[t], blk.ny[t], blk.nz[t]);
     }
     take(k, t);
-    next = k + 1;
   }
-  for (; next < k0 + len; ++next) drop(next);
+}
+
+// A new check of the close pairs (ClosePairs): those within the force range + margin, found
+// by the range test with the margin added to the cut-off; each other pair gets what the laws
+// give a pair out of range (history and dashpot coefficient zeroed; `skip` zeroes its output).
+template <unsigned F, class Skip>
+void check_close_pairs(const LawConstants& c, const PairState* state, std::int64_t n, PairList& list,
+                       ClosePairs& close, bool portable_range_test, PairBlock& blk, Skip&& skip) {
+  double r_min = std::numeric_limits<double>::infinity();
+  close.reference.resize(static_cast<std::size_t>(3 * n));
+  for (std::int64_t a = 0; a < n; ++a) {
+    r_min = std::min(r_min, state[a].r);
+    close.reference[3 * a] = state[a].x, close.reference[3 * a + 1] = state[a].y, close.reference[3 * a + 2] = state[a].z;
+  }
+  close.margin_m = kCloseMarginRadii * r_min;
+  close.list = &list;
+  close.identity = list.identity;
+  close.pairs.clear();
+  const RangeTest test{state, list.i.data(), list.j.data(), list.shift_x.data(), list.shift_y.data(),
+                       c.cutoff_gap_m + close.margin_m};
+  const bool avx2 = use_avx2(portable_range_test);
+  const std::int64_t np = static_cast<std::int64_t>(list.size());
+  for (std::int64_t k0 = 0; k0 < np; k0 += kBlock) {
+    const int len = static_cast<int>(std::min<std::int64_t>(kBlock, np - k0));
+    const int m = avx2 ? test.four_at_a_time(blk, k0, len) : test.one_at_a_time(blk, k0, 0, 0, len);
+    std::int64_t next = k0;
+    for (int t = 0; t <= m; ++t) {
+      const std::int64_t k = t < m ? k0 + blk.lane_pair[t] : k0 + len;
+      for (; next < k; ++next) {
+        list.history[next].setZero();
+        if constexpr ((F & kImplicitDashpot) != 0u) list.dashpot_coefficient[next] = 0.0;
+        skip(next);
+      }
+      if (t < m) close.pairs.push_back(static_cast<std::int32_t>(k));
+      next = k + 1;
+    }
+  }
 }
 
 template <unsigned F, bool Filter>
@@ -461,31 +536,45 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
                        in.dt_history,
                        laws.vdw,
                        (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0};
-  const std::int64_t np = static_cast<std::int64_t>(list.size());
-  const std::int64_t blocks = (np + kBlock - 1) / kBlock;
-  const auto block_length = [np](std::int64_t block) {
-    return static_cast<int>(std::min<std::int64_t>(kBlock, np - block * kBlock));
+  const std::int64_t n = static_cast<std::int64_t>(in.particles->size());
+  // With the range test first, only the close pairs (ClosePairs), in blocks of kBlock of them.
+  ClosePairs& close = results.close;
+  const double* reference = Filter ? close_reference(close, list, n) : nullptr;
+  const auto pairs = [&] { return static_cast<std::int64_t>(Filter ? close.pairs.size() : list.size()); };
+  const auto blocks = [&] { return (pairs() + kBlock - 1) / kBlock; };
+  const auto block_length = [&](std::int64_t block) {
+    return static_cast<int>(std::min<std::int64_t>(kBlock, pairs() - block * kBlock));
   };
-  results.partner_state.resize(in.particles->size());
+  constexpr Lanes kMode = Filter ? Lanes::listed : Lanes::all;
+  // listed: pair indices from the close list, k0 = 0; all: pairs block·kBlock onwards.
+  const auto first_pair = [](std::int64_t block) { return kMode == Lanes::listed ? 0 : block * kBlock; };
+  const auto listed = [&](std::int64_t block) {
+    return kMode == Lanes::listed ? close.pairs.data() + block * kBlock : nullptr;
+  };
+  results.partner_state.resize(static_cast<std::size_t>(n));
   PairState* packed = results.partner_state.data();
   const PairState* st = packed;
   double max_ov = 0.0;
   std::int64_t contacts = 0;
   if (threads == 1) {
-    pack_state(in, packed, 0, static_cast<std::int64_t>(in.particles->size()));
+    const double moved_sq = pack_state(in, packed, 0, n, reference);
+    PairBlock blk;
+    if (Filter && !close_pairs_hold(close, list, n, moved_sq)) {
+      check_close_pairs<F>(c, st, n, list, close, in.portable_range_test, blk, [](std::int64_t) {});
+      close.per_pair_zeroed = false;
+    }
     // Summed per particle as the pairs go by (PairResults). The totals of the current i stay
     // in registers while its pairs go by (they are consecutive) and are stored when the next
     // i begins; they start from its pairs as j, all earlier in the list (i < j in every pair),
     // so the order of the sum is the CSR order.
-    results.sums.assign(in.particles->size(), PairSums{Vec3::Zero(), Vec3::Zero(), 0.0});
+    results.sums.assign(static_cast<std::size_t>(n), PairSums{Vec3::Zero(), Vec3::Zero(), 0.0});
     PairSums* sums = results.sums.data();
     const std::int32_t* pi = list.i.data();
     const std::int32_t* pj = list.j.data();
     std::int32_t run_i = -1;
     PairSums run{Vec3::Zero(), Vec3::Zero(), 0.0};
-    PairBlock blk;
-    for (std::int64_t block = 0; block < blocks; ++block) {
-      run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
+    for (std::int64_t block = 0; block < blocks(); ++block) {
+      run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
         const std::int32_t a = pi[k], b = pj[k];
         if (a != run_i) {
           if (run_i >= 0) sums[run_i] = run;
@@ -500,28 +589,36 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
         run.n_cross_fs += nxfs;
         sb.rolling += blk.roll[t];
         run.rolling += blk.roll[t];
-      }, [](std::int64_t) {});
+      });
     }
     if (run_i >= 0) sums[run_i] = run;
   } else {
     results.per_pair.resize(list.size());
     PairOut* out = results.per_pair.data();
+    const auto zero = [out](std::int64_t k) { out[k] = PairOut{Vec3::Zero(), Vec3::Zero(), 0.0}; };
+    std::vector<double> moved(static_cast<std::size_t>(threads), 0.0);
 #pragma omp parallel num_threads(threads) reduction(max : max_ov) reduction(+ : contacts)
     {
       // Each thread packs its share of the particles (serial, the other thread waited a
       // twelfth of a step at N = 8192), then all blocks need all of them.
-      const auto [lo, hi] = thread_share(static_cast<std::int64_t>(in.particles->size()), omp_get_thread_num(),
-                                         omp_get_num_threads());
-      pack_state(in, packed, lo, hi);
+      const auto [lo, hi] = thread_share(n, omp_get_thread_num(), omp_get_num_threads());
+      moved[static_cast<std::size_t>(omp_get_thread_num())] = pack_state(in, packed, lo, hi, reference);
 #pragma omp barrier
       PairBlock blk;
+      if constexpr (Filter) {
+#pragma omp single
+        if (!close.per_pair_zeroed || !close_pairs_hold(close, list, n, *std::max_element(moved.begin(), moved.end()))) {
+          check_close_pairs<F>(c, st, n, list, close, in.portable_range_test, blk, zero);
+          close.per_pair_zeroed = true;
+        }
+      }
 #pragma omp for schedule(static)
-      for (std::int64_t block = 0; block < blocks; ++block) {
-        run_block<F, Filter>(c, st, list, blk, block * kBlock, block_length(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
+      for (std::int64_t block = 0; block < blocks(); ++block) {
+        run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
           out[k].force = Vec3(blk.fx[t], blk.fy[t], blk.fz[t]);
           out[k].n_cross_fs = Vec3(blk.tx[t], blk.ty[t], blk.tz[t]);
           out[k].rolling = blk.roll[t];
-        }, [&](std::int64_t k) { out[k] = PairOut{Vec3::Zero(), Vec3::Zero(), 0.0}; });
+        });
       }
     }
   }

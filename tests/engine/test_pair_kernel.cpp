@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "interactions.hpp"
+#include "neighbour_list.hpp"
 #include "test_support.hpp"
 
 namespace packsim {
@@ -138,6 +139,66 @@ TEST(PairKernel, RangeTestFirstChangesNoBit) {
     }
   }
   EXPECT_GT(dropped, 1000);  // the drop path was taken
+}
+
+// With the range test first the kernel keeps the close pairs (ClosePairs) from call to call
+// and skips the others until some particle has moved a quarter of the margin. Particles that
+// move, a little each call (the list held) and now and then more (a new check), with pairs
+// coming into contact and leaving it, must give the bits of a kernel that checks every call
+// (a fresh PairResults each time), on 1 and 2 threads.
+TEST(PairKernel, ClosePairsKeptBetweenCallsChangeNoBit) {
+  const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6));
+  const Laws laws = make_laws(s);
+  const double dt = 2e-9;
+  for (unsigned flags : {kNormal | kTangential | kRolling, kNormal | kTangential | kVanDerWaals}) {
+    for (int threads : {1, 2}) {
+      Case kept = random_pairs(150, 7 + flags);
+      kept.list.identity = next_list_identity();  // (a hand-made list is never cached)
+      Case fresh = kept;
+      PairResults r_kept;
+      int held = 0, checked = 0, closed = 0;
+      for (int call = 0; call < 60; ++call) {
+        // a and b approach each other by 0.2 nm a call, each moving half of it (the margin is
+        // 0.01 R = 5 nm, held while no particle has moved 1.25 nm), at call 30 by 3 nm, then
+        // they part by 0.2 nm a call. (Held for twice that motion, the list misses a contact.)
+        const double step = call < 30 ? 0.2e-9 : call == 30 ? 3e-9 : -0.2e-9;
+        for (Case* c : {&kept, &fresh})
+          for (std::size_t k = 0; k < c->list.size(); ++k) {
+            const int a = c->list.i[k], b = c->list.j[k];
+            const Vec3 towards_a = (c->p.position[a] - c->p.position[b]).normalized();
+            c->p.position[a] -= 0.5 * step * towards_a;
+            c->p.position[b] += 0.5 * step * towards_a;
+          }
+        const std::vector<double> reference_before = r_kept.close.reference;
+        ForceInputs in{&kept.p, kept.p.velocity.data(), kept.p.angular_velocity.data(), Vec3::Zero(), dt};
+        in.range_test_first = true;
+        PairResults r_fresh;
+        ForceStats s_kept, s_fresh;
+        pair_kernel(flags)(laws, in, kept.list, r_kept, s_kept, threads);
+        in.particles = &fresh.p;
+        in.velocity = fresh.p.velocity.data();
+        in.angular_velocity = fresh.p.angular_velocity.data();
+        pair_kernel(flags)(laws, in, fresh.list, r_fresh, s_fresh, threads);
+        ++(r_kept.close.reference == reference_before ? held : checked);
+        closed += static_cast<int>(r_kept.close.pairs.size() < kept.list.size());
+        ASSERT_EQ(s_kept.contacts, s_fresh.contacts) << "call " << call;
+        for (std::size_t k = 0; k < kept.list.size(); ++k) {
+          ASSERT_EQ(kept.list.history[k], fresh.list.history[k]) << "call " << call << ", pair " << k;
+          const int a = kept.list.i[k];
+          if (threads == 1) {
+            ASSERT_EQ(r_kept.sums[a].force, r_fresh.sums[a].force) << "call " << call << ", pair " << k;
+            ASSERT_EQ(r_kept.sums[a].n_cross_fs, r_fresh.sums[a].n_cross_fs) << "call " << call;
+          } else {
+            ASSERT_EQ(r_kept.per_pair[k].force, r_fresh.per_pair[k].force) << "call " << call << ", pair " << k;
+            ASSERT_EQ(r_kept.per_pair[k].rolling, r_fresh.per_pair[k].rolling) << "call " << call;
+          }
+        }
+      }
+      EXPECT_GT(held, 30) << "flags " << flags << ", " << threads << " threads";  // the kept pairs were used
+      EXPECT_GT(checked, 4);
+      EXPECT_EQ(closed, 60);  // and some pairs skipped each time
+    }
+  }
 }
 
 }  // namespace
