@@ -83,11 +83,15 @@ struct alignas(32) PairState {
 
 // One particle's sums over its pairs, in one cache line: one thread's pair kernel adds to a
 // partner's three sums with one line fetched instead of three.
+// (The AVX2 pair kernel adds to a record as two 4-double halves: (force, n_cross_fs.x) and
+// (n_cross_fs.y, .z, rolling, unused); `unused` is a zero it adds zeros to.)
 struct alignas(64) PairSums {
   Vec3 force;       // Σ ±force (on i +force, on j −force), N
   Vec3 n_cross_fs;  // Σ n̂ × F_s, N
   double rolling;   // Σ |F_n| of the contacts with rolling friction, N
+  double unused = 0.0;
 };
+static_assert(sizeof(PairSums) == 64, "PairSums is read as two 32-byte halves");
 
 // The near pairs that can be in force range while no particle has moved more than margin/4
 // since the check (range_test_first only): those within R_i + R_j + cut-off + margin then.

@@ -488,6 +488,69 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
   }
 }
 
+// Four columns a, b, c, d (lane t of each) as four rows (a_t, b_t, c_t, d_t).
+[[gnu::target("avx2"), gnu::always_inline]] inline void rows(__m256d a, __m256d b, __m256d c, __m256d d,
+                                                             __m256d (&out)[4]) {
+  const __m256d ab0 = _mm256_unpacklo_pd(a, b), ab1 = _mm256_unpackhi_pd(a, b);
+  const __m256d cd0 = _mm256_unpacklo_pd(c, d), cd1 = _mm256_unpackhi_pd(c, d);
+  out[0] = _mm256_permute2f128_pd(ab0, cd0, 0x20);
+  out[1] = _mm256_permute2f128_pd(ab1, cd1, 0x20);
+  out[2] = _mm256_permute2f128_pd(ab0, cd0, 0x31);
+  out[3] = _mm256_permute2f128_pd(ab1, cd1, 0x31);
+}
+
+// One thread's running totals of the current particle i (pair_kernel_run).
+struct RunningSums {
+  std::int32_t i = -1;
+  PairSums sums{Vec3::Zero(), Vec3::Zero(), 0.0};
+};
+
+// One thread's sums of a block's m evaluated lanes (lane t: pair k0 + lane_pair[t]), AVX2:
+// the scalar take of pair_kernel_run with each record as two 4-lane values. A pair's
+// (F, n̂ × F_s, |F_n|) is transposed from the block's columns; b's force gets s + (−F), the
+// bits of s − F (IEEE subtraction is the addition of the negation).
+[[gnu::target("avx2"), gnu::noinline]] void add_to_sums_avx2(const PairBlock& blk, const std::int32_t* pi,
+                                                               const std::int32_t* pj, std::int64_t k0, int m,
+                                                               PairSums* sums, RunningSums& run) {
+  const auto half = [](PairSums& s, int h) { return reinterpret_cast<double*>(&s) + 4 * h; };
+  const __m256d negate_force = _mm256_set_pd(0.0, -0.0, -0.0, -0.0);  // sign flips in lanes 0–2
+  std::int32_t run_i = run.i;
+  __m256d run0 = _mm256_load_pd(half(run.sums, 0)), run1 = _mm256_load_pd(half(run.sums, 1));
+  for (int t0 = 0; t0 < m; t0 += 4) {  // (lanes up to a multiple of 8 exist: padded)
+    __m256d lo[4], hi[4];  // (F, n̂×F_s x) and (n̂×F_s y, z, |F_n|, 0) of lanes t0 .. t0 + 3
+    {
+      const __m256d fx = _mm256_load_pd(blk.fx + t0), fy = _mm256_load_pd(blk.fy + t0);
+      const __m256d fz = _mm256_load_pd(blk.fz + t0), tx = _mm256_load_pd(blk.tx + t0);
+      const __m256d ty = _mm256_load_pd(blk.ty + t0), tz = _mm256_load_pd(blk.tz + t0);
+      const __m256d roll = _mm256_load_pd(blk.roll + t0), zero = _mm256_setzero_pd();
+      rows(fx, fy, fz, tx, lo);
+      rows(ty, tz, roll, zero, hi);
+    }
+    const int lanes = std::min(4, m - t0);
+    for (int q = 0; q < lanes; ++q) {
+      const std::int64_t k = k0 + blk.lane_pair[t0 + q];
+      const std::int32_t a = pi[k], b = pj[k];
+      if (a != run_i) {
+        if (run_i >= 0) {
+          _mm256_store_pd(half(sums[run_i], 0), run0);
+          _mm256_store_pd(half(sums[run_i], 1), run1);
+        }
+        run_i = a;
+        run0 = _mm256_load_pd(half(sums[a], 0));
+        run1 = _mm256_load_pd(half(sums[a], 1));
+      }
+      PairSums& sb = sums[b];
+      _mm256_store_pd(half(sb, 0), _mm256_add_pd(_mm256_load_pd(half(sb, 0)), _mm256_xor_pd(lo[q], negate_force)));
+      _mm256_store_pd(half(sb, 1), _mm256_add_pd(_mm256_load_pd(half(sb, 1)), hi[q]));
+      run0 = _mm256_add_pd(run0, lo[q]);
+      run1 = _mm256_add_pd(run1, hi[q]);
+    }
+  }
+  run.i = run_i;
+  _mm256_store_pd(half(run.sums, 0), run0);
+  _mm256_store_pd(half(run.sums, 1), run1);
+}
+
 // A new check of the close pairs (ClosePairs): those within the force range + margin, found
 // by the range test with the margin added to the cut-off; each other pair gets what the laws
 // give a pair out of range (history and dashpot coefficient zeroed; `skip` zeroes its output).
@@ -571,27 +634,33 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
     PairSums* sums = results.sums.data();
     const std::int32_t* pi = list.i.data();
     const std::int32_t* pj = list.j.data();
-    std::int32_t run_i = -1;
-    PairSums run{Vec3::Zero(), Vec3::Zero(), 0.0};
+    RunningSums run;
+    const bool avx2 = use_avx2(in.portable_range_test);
     for (std::int64_t block = 0; block < blocks(); ++block) {
+      if (avx2) {
+        run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block),
+                            in.portable_range_test, max_ov, contacts, [](std::int64_t, int) {});
+        add_to_sums_avx2(blk, pi, pj, first_pair(block), block_length(block), sums, run);
+        continue;
+      }
       run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
         const std::int32_t a = pi[k], b = pj[k];
-        if (a != run_i) {
-          if (run_i >= 0) sums[run_i] = run;
-          run_i = a;
-          run = sums[a];
+        if (a != run.i) {
+          if (run.i >= 0) sums[run.i] = run.sums;
+          run.i = a;
+          run.sums = sums[a];
         }
         const Vec3 force(blk.fx[t], blk.fy[t], blk.fz[t]), nxfs(blk.tx[t], blk.ty[t], blk.tz[t]);
         PairSums& sb = sums[b];
         sb.force -= force;
-        run.force += force;
+        run.sums.force += force;
         sb.n_cross_fs += nxfs;
-        run.n_cross_fs += nxfs;
+        run.sums.n_cross_fs += nxfs;
         sb.rolling += blk.roll[t];
-        run.rolling += blk.roll[t];
+        run.sums.rolling += blk.roll[t];
       });
     }
-    if (run_i >= 0) sums[run_i] = run;
+    if (run.i >= 0) sums[run.i] = run.sums;
   } else {
     results.per_pair.resize(list.size());
     PairOut* out = results.per_pair.data();

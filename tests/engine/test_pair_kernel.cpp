@@ -77,8 +77,10 @@ TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
         EXPECT_EQ(got, expected) << "flags " << flags << ", pair " << k;
         EXPECT_EQ(c.list.history[k], xi) << "flags " << flags << ", pair " << k;
         EXPECT_EQ(results.sums[a].n_cross_fs, g.normal.cross(f.tangential)) << "flags " << flags;
+        EXPECT_EQ(results.sums[b].n_cross_fs, g.normal.cross(f.tangential)) << "flags " << flags;  // the same n̂ × F_s
         const double roll = (flags & kRolling) != 0u ? f.normal_abs : 0.0;
         EXPECT_EQ(results.sums[a].rolling, roll) << "flags " << flags;
+        EXPECT_EQ(results.sums[b].rolling, roll) << "flags " << flags;
       } else {
         ++apart;
         EXPECT_LE((got - expected).norm(), 1e-15 * expected.norm())  // a few ulp
@@ -125,9 +127,11 @@ TEST(PairKernel, RangeTestFirstChangesNoBit) {
         EXPECT_EQ(tested.list.history[k], direct.list.history[k]) << "flags " << flags << ", pair " << k;
         EXPECT_EQ(tested.list.dashpot_coefficient[k], direct.list.dashpot_coefficient[k]) << "flags " << flags;
         if (threads == 1) {
-          EXPECT_EQ(r1.sums[a].force, r0.sums[a].force) << "flags " << flags << ", pair " << k;
-          EXPECT_EQ(r1.sums[a].n_cross_fs, r0.sums[a].n_cross_fs) << "flags " << flags;
-          EXPECT_EQ(r1.sums[a].rolling, r0.sums[a].rolling) << "flags " << flags;
+          for (const int end : {a, direct.list.j[k]}) {  // both ends' sums
+            EXPECT_EQ(r1.sums[end].force, r0.sums[end].force) << "flags " << flags << ", pair " << k;
+            EXPECT_EQ(r1.sums[end].n_cross_fs, r0.sums[end].n_cross_fs) << "flags " << flags;
+            EXPECT_EQ(r1.sums[end].rolling, r0.sums[end].rolling) << "flags " << flags;
+          }
         } else {
           EXPECT_EQ(r1.per_pair[k].force, r0.per_pair[k].force) << "flags " << flags << ", pair " << k;
           EXPECT_EQ(r1.per_pair[k].n_cross_fs, r0.per_pair[k].n_cross_fs) << "flags " << flags;
