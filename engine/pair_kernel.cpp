@@ -212,10 +212,17 @@ template <unsigned F>
   return {max_ov, contacts};
 }
 
-// Particles [lo, hi) into `state` (sized N); with `reference` (3 per particle), returns the
-// largest |x − x_ref|², m².
-double pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std::int64_t hi,
-                  const double* reference) {
+// The AVX2 forms (packing, range test, gather, one thread's sums), unless the caller asks for the portable ones.
+inline bool use_avx2(bool portable) {
+  static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
+  return cpu_avx2 && !portable;
+}
+
+// Particles [lo, hi) into `state` (sized N); with `reference` (3 per particle), returns an
+// upper bound of the largest |x − x_ref|², m² (it decides only when to check the close pairs
+// again: ClosePairs).
+double pack_state_one_at_a_time(const ForceInputs& in, PairState* state, std::int64_t lo, std::int64_t hi,
+                                const double* reference) {
   const Particles& p = *in.particles;
   double max_d2 = 0.0;
   for (std::int64_t a = lo; a < hi; ++a) {
@@ -230,6 +237,41 @@ double pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std:
     }
   }
   return max_d2;
+}
+
+// The same with AVX2, a particle's three quarters from three masked loads (lane 3 of a Vec3
+// load is not read); the bound is Σ_c max_a (x_c − x_ref,c)², which is ≥ max_a |x − x_ref|².
+// The stored values have the bits of the scalar form's (the same products r ω).
+[[gnu::target("avx2"), gnu::noinline]] double pack_state_avx2(const ForceInputs& in, PairState* state,
+                                                               std::int64_t lo, std::int64_t hi,
+                                                               const double* reference) {
+  const Particles& p = *in.particles;
+  const double* x = p.position.data()->data();
+  const double* v = in.velocity->data();
+  const double* w = in.angular_velocity->data();
+  const double* r = p.radius.data();
+  const double* mass = p.mass.data();
+  const __m256i xyz = _mm256_set_epi64x(0, -1, -1, -1);
+  __m256d moved = _mm256_setzero_pd();
+  for (std::int64_t a = lo; a < hi; ++a) {
+    const __m256d x4 = _mm256_maskload_pd(x + 3 * a, xyz), r4 = _mm256_broadcast_sd(r + a);
+    _mm256_store_pd(&state[a].x, _mm256_blend_pd(x4, r4, 0b1000));
+    _mm256_store_pd(&state[a].vx, _mm256_blend_pd(_mm256_maskload_pd(v + 3 * a, xyz), _mm256_broadcast_sd(mass + a), 0b1000));
+    _mm256_store_pd(&state[a].rwx, _mm256_mul_pd(r4, _mm256_maskload_pd(w + 3 * a, xyz)));  // lane 3: R·0
+    if (reference != nullptr) {
+      const __m256d d = _mm256_sub_pd(x4, _mm256_maskload_pd(reference + 3 * a, xyz));
+      moved = _mm256_max_pd(moved, _mm256_mul_pd(d, d));
+    }
+  }
+  alignas(32) double lanes[4];
+  _mm256_store_pd(lanes, moved);
+  return (lanes[0] + lanes[1]) + lanes[2];
+}
+
+double pack_state(const ForceInputs& in, PairState* state, std::int64_t lo, std::int64_t hi, const double* reference,
+                  bool portable) {
+  return use_avx2(portable) ? pack_state_avx2(in, state, lo, hi, reference)
+                            : pack_state_one_at_a_time(in, state, lo, hi, reference);
 }
 
 // ClosePairs::margin_m as a fraction of the smallest radius: the pairs it adds (0.28 a
@@ -252,12 +294,6 @@ const double* close_reference(const ClosePairs& close, const PairList& list, std
 
 // Which pairs run_block evaluates: every pair of its range, or those listed (ClosePairs).
 enum class Lanes { all, listed };
-
-// The AVX2 forms of the range test and the gather, unless the caller asks for the portable ones.
-inline bool use_avx2(bool portable) {
-  static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
-  return cpu_avx2 && !portable;
-}
 
 // The range test of check_close_pairs: pairs k0 .. k0 + len within the force range (the
 // cut-off given with the margin added) written to the block's lanes 0, 1, … (their
@@ -620,7 +656,7 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
   double max_ov = 0.0;
   std::int64_t contacts = 0;
   if (threads == 1) {
-    const double moved_sq = pack_state(in, packed, 0, n, reference);
+    const double moved_sq = pack_state(in, packed, 0, n, reference, in.portable_range_test);
     PairBlock blk;
     if (Filter && !close_pairs_hold(close, list, n, moved_sq)) {
       check_close_pairs<F>(c, st, n, list, close, in.portable_range_test, blk, [](std::int64_t) {});
@@ -671,7 +707,7 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
       // Each thread packs its share of the particles (serial, the other thread waited a
       // twelfth of a step at N = 8192), then all blocks need all of them.
       const auto [lo, hi] = thread_share(n, omp_get_thread_num(), omp_get_num_threads());
-      moved[static_cast<std::size_t>(omp_get_thread_num())] = pack_state(in, packed, lo, hi, reference);
+      moved[static_cast<std::size_t>(omp_get_thread_num())] = pack_state(in, packed, lo, hi, reference, in.portable_range_test);
 #pragma omp barrier
       PairBlock blk;
       if constexpr (Filter) {
