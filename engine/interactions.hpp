@@ -132,9 +132,10 @@ struct ForceInputs {
   // Cost hint, no effect on the results: the pair kernel first drops the listed pairs beyond
   // the force range (worth it when many are: the cut-off gap smaller than the list's skin).
   bool range_test_first = false;
-  // For the tests: the range test one pair at a time even where the processor has AVX2 (the
-  // two forms give the same bits).
-  bool portable_range_test = false;
+  // For the tests: the pair kernel's scalar forms even where the processor has AVX2 (the
+  // packing, the close pairs' range test, the gather, one thread's sums; both give the same
+  // bits).
+  bool portable_forms = false;
 };
 
 // Reductions of one evaluation (order-independent: maxima and integer counts).

@@ -212,7 +212,8 @@ template <unsigned F>
   return {max_ov, contacts};
 }
 
-// The AVX2 forms (packing, range test, gather, one thread's sums), unless the caller asks for the portable ones.
+// The AVX2 forms (packing, range test, gather, one thread's sums), unless the caller asks
+// for the portable ones (ForceInputs::portable_forms).
 inline bool use_avx2(bool portable) {
   static const bool cpu_avx2 = __builtin_cpu_supports("avx2");
   return cpu_avx2 && !portable;
@@ -297,9 +298,10 @@ enum class Lanes { all, listed };
 
 // The range test of check_close_pairs: pairs k0 .. k0 + len within the force range (the
 // cut-off given with the margin added) written to the block's lanes 0, 1, … (their
-// differences rx, ry, rz and lane_pair), in pair order; returns how many. Two forms, the same decisions and the same stored bits (the same operations on
-// each pair): one pair at a time, and four (AVX2: positions and radii as one load per
-// particle, the four kept lanes compacted by a table instead of one store per pair and lane).
+// differences rx, ry, rz and lane_pair), in pair order; returns how many. Two forms, the same
+// decisions and the same stored bits (the same operations on each pair): one pair at a time,
+// and four (AVX2: positions and radii as one load per particle, the four kept lanes
+// compacted by a table instead of one store per pair and lane).
 struct RangeTest {
   const PairState* state;
   const std::int32_t* pi;
@@ -456,7 +458,7 @@ int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
 // cancellation gives +0).
 template <unsigned F, Lanes Mode, class Take>
 inline void run_block(const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
-                      std::int64_t k0, int len, const std::int32_t* listed, bool portable_range_test,
+                      std::int64_t k0, int len, const std::int32_t* listed, bool portable_forms,
                       double& max_ov, std::int64_t& contacts, Take&& take) {
   const std::int32_t* pi = list.i.data();
   const std::int32_t* pj = list.j.data();
@@ -467,7 +469,7 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
   if constexpr (Mode == Lanes::listed)
     for (int t = 0; t < m; ++t) blk.lane_pair[t] = listed[t];
   const int gathered =
-      use_avx2(portable_range_test) ? gather_four_at_a_time(state, list, blk, k0, m, Mode == Lanes::listed) : 0;
+      use_avx2(portable_forms) ? gather_four_at_a_time(state, list, blk, k0, m, Mode == Lanes::listed) : 0;
   for (int t = 0; t < m; ++t) {
     const int q = Mode != Lanes::all ? blk.lane_pair[t] : t;
     const std::int64_t k = k0 + q;
@@ -592,7 +594,7 @@ struct RunningSums {
 // give a pair out of range (history and dashpot coefficient zeroed; `skip` zeroes its output).
 template <unsigned F, class Skip>
 void check_close_pairs(const LawConstants& c, const PairState* state, std::int64_t n, PairList& list,
-                       ClosePairs& close, bool portable_range_test, PairBlock& blk, Skip&& skip) {
+                       ClosePairs& close, bool portable_forms, PairBlock& blk, Skip&& skip) {
   double r_min = std::numeric_limits<double>::infinity();
   close.reference.resize(static_cast<std::size_t>(3 * n));
   for (std::int64_t a = 0; a < n; ++a) {
@@ -605,7 +607,7 @@ void check_close_pairs(const LawConstants& c, const PairState* state, std::int64
   close.pairs.clear();
   const RangeTest test{state, list.i.data(), list.j.data(), list.shift_x.data(), list.shift_y.data(),
                        c.cutoff_gap_m + close.margin_m};
-  const bool avx2 = use_avx2(portable_range_test);
+  const bool avx2 = use_avx2(portable_forms);
   const std::int64_t np = static_cast<std::int64_t>(list.size());
   for (std::int64_t k0 = 0; k0 < np; k0 += kBlock) {
     const int len = static_cast<int>(std::min<std::int64_t>(kBlock, np - k0));
@@ -656,10 +658,10 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
   double max_ov = 0.0;
   std::int64_t contacts = 0;
   if (threads == 1) {
-    const double moved_sq = pack_state(in, packed, 0, n, reference, in.portable_range_test);
+    const double moved_sq = pack_state(in, packed, 0, n, reference, in.portable_forms);
     PairBlock blk;
     if (Filter && !close_pairs_hold(close, list, n, moved_sq)) {
-      check_close_pairs<F>(c, st, n, list, close, in.portable_range_test, blk, [](std::int64_t) {});
+      check_close_pairs<F>(c, st, n, list, close, in.portable_forms, blk, [](std::int64_t) {});
       close.per_pair_zeroed = false;
     }
     // Summed per particle as the pairs go by (PairResults). The totals of the current i stay
@@ -671,15 +673,15 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
     const std::int32_t* pi = list.i.data();
     const std::int32_t* pj = list.j.data();
     RunningSums run;
-    const bool avx2 = use_avx2(in.portable_range_test);
+    const bool avx2 = use_avx2(in.portable_forms);
     for (std::int64_t block = 0; block < blocks(); ++block) {
       if (avx2) {
         run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block),
-                            in.portable_range_test, max_ov, contacts, [](std::int64_t, int) {});
+                            in.portable_forms, max_ov, contacts, [](std::int64_t, int) {});
         add_to_sums_avx2(blk, pi, pj, first_pair(block), block_length(block), sums, run);
         continue;
       }
-      run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
+      run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_forms, max_ov, contacts, [&](std::int64_t k, int t) {
         const std::int32_t a = pi[k], b = pj[k];
         if (a != run.i) {
           if (run.i >= 0) sums[run.i] = run.sums;
@@ -707,19 +709,19 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
       // Each thread packs its share of the particles (serial, the other thread waited a
       // twelfth of a step at N = 8192), then all blocks need all of them.
       const auto [lo, hi] = thread_share(n, omp_get_thread_num(), omp_get_num_threads());
-      moved[static_cast<std::size_t>(omp_get_thread_num())] = pack_state(in, packed, lo, hi, reference, in.portable_range_test);
+      moved[static_cast<std::size_t>(omp_get_thread_num())] = pack_state(in, packed, lo, hi, reference, in.portable_forms);
 #pragma omp barrier
       PairBlock blk;
       if constexpr (Filter) {
 #pragma omp single
         if (!close.per_pair_zeroed || !close_pairs_hold(close, list, n, *std::max_element(moved.begin(), moved.end()))) {
-          check_close_pairs<F>(c, st, n, list, close, in.portable_range_test, blk, zero);
+          check_close_pairs<F>(c, st, n, list, close, in.portable_forms, blk, zero);
           close.per_pair_zeroed = true;
         }
       }
 #pragma omp for schedule(static)
       for (std::int64_t block = 0; block < blocks(); ++block) {
-        run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_range_test, max_ov, contacts, [&](std::int64_t k, int t) {
+        run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_forms, max_ov, contacts, [&](std::int64_t k, int t) {
           out[k].force = Vec3(blk.fx[t], blk.fy[t], blk.fz[t]);
           out[k].n_cross_fs = Vec3(blk.tx[t], blk.ty[t], blk.tz[t]);
           out[k].rolling = blk.roll[t];

@@ -116,7 +116,7 @@ TEST(PairKernel, RangeTestFirstChangesNoBit) {
       in.velocity = tested.p.velocity.data();
       in.angular_velocity = tested.p.angular_velocity.data();
       in.range_test_first = true;
-      in.portable_range_test = portable;
+      in.portable_forms = portable;
       pair_kernel(flags)(laws, in, tested.list, r1, s1, threads);
       const double cutoff = (flags & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
       for (std::size_t k = 0; k < direct.list.size(); ++k) {
