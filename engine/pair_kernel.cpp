@@ -361,6 +361,17 @@ constexpr std::array<Compaction, 16> kCompaction = compaction_table();
   return _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(v), halves));
 }
 
+// The 4×4 transpose, out[c] = (r[0][c], r[1][c], r[2][c], r[3][c]): rows of a block's pairs
+// to its columns and back. Inlined, an output the caller leaves unused costs nothing.
+[[gnu::target("avx2"), gnu::always_inline]] inline void transpose4(const __m256d (&r)[4], __m256d (&out)[4]) {
+  const __m256d lo01 = _mm256_unpacklo_pd(r[0], r[1]), hi01 = _mm256_unpackhi_pd(r[0], r[1]);
+  const __m256d lo23 = _mm256_unpacklo_pd(r[2], r[3]), hi23 = _mm256_unpackhi_pd(r[2], r[3]);
+  out[0] = _mm256_permute2f128_pd(lo01, lo23, 0x20);
+  out[1] = _mm256_permute2f128_pd(hi01, hi23, 0x20);
+  out[2] = _mm256_permute2f128_pd(lo01, lo23, 0x31);
+  out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
+}
+
 // A group of four stores whole vectors at lane m (m ≤ t, so lanes m .. m + 3 < len ≤ kBlock):
 // the lanes past the kept ones are overwritten by the next group or never read.
 int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
@@ -373,12 +384,12 @@ int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
       const __m256d a = _mm256_load_pd(&state[pi[k + q]].x), b = _mm256_load_pd(&state[pj[k + q]].x);
       e[q] = _mm256_blend_pd(_mm256_sub_pd(a, b), _mm256_add_pd(a, b), 0b1000);
     }
-    const __m256d lo01 = _mm256_unpacklo_pd(e[0], e[1]), hi01 = _mm256_unpackhi_pd(e[0], e[1]);
-    const __m256d lo23 = _mm256_unpacklo_pd(e[2], e[3]), hi23 = _mm256_unpackhi_pd(e[2], e[3]);
-    const __m256d rx = _mm256_add_pd(_mm256_permute2f128_pd(lo01, lo23, 0x20), _mm256_loadu_pd(shx + k));
-    const __m256d ry = _mm256_add_pd(_mm256_permute2f128_pd(hi01, hi23, 0x20), _mm256_loadu_pd(shy + k));
-    const __m256d rz = _mm256_permute2f128_pd(lo01, lo23, 0x31);
-    const __m256d range = _mm256_add_pd(_mm256_permute2f128_pd(hi01, hi23, 0x31), cutoff);
+    __m256d col[4];
+    transpose4(e, col);
+    const __m256d rx = _mm256_add_pd(col[0], _mm256_loadu_pd(shx + k));
+    const __m256d ry = _mm256_add_pd(col[1], _mm256_loadu_pd(shy + k));
+    const __m256d rz = col[2];
+    const __m256d range = _mm256_add_pd(col[3], cutoff);
     const __m256d dist2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)),
                                         _mm256_mul_pd(rz, rz));
     const int kept = _mm256_movemask_pd(_mm256_cmp_pd(dist2, _mm256_mul_pd(range, range), _CMP_LE_OQ));
@@ -392,16 +403,6 @@ int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
     m += to.count;
   }
   return one_at_a_time(blk, k0, m, t, len);
-}
-
-// Lanes 0, 1, 2 of four rows stored as three columns (32-byte aligned).
-[[gnu::target("avx2"), gnu::always_inline]] inline void store_columns(const __m256d (&r)[4], double* x, double* y,
-                                                                     double* z) {
-  const __m256d lo01 = _mm256_unpacklo_pd(r[0], r[1]), hi01 = _mm256_unpackhi_pd(r[0], r[1]);
-  const __m256d lo23 = _mm256_unpacklo_pd(r[2], r[3]), hi23 = _mm256_unpackhi_pd(r[2], r[3]);
-  _mm256_store_pd(x, _mm256_permute2f128_pd(lo01, lo23, 0x20));
-  _mm256_store_pd(y, _mm256_permute2f128_pd(hi01, hi23, 0x20));
-  _mm256_store_pd(z, _mm256_permute2f128_pd(lo01, lo23, 0x31));
 }
 
 // run_block's gather, four lanes at a time (AVX2): r = x_a − x_b + shift, the radii,
@@ -429,18 +430,20 @@ int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
       v[q] = _mm256_sub_pd(_mm256_load_pd(&A.vx), _mm256_load_pd(&B.vx));
       s[q] = _mm256_add_pd(_mm256_load_pd(&A.rwx), _mm256_load_pd(&B.rwx));
     }
-    const __m256d lo01 = _mm256_unpacklo_pd(d[0], d[1]), hi01 = _mm256_unpackhi_pd(d[0], d[1]);
-    const __m256d lo23 = _mm256_unpacklo_pd(d[2], d[3]), hi23 = _mm256_unpackhi_pd(d[2], d[3]);
     const __m256d sx4 = listed ? _mm256_set_pd(shx[k[3]], shx[k[2]], shx[k[1]], shx[k[0]]) : _mm256_loadu_pd(shx + k[0]);
     const __m256d sy4 = listed ? _mm256_set_pd(shy[k[3]], shy[k[2]], shy[k[1]], shy[k[0]]) : _mm256_loadu_pd(shy + k[0]);
-    _mm256_store_pd(blk.rx + t, _mm256_add_pd(_mm256_permute2f128_pd(lo01, lo23, 0x20), sx4));
-    _mm256_store_pd(blk.ry + t, _mm256_add_pd(_mm256_permute2f128_pd(hi01, hi23, 0x20), sy4));
-    _mm256_store_pd(blk.rz + t, _mm256_permute2f128_pd(lo01, lo23, 0x31));
-    _mm256_store_pd(blk.ra + t, _mm256_permute2f128_pd(hi01, hi23, 0x31));
-    const __m256d rb01 = _mm256_unpackhi_pd(b[0], b[1]), rb23 = _mm256_unpackhi_pd(b[2], b[3]);
-    _mm256_store_pd(blk.rb + t, _mm256_permute2f128_pd(rb01, rb23, 0x31));
-    store_columns(v, blk.vx + t, blk.vy + t, blk.vz + t);
-    store_columns(s, blk.sx + t, blk.sy + t, blk.sz + t);
+    __m256d col[4];
+    transpose4(d, col);
+    _mm256_store_pd(blk.rx + t, _mm256_add_pd(col[0], sx4));
+    _mm256_store_pd(blk.ry + t, _mm256_add_pd(col[1], sy4));
+    _mm256_store_pd(blk.rz + t, col[2]);
+    _mm256_store_pd(blk.ra + t, col[3]);
+    transpose4(b, col);
+    _mm256_store_pd(blk.rb + t, col[3]);
+    transpose4(v, col);
+    _mm256_store_pd(blk.vx + t, col[0]), _mm256_store_pd(blk.vy + t, col[1]), _mm256_store_pd(blk.vz + t, col[2]);
+    transpose4(s, col);
+    _mm256_store_pd(blk.sx + t, col[0]), _mm256_store_pd(blk.sy + t, col[1]), _mm256_store_pd(blk.sz + t, col[2]);
   }
   return t;
 }
@@ -526,17 +529,6 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
   }
 }
 
-// Four columns a, b, c, d (lane t of each) as four rows (a_t, b_t, c_t, d_t).
-[[gnu::target("avx2"), gnu::always_inline]] inline void rows(__m256d a, __m256d b, __m256d c, __m256d d,
-                                                             __m256d (&out)[4]) {
-  const __m256d ab0 = _mm256_unpacklo_pd(a, b), ab1 = _mm256_unpackhi_pd(a, b);
-  const __m256d cd0 = _mm256_unpacklo_pd(c, d), cd1 = _mm256_unpackhi_pd(c, d);
-  out[0] = _mm256_permute2f128_pd(ab0, cd0, 0x20);
-  out[1] = _mm256_permute2f128_pd(ab1, cd1, 0x20);
-  out[2] = _mm256_permute2f128_pd(ab0, cd0, 0x31);
-  out[3] = _mm256_permute2f128_pd(ab1, cd1, 0x31);
-}
-
 // One thread's running totals of the current particle i (pair_kernel_run).
 struct RunningSums {
   std::int32_t i = -1;
@@ -561,8 +553,8 @@ struct RunningSums {
       const __m256d fz = _mm256_load_pd(blk.fz + t0), tx = _mm256_load_pd(blk.tx + t0);
       const __m256d ty = _mm256_load_pd(blk.ty + t0), tz = _mm256_load_pd(blk.tz + t0);
       const __m256d roll = _mm256_load_pd(blk.roll + t0), zero = _mm256_setzero_pd();
-      rows(fx, fy, fz, tx, lo);
-      rows(ty, tz, roll, zero, hi);
+      transpose4({fx, fy, fz, tx}, lo);
+      transpose4({ty, tz, roll, zero}, hi);
     }
     const int lanes = std::min(4, m - t0);
     for (int q = 0; q < lanes; ++q) {
