@@ -695,18 +695,22 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
     results.per_pair.resize(list.size());
     PairOut* out = results.per_pair.data();
     const auto zero = [out](std::int64_t k) { out[k] = PairOut{Vec3::Zero(), Vec3::Zero(), 0.0}; };
-    std::vector<double> moved(static_cast<std::size_t>(threads), 0.0);
+    // Each thread's displacement bound, in the calling thread's scratch (no allocation after
+    // the first step; the region's threads see it through `moved`, not as their own).
+    thread_local std::vector<double> moved_scratch;
+    moved_scratch.assign(static_cast<std::size_t>(threads), 0.0);
+    double* const moved = moved_scratch.data();
 #pragma omp parallel num_threads(threads) reduction(max : max_ov) reduction(+ : contacts)
     {
       // Each thread packs its share of the particles (serial, the other thread waited a
       // twelfth of a step at N = 8192), then all blocks need all of them.
       const auto [lo, hi] = thread_share(n, omp_get_thread_num(), omp_get_num_threads());
-      moved[static_cast<std::size_t>(omp_get_thread_num())] = pack_state(in, packed, lo, hi, reference, in.portable_forms);
+      moved[omp_get_thread_num()] = pack_state(in, packed, lo, hi, reference, in.portable_forms);
 #pragma omp barrier
       PairBlock blk;
       if constexpr (Filter) {
 #pragma omp single
-        if (!close.per_pair_zeroed || !close_pairs_hold(close, list, n, *std::max_element(moved.begin(), moved.end()))) {
+        if (!close.per_pair_zeroed || !close_pairs_hold(close, list, n, *std::max_element(moved, moved + threads))) {
           check_close_pairs<F>(c, st, n, list, close, in.portable_forms, blk, zero);
           close.per_pair_zeroed = true;
         }
