@@ -153,9 +153,9 @@ template <bool Scatter>
     double clamp_sq, const std::int32_t (&b)[4], const std::uint8_t (&code)[4], Wide4& f, Slot* sums) {
   Wide4 r[4];
   for (int k = 0; k < 4; ++k) r[k] = (xa - load<Wide4>(in.x[b[k]])) + load<Wide4>(in.shift[code[k]]);
-  Wide4 rx, ry, rz;
-  transpose(r, rx, ry, rz);
-  const Wide4 d2 = (rx * rx + ry * ry) + rz * rz;
+  Wide4 col[4];
+  transpose4(r, col);
+  const Wide4 d2 = (col[0] * col[0] + col[1] * col[1]) + col[2] * col[2];
   Wide4 m = form.over(d2, one_where(d2 <= cutoff_sq));
   const Mask4 close = d2 < clamp_sq;
   if (any(close)) [[unlikely]]

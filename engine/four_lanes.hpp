@@ -16,6 +16,7 @@ namespace packsim {
 using Wide4 = double __attribute__((vector_size(32)));
 // GCC warns that a Wide4 argument or result would be passed differently with AVX than without:
 // every function that takes one is inlined into a kernel built for AVX2, so no call passes one.
+// (The pragma holds in the files that include this one: far_kernel.cpp, pair_kernel.cpp.)
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 using Lane2 = double __attribute__((vector_size(16)));
@@ -40,13 +41,16 @@ struct alignas(32) Slot {
   double c[4];
 };
 
-// Four Wide4 rows (x, y, z, ·) as their columns x, y, z.
-inline void transpose(const Wide4 (&r)[4], Wide4& x, Wide4& y, Wide4& z) {
-  const Wide4 xz01 = __builtin_shuffle(r[0], r[1], Mask4{0, 4, 2, 6}), y01 = __builtin_shuffle(r[0], r[1], Mask4{1, 5, 3, 7});
-  const Wide4 xz23 = __builtin_shuffle(r[2], r[3], Mask4{0, 4, 2, 6}), y23 = __builtin_shuffle(r[2], r[3], Mask4{1, 5, 3, 7});
-  x = __builtin_shuffle(xz01, xz23, Mask4{0, 1, 4, 5});
-  z = __builtin_shuffle(xz01, xz23, Mask4{2, 3, 6, 7});
-  y = __builtin_shuffle(y01, y23, Mask4{0, 1, 4, 5});
+// The 4×4 transpose, out[c] = (r[0][c], r[1][c], r[2][c], r[3][c]): four rows (x, y, z, w)
+// as their columns, or columns back to rows. (An __m256d is a Wide4: the pair kernel's
+// intrinsics pass theirs.) Inlined, an output the caller leaves unused costs nothing.
+inline void transpose4(const Wide4 (&r)[4], Wide4 (&out)[4]) {
+  const Wide4 xz01 = __builtin_shuffle(r[0], r[1], Mask4{0, 4, 2, 6}), yw01 = __builtin_shuffle(r[0], r[1], Mask4{1, 5, 3, 7});
+  const Wide4 xz23 = __builtin_shuffle(r[2], r[3], Mask4{0, 4, 2, 6}), yw23 = __builtin_shuffle(r[2], r[3], Mask4{1, 5, 3, 7});
+  out[0] = __builtin_shuffle(xz01, xz23, Mask4{0, 1, 4, 5});
+  out[1] = __builtin_shuffle(yw01, yw23, Mask4{0, 1, 4, 5});
+  out[2] = __builtin_shuffle(xz01, xz23, Mask4{2, 3, 6, 7});
+  out[3] = __builtin_shuffle(yw01, yw23, Mask4{2, 3, 6, 7});
 }
 
 // Whether any lane of `m` is true: one test of the lanes' sign bits (vmovmskpd). For the

@@ -27,6 +27,7 @@
 #include <immintrin.h>
 #include <omp.h>
 
+#include "four_lanes.hpp"
 #include "interactions.hpp"
 #include "thread_share.hpp"
 
@@ -359,17 +360,6 @@ constexpr std::array<Compaction, 16> kCompaction = compaction_table();
 // The lanes of v in the order `halves` gives (Compaction::halves).
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256d compact(__m256d v, __m256i halves) {
   return _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(v), halves));
-}
-
-// The 4×4 transpose, out[c] = (r[0][c], r[1][c], r[2][c], r[3][c]): rows of a block's pairs
-// to its columns and back. Inlined, an output the caller leaves unused costs nothing.
-[[gnu::target("avx2"), gnu::always_inline]] inline void transpose4(const __m256d (&r)[4], __m256d (&out)[4]) {
-  const __m256d lo01 = _mm256_unpacklo_pd(r[0], r[1]), hi01 = _mm256_unpackhi_pd(r[0], r[1]);
-  const __m256d lo23 = _mm256_unpacklo_pd(r[2], r[3]), hi23 = _mm256_unpackhi_pd(r[2], r[3]);
-  out[0] = _mm256_permute2f128_pd(lo01, lo23, 0x20);
-  out[1] = _mm256_permute2f128_pd(hi01, hi23, 0x20);
-  out[2] = _mm256_permute2f128_pd(lo01, lo23, 0x31);
-  out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
 }
 
 // A group of four stores whole vectors at lane m (m ≤ t, so lanes m .. m + 3 < len ≤ kBlock):
