@@ -129,8 +129,9 @@ struct ForceInputs {
   const Vec3* angular_velocity;  // ω* likewise
   Vec3 gravity;                  // g vector (zero when gravity is off)
   double dt_history;             // dt for the ξ_s increment (0: evaluate without advancing)
-  // Cost hint, no effect on the results: the pair kernel first drops the listed pairs beyond
-  // the force range (worth it when many are: the cut-off gap smaller than the list's skin).
+  // Cost hint, no effect on the results: the pair kernel evaluates only the close pairs
+  // (ClosePairs), leaving out the listed pairs beyond the force range (worth it when many are:
+  // the cut-off gap smaller than the list's skin).
   bool range_test_first = false;
   // For the tests: the pair kernel's scalar forms even where the processor has AVX2 (the
   // packing, the close pairs' range test, the gather, one thread's sums; both give the same
