@@ -3,15 +3,19 @@
 # and the 1 µm scene with it, N = 1024 and 8192, 1 and 2 threads, plus LIGGGHTS on the coarse
 # scene in the same run and the wall-time ratios. Definitions: bench/README.md.
 #
-#   bench/run_bench.sh [--quick] [-b PACKSIM] [-o OUTDIR] [-p PACKING.h5] [-c CPU]
+#   bench/run_bench.sh [--quick] [-b PACKSIM] [-o OUTDIR] [-p PACKING.h5] [-f FINE.h5] [-c CPU]
 #
-# --quick    CI mode (< 3 min): N = 1024 only, fewer steps, a partially settled state
-#            (t = 0.2 s) instead of the settled bed, a 2e4-step LIGGGHTS run (free fall only:
-#            a smoke test of the comparison, not the target measurement).
-# -b PACKSIM the binary (default: build-engine/engine/packsim under the repository root)
+# --quick    a smoke test (< 3 min): N = 1024 only, fewer steps, partially settled states
+#            (1000 µm: t = 0.2 s; 1 µm: t = 1 ms) instead of the settled beds, a 2e4-step
+#            LIGGGHTS run (free fall only): not the target measurement.
+# -b PACKSIM the binary (default: build/engine/packsim under the repository root, the build of
+#            ./run.sh build, else build-engine/engine/packsim, engine/README.md's)
 # -o OUTDIR  where packings and logs go (default results/bench/packsim, ignored by git)
 # -p FILE    use this packing as the representative state instead of making one (skips the
 #            whole settling run, so no settling ratio is printed)
+# -f FILE    the 1 µm scene's own settled bed (N = 1024, d = 1 µm) for the "own bed" rows;
+#            default OUTDIR/fine_1um.h5, made once by a settling run in the recommended 1 µm
+#            settings (implicit dashpot, factor 0.05; ~20-40 min on 2 threads) and reused
 # -c CPU     run every one-thread command (packsim and LIGGGHTS) on this CPU (taskset): on a
 #            machine whose CPUs differ in speed (seen: one of two vCPUs 40 % slower, for hours)
 #            the ratios then compare like with like. Two-thread runs stay unpinned.
@@ -20,10 +24,12 @@ set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/.." && pwd)
-packsim="$repo/build-engine/engine/packsim"
+packsim="$repo/build/engine/packsim"
+[[ -x $packsim ]] || packsim="$repo/build-engine/engine/packsim"
 out="$repo/results/bench/packsim"
 quick=0
 packing=""
+fine=""
 pin=()
 while (( $# )); do
   case $1 in
@@ -31,8 +37,9 @@ while (( $# )); do
     -b) packsim=$2; shift ;;
     -o) out=$2; shift ;;
     -p) packing=$2; shift ;;
+    -f) fine=$2; shift ;;
     -c) pin=(taskset -c "$2"); shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     *) echo "run_bench.sh: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -70,22 +77,55 @@ if [[ -z $packing ]]; then
   say "$line"
 fi
 
+# ---- 1b. the 1 µm scene's own settled bed --------------------------------------------------------
+# The explicit scheme cannot settle it (~1e9 steps of 5.5e-12 s); the implicit dashpot in the
+# recommended 1 µm settings (studies/table2_recommended.yaml) does, in ~1e7 steps. Not timed:
+# only the state is used, timed below in the explicit scheme like every other entry.
+fine_settings=(--set particles.diameter_m=1e-6 --set integrator.scheme=implicit_dashpot
+               --set integrator.dashpot_solver=conjugate_gradient --set time_step.safety_factor=0.05)
+if [[ -z $fine ]]; then
+  if (( quick )); then
+    fine="$out/fine_1um_partial.h5"
+    say "run_bench: partially settled 1 um state (t = 1 ms, implicit dashpot, factor 0.2) -> $fine"
+    line=$("$packsim" run "$scene" "${fine_settings[@]}" --set time_step.safety_factor=0.2 --set end.max_time_s=1e-3 \
+             --threads 2 --quiet -o "$fine")
+    say "$line"
+  else
+    fine="$out/fine_1um.h5"
+    if [[ -f $fine ]]; then
+      say "run_bench: the 1 um scene's settled bed: reusing $fine"
+    else
+      # An interrupted run left its checkpoint (packsim writes one every 5 min): go on from it.
+      resume=(); [[ -f $fine.ckpt ]] && resume=(--resume)
+      say "run_bench: the 1 um scene's settled bed (implicit dashpot, factor 0.05, 2 threads; not timed) -> $fine ${resume[*]}"
+      line=$("$packsim" run "$scene" "${fine_settings[@]}" --threads 2 --quiet -o "$fine" "${resume[@]}")
+      say "$line"
+    fi
+  fi
+fi
+
 # ---- 2. the table -------------------------------------------------------------------------------
-# Steps per configuration: about 1e7 particle-steps coarse, 2e6 fine (full); a fifth (quick).
+# Steps per configuration: about 1e7 particle-steps coarse and on the 1 µm scene's own bed,
+# 2e6 on the scaled bed (full); a fifth (quick).
 if (( quick )); then sizes=(1024); coarse_ps=2000000; fine_ps=400000
 else sizes=(1024 8192); coarse_ps=10000000; fine_ps=2000000; fi
-declare -A ns
-for d in 1000 1; do
+# Entries: 1000 = the coarse scene on its settled bed; 1 = the 1 µm scene on that bed scaled
+# to 1 µm (porosity 0.38: ~4x the far pairs of its own bed, the worst case); 1own = the 1 µm
+# scene on its own settled bed (step 1b). far[...] = listed far pairs per particle.
+declare -A ns far
+for d in 1000 1 1own; do
   for n in "${sizes[@]}"; do
     for t in 1 2; do
-      if [[ $d == 1000 ]]; then extra=("${novdw[@]}"); ps=$coarse_ps
-      else extra=(--set particles.diameter_m=1e-6); ps=$fine_ps; fi
+      if [[ $d == 1000 ]]; then extra=("${novdw[@]}"); ps=$coarse_ps; from=$packing
+      elif [[ $d == 1 ]]; then extra=(--set particles.diameter_m=1e-6); ps=$fine_ps; from=$packing
+      else extra=(--set particles.diameter_m=1e-6); ps=$coarse_ps; from=$fine; fi  # (about the coarse cost: as many steps)
       steps=$(( ps / n ))
       one=(); (( t == 1 )) && one=("${pin[@]}")
       res=$("${one[@]}" "$packsim" bench "$scene" "${extra[@]}" --set particles.count=$n --threads $t \
-              --from "$packing" --tile $(( n / 1024 )) --steps $steps)
+              --from "$from" --tile $(( n / 1024 )) --steps $steps)
       say "$res"
       ns[$d,$n,$t]=$(kv bench_ns_per_particle_step "$res")
+      far[$d,$n]=$(sed -n 's/.* \([0-9.]*\) far).*/\1/p' <<< "$res" | tail -n 1)
     done
   done
 done
@@ -143,24 +183,29 @@ settle_mean=$( (( ${#settle_around[@]} == 2 )) && awk -v a="${settle_around[0]}"
 # ---- report ---------------------------------------------------------------------------------------
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0) print "n/a"; else printf "%.3f", a / b }'; }
 {
-  echo "| scene | N | ns/particle-step, 1 thread | ns/particle-step, 2 threads |"
-  echo "|---|---|---|---|"
-  for d in 1000 1; do
+  echo "| scene | state | N | far pairs listed per particle | ns/particle-step, 1 thread | ns/particle-step, 2 threads |"
+  echo "|---|---|---|---|---|---|"
+  for d in 1000 1own 1; do
     for n in "${sizes[@]}"; do
-      label=$([[ $d == 1000 ]] && echo "1000 µm, no vdW" || echo "1 µm, vdW")
-      echo "| $label | $n | ${ns[$d,$n,1]} | ${ns[$d,$n,2]} |"
+      case $d in
+        1000) label="1000 µm, no vdW | its settled bed" ;;
+        1own) label="1 µm, vdW | its own settled bed" ;;
+        1) label="1 µm, vdW | the 1000 µm bed scaled (worst case)" ;;
+      esac
+      echo "| $label | $n | ${far[$d,$n]} | ${ns[$d,$n,1]} | ${ns[$d,$n,2]} |"
     done
   done
   for k in "${far_intervals[@]}"; do
     for n in "${sizes[@]}"; do
-      echo "| 1 µm, vdW, far pairs every $k steps (changes the physics) | $n | ${ns[far$k,$n,1]} | – |"
+      echo "| 1 µm, vdW, far pairs every $k steps (changes the physics) | the 1000 µm bed scaled | $n | | ${ns[far$k,$n,1]} | – |"
     done
   done
   echo
   for n in "${sizes[@]}"; do
-    echo "1 µm / 1000 µm cost per particle-step, N = $n: 1 thread $(ratio "${ns[1,$n,1]}" "${ns[1000,$n,1]}"), 2 threads $(ratio "${ns[1,$n,2]}" "${ns[1000,$n,2]}") (target <= 2)"
+    echo "1 µm / 1000 µm cost per particle-step, N = $n, each scene on its own settled bed: 1 thread $(ratio "${ns[1own,$n,1]}" "${ns[1000,$n,1]}"), 2 threads $(ratio "${ns[1own,$n,2]}" "${ns[1000,$n,2]}") (target <= 2)"
+    echo "  the 1 µm scene on the 1000 µm bed scaled (worst case): 1 thread $(ratio "${ns[1,$n,1]}" "${ns[1000,$n,1]}"), 2 threads $(ratio "${ns[1,$n,2]}" "${ns[1000,$n,2]}")"
     for k in "${far_intervals[@]}"; do
-      echo "  with the far pairs every $k steps: 1 thread $(ratio "${ns[far$k,$n,1]}" "${ns[1000,$n,1]}")"
+      echo "  the same with the far pairs every $k steps: 1 thread $(ratio "${ns[far$k,$n,1]}" "${ns[1000,$n,1]}")"
     done
   done
   echo
@@ -174,11 +219,15 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0)
       echo "LIGGGHTS to packsim's rest criterion: not at rest within $rest_windows windows (no ratio)"
     fi
   fi
-  if (( quick )); then echo "(--quick: N = 1024 only, partially settled state, LIGGGHTS in free fall only)"; fi
+  if (( quick )); then echo "(--quick: N = 1024 only, partially settled states (neither bed is settled), LIGGGHTS in free fall only)"; fi
 } | tee "$out/table.md"
 printf 'bench_quick=%d' "$quick"
-for d in 1000 1; do for n in "${sizes[@]}"; do for t in 1 2; do
-  printf ' ns_%sum_N%s_t%s=%s' "$d" "$n" "$t" "${ns[$d,$n,$t]}"; done; done; done
+for d in 1000 1 1own; do for n in "${sizes[@]}"; do for t in 1 2; do
+  key=$([[ $d == 1own ]] && echo 1um_own || echo "${d}um")
+  printf ' ns_%s_N%s_t%s=%s' "$key" "$n" "$t" "${ns[$d,$n,$t]}"; done; done; done
+for n in "${sizes[@]}"; do
+  printf ' ratio_1um_own_N%s_t1=%s ratio_1um_scaled_N%s_t1=%s' "$n" "$(ratio "${ns[1own,$n,1]}" "${ns[1000,$n,1]}")" \
+    "$n" "$(ratio "${ns[1,$n,1]}" "${ns[1000,$n,1]}")"; done
 for k in "${far_intervals[@]}"; do for n in "${sizes[@]}"; do
   printf ' ns_1um_far%s_N%s_t1=%s' "$k" "$n" "${ns[far$k,$n,1]}"; done; done
 printf ' liggghts_loop_s=%s packsim_same_steps_s=%s ratio_same_steps=%s' "${lg_loop:-}" "$same_wall" "$(ratio "$same_wall" "$lg_loop")"

@@ -1,8 +1,9 @@
 // The starting state of `packsim bench --from PACKING.h5 [--tile K]` (bench/README.md).
 //
 // A benchmark needs a representative state of the scene being timed, which for the fine
-// scenes cannot be produced by settling them (SPEC §5: 1e-10 s steps). So the particles of
-// a packing file are adapted to the scene:
+// scenes the paper's explicit scheme cannot produce by settling them (SPEC §5: 1e-10 s
+// steps; the implicit dashpot can, bench/README.md). So the particles of a packing file
+// are adapted to the scene:
 // - scaled: if the packing's mean diameter differs from the scene's, positions are scaled
 //   by d_scene / d_packing about the origin (the floor stays at z = 0, the periodic box of
 //   width_diameters × d is the same in diameters), radii likewise, and the particles start
