@@ -181,6 +181,7 @@ fi
 settle_mean=$( (( ${#settle_around[@]} == 2 )) && awk -v a="${settle_around[0]}" -v b="${settle_around[1]}" 'BEGIN { printf "%.3f", (a + b) / 2 }' || true)
 
 # ---- report ---------------------------------------------------------------------------------------
+bed_word=$( (( quick )) && echo "partially settled" || echo settled)
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0) print "n/a"; else printf "%.3f", a / b }'; }
 {
   echo "| scene | state | N | far pairs listed per particle | ns/particle-step, 1 thread | ns/particle-step, 2 threads |"
@@ -188,8 +189,8 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0)
   for d in 1000 1own 1; do
     for n in "${sizes[@]}"; do
       case $d in
-        1000) label="1000 µm, no vdW | its settled bed" ;;
-        1own) label="1 µm, vdW | its own settled bed" ;;
+        1000) label="1000 µm, no vdW | its $bed_word bed" ;;
+        1own) label="1 µm, vdW | its own $bed_word bed" ;;
         1) label="1 µm, vdW | the 1000 µm bed scaled (worst case)" ;;
       esac
       echo "| $label | $n | ${far[$d,$n]} | ${ns[$d,$n,1]} | ${ns[$d,$n,2]} |"
@@ -202,7 +203,7 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0)
   done
   echo
   for n in "${sizes[@]}"; do
-    echo "1 µm / 1000 µm cost per particle-step, N = $n, each scene on its own settled bed: 1 thread $(ratio "${ns[1own,$n,1]}" "${ns[1000,$n,1]}"), 2 threads $(ratio "${ns[1own,$n,2]}" "${ns[1000,$n,2]}") (target <= 2)"
+    echo "1 µm / 1000 µm cost per particle-step, N = $n, each scene on its own $bed_word bed: 1 thread $(ratio "${ns[1own,$n,1]}" "${ns[1000,$n,1]}"), 2 threads $(ratio "${ns[1own,$n,2]}" "${ns[1000,$n,2]}") (target <= 2)"
     echo "  the 1 µm scene on the 1000 µm bed scaled (worst case): 1 thread $(ratio "${ns[1,$n,1]}" "${ns[1000,$n,1]}"), 2 threads $(ratio "${ns[1,$n,2]}" "${ns[1000,$n,2]}")"
     for k in "${far_intervals[@]}"; do
       echo "  the same with the far pairs every $k steps: 1 thread $(ratio "${ns[far$k,$n,1]}" "${ns[1000,$n,1]}")"
@@ -219,7 +220,7 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b == "" || b + 0 == 0)
       echo "LIGGGHTS to packsim's rest criterion: not at rest within $rest_windows windows (no ratio)"
     fi
   fi
-  if (( quick )); then echo "(--quick: N = 1024 only, partially settled states (neither bed is settled), LIGGGHTS in free fall only)"; fi
+  if (( quick )); then echo "(--quick: N = 1024 only, partially settled states, LIGGGHTS in free fall only)"; fi
 } | tee "$out/table.md"
 printf 'bench_quick=%d' "$quick"
 for d in 1000 1 1own; do for n in "${sizes[@]}"; do for t in 1 2; do
