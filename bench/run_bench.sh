@@ -15,7 +15,8 @@
 #            whole settling run, so no settling ratio is printed)
 # -f FILE    the 1 µm scene's own settled bed (N = 1024, d = 1 µm) for the "own bed" rows;
 #            default OUTDIR/fine_1um.h5, made once by a settling run in the recommended 1 µm
-#            settings (implicit dashpot, factor 0.05; ~20-40 min on 2 threads) and reused
+#            settings (implicit dashpot, factor 0.05; 26 min on one thread here) and reused
+#            (delete it to make it again, e.g. after a change to the scene)
 # -c CPU     run every one-thread command (packsim and LIGGGHTS) on this CPU (taskset): on a
 #            machine whose CPUs differ in speed (seen: one of two vCPUs 40 % slower, for hours)
 #            the ratios then compare like with like. Two-thread runs stay unpinned.
@@ -39,7 +40,7 @@ while (( $# )); do
     -p) packing=$2; shift ;;
     -f) fine=$2; shift ;;
     -c) pin=(taskset -c "$2"); shift ;;
-    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "run_bench.sh: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -98,7 +99,8 @@ if [[ -z $fine ]]; then
       # An interrupted run left its checkpoint (packsim writes one every 5 min): go on from it.
       resume=(); [[ -f $fine.ckpt ]] && resume=(--resume)
       say "run_bench: the 1 um scene's settled bed (implicit dashpot, factor 0.05, 2 threads; not timed) -> $fine ${resume[*]}"
-      line=$("$packsim" run "$scene" "${fine_settings[@]}" --threads 2 --quiet -o "$fine" "${resume[@]}")
+      # (Its progress lines go to stderr: the run takes a while.)
+      line=$("$packsim" run "$scene" "${fine_settings[@]}" --threads 2 -o "$fine" "${resume[@]}")
       say "$line"
     fi
   fi
