@@ -72,6 +72,16 @@ Particles initial_column(const Scene& s) {
     cell_of(ix, iy, iz).push_back(static_cast<std::int32_t>(p.size()));
     p.add(x, R, s.material.density_kg_m3);
   }
+  if (s.initial_random_speed_m_s > 0.0) {
+    // A stream of its own, so that the positions of a seed do not depend on this key.
+    std::mt19937_64 vrng(s.seed ^ 0x9e3779b97f4a7c15ull);
+    for (Vec3& v : p.velocity) {
+      // A uniform direction: z uniform in [−1, 1], azimuth uniform (Archimedes).
+      const double cz = 2.0 * uniform01(vrng) - 1.0, phi = 2.0 * M_PI * uniform01(vrng);
+      const double sxy = std::sqrt(std::max(0.0, 1.0 - cz * cz));
+      v = s.initial_random_speed_m_s * Vec3(sxy * std::cos(phi), sxy * std::sin(phi), cz);
+    }
+  }
   return p;
 }
 

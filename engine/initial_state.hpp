@@ -1,4 +1,4 @@
-// The initial column: random, non-overlapping spheres at rest at a given porosity.
+// The initial column: random, non-overlapping spheres, at rest or at initial.random_speed_m_s.
 #pragma once
 #include "particles.hpp"
 #include "scene.hpp"

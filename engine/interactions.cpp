@@ -32,6 +32,7 @@ Laws make_laws(const Scene& s) {
   l.tangential = PartialSlipTangential{m.sliding_friction, m.poisson_ratio};
   l.rolling = RollingFriction{m.rolling_friction};
   l.vdw = VanDerWaals{m.hamaker_j, m.min_separation_m, s.vdw_cutoff_gap_m.value_or(0.0)};
+  l.friction_load = s.friction_load;
   return l;
 }
 
@@ -52,6 +53,10 @@ inline PairForces evaluate(const Laws& laws, const HertzDashpot& hertz, const Co
                            Vec3& xi, double dt) {
   PairForces r;
   r.overlap_m = g.overlap_m;
+  double vdw_mag = 0.0;
+  if constexpr ((F & kVanDerWaals) != 0u)
+    vdw_mag = Floor ? laws.vdw.floor(g.radius_i_m, g.gap_m)
+                    : laws.vdw.pair(g.radius_i_m, g.radius_j_m, g.gap_m);
   if (g.overlap_m > 0.0) {
     r.contact = true;
     if constexpr ((F & kNormal) != 0u) {
@@ -66,22 +71,18 @@ inline PairForces evaluate(const Laws& laws, const HertzDashpot& hertz, const Co
         double total = n.elastic_n + n.damping_n / (1.0 + lambda);
         if constexpr ((F & kClipTension) != 0u) total = std::max(total, 0.0);
         r.normal = n.elastic_n * g.normal;
-        r.normal_abs = std::abs(total);
+        r.normal_abs = friction_load(laws.friction_load, total, n.elastic_n, vdw_mag);
         r.dashpot_coefficient = c;
       } else {
         r.normal = n.total_n * g.normal;
-        r.normal_abs = std::abs(n.total_n);
+        r.normal_abs = friction_load(laws.friction_load, n.total_n, n.elastic_n, vdw_mag);
       }
       if constexpr ((F & kTangential) != 0u) r.tangential = laws.tangential.force(g, r.normal_abs, dt, xi);
     }
   } else {
     xi.setZero();  // separated: the history is erased
   }
-  if constexpr ((F & kVanDerWaals) != 0u) {
-    const double mag = Floor ? laws.vdw.floor(g.radius_i_m, g.gap_m)
-                             : laws.vdw.pair(g.radius_i_m, g.radius_j_m, g.gap_m);
-    r.vdw = -mag * g.normal;
-  }
+  if constexpr ((F & kVanDerWaals) != 0u) r.vdw = -vdw_mag * g.normal;
   return r;
 }
 

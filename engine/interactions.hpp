@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>  // cross products
 
 #include "forces/contact_geometry.hpp"
+#include "forces/friction_load.hpp"
 #include "forces/hertz_normal.hpp"
 #include "forces/rolling_friction.hpp"
 #include "forces/tangential_partial_slip.hpp"
@@ -45,6 +46,7 @@ struct Laws {
   PartialSlipTangential tangential;
   RollingFriction rolling;
   VanDerWaals vdw;
+  FrictionLoad friction_load = FrictionLoad::eq5;  // the |F_n| of Eqs. 6–7
 };
 Laws make_laws(const Scene& scene);
 

@@ -64,6 +64,7 @@ struct LawConstants {
   double dt_s;                // the ξ_s increment's dt (and the implicit dashpot's)
   VanDerWaals vdw;
   double cutoff_gap_m;        // van der Waals cut-off, 0 without van der Waals
+  FrictionLoad friction_load; // the |F_n| of Eqs. 6–7 (forces/friction_load.hpp)
 };
 
 // The contacts and the largest overlap fraction of a block, over its first `valid` lanes.
@@ -110,6 +111,11 @@ template <unsigned F>
     const double tvy = (vy - vn * ny) - (sz * nx - sx * nz);
     const double tvz = (vz - vn * nz) - (sx * ny - sy * nx);
 
+    // Eq. 8: in contact |F_v| at h_min (along n̂), apart |F_v|/|r| (times r): one evaluation,
+    // its divisor chosen per lane (each lane's result is the one its case reads).
+    double v = 0.0;
+    if constexpr (kVdw) v = c.vdw.pair_over(ra, rb, dist - rsum, touch ? 1.0 : dist);
+
     // Eq. 5 (HertzDashpot::force), the implicit dashpot's |F_n| estimate (evaluate()).
     double fnx = 0.0, fny = 0.0, fnz = 0.0, fn_abs = 0.0, dashpot_c = 0.0;
     if constexpr (kNorm) {
@@ -135,7 +141,7 @@ template <unsigned F>
         fny = total * ny;
         fnz = total * nz;
       }
-      fn_abs = std::abs(total);
+      fn_abs = friction_load(c.friction_load, total, elastic, v);  // (touching lanes read it)
     }
 
     // Eq. 6 (PartialSlipTangential::force).
@@ -177,10 +183,6 @@ template <unsigned F>
     double fx = fnx + fsx, fy = fny + fsy, fz = fnz + fsz;
     double ox = 0.0, oy = 0.0, oz = 0.0;  // apart but in range: Eq. 8 alone
     if constexpr (kVdw) {
-      // In contact |F_v| at h_min (along n̂), apart |F_v|/|r| (times r): one evaluation, its
-      // divisor chosen per lane (each lane's result is the one its case reads).
-      const double gap = dist - rsum;
-      const double v = c.vdw.pair_over(ra, rb, gap, touch ? 1.0 : dist);
       fx += -v * nx;
       fy += -v * ny;
       fz += -v * nz;
@@ -618,7 +620,8 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
                        tan.sliding_friction * (2.0 - tan.poisson_ratio) / (2.0 * (1.0 - tan.poisson_ratio)),
                        in.dt_history,
                        laws.vdw,
-                       (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0};
+                       (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0,
+                       laws.friction_load};
   const std::int64_t n = static_cast<std::int64_t>(in.particles->size());
   // With the range test first, only the close pairs (ClosePairs), in blocks of kBlock of them.
   ClosePairs& close = results.close;

@@ -179,6 +179,7 @@ const std::vector<Field>& fields() {
     f.push_back(real("box.width_diameters", PACKSIM_REF(width_diameters), {0.0, 1e4, false, true}));
     f.push_back(boolean("box.floor", PACKSIM_REF(floor)));
     f.push_back(real("initial.porosity", PACKSIM_REF(initial_porosity), {0.5, 1.0, true, false}));
+    f.push_back(real("initial.random_speed_m_s", PACKSIM_REF(initial_random_speed_m_s), at_least(0.0, 100.0)));
     f.push_back(boolean("forces.gravity", PACKSIM_REF(gravity)));
     f.push_back(real("forces.gravity_m_s2", PACKSIM_REF(gravity_m_s2), positive(1e4)));
     f.push_back(boolean("forces.particle.normal", PACKSIM_REF(particle.normal)));
@@ -197,6 +198,22 @@ const std::vector<Field>& fields() {
                    s.dashpot_clip = (v == "clip");
                  },
                  [](const Scene& s) { return YAML::Node(s.dashpot_clip ? "clip" : "allow"); }});
+    f.push_back({"forces.friction_load",
+                 [](Scene& s, const YAML::Node& n, const std::string& p) {
+                   static const std::vector<std::pair<std::string, FrictionLoad>> names{
+                       {"eq5", FrictionLoad::eq5}, {"elastic", FrictionLoad::elastic},
+                       {"elastic_plus_vdw", FrictionLoad::elastic_plus_vdw}, {"net", FrictionLoad::net}};
+                   std::string v;
+                   choice("", [&v](Scene&) -> std::string& { return v; },
+                          {"eq5", "elastic", "elastic_plus_vdw", "net"})
+                       .read(s, n, p);
+                   for (const auto& [name, mode] : names)
+                     if (name == v) s.friction_load = mode;
+                 },
+                 [](const Scene& s) {
+                   const char* names[] = {"eq5", "elastic", "elastic_plus_vdw", "net"};
+                   return YAML::Node(names[static_cast<int>(s.friction_load)]);
+                 }});
     f.push_back(real_or_auto("van_der_waals.cutoff_gap_m", PACKSIM_REF(vdw_cutoff_gap_m), at_least(0.0, 1.0)));
     f.push_back(real("van_der_waals.cutoff_force_tolerance", PACKSIM_REF(vdw_cutoff_force_tolerance), positive(1.0)));
     f.push_back({"van_der_waals.far_update_interval_steps",

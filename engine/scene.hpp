@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "forces/friction_load.hpp"
 #include "forces/material.hpp"
 
 namespace packsim {
@@ -37,11 +38,14 @@ struct Scene {
   double width_diameters = 10.0;       // box.width_diameters: L = width * d
   bool floor = true;                   // box.floor: flat floor at z = 0
   double initial_porosity = 0.94;      // initial.porosity
+  double initial_random_speed_m_s = 0.0;  // initial.random_speed_m_s: each particle starts at
+                                          // this speed in a random direction (0: at rest)
   bool gravity = true;                 // forces.gravity
   double gravity_m_s2 = 9.81;          // forces.gravity_m_s2, g (also the scale of the end criterion)
   ForceSwitches particle;              // forces.particle.*
   ForceSwitches floor_forces;          // forces.floor.*
   bool dashpot_clip = false;           // forces.dashpot_tension: allow (false) | clip (true)
+  FrictionLoad friction_load = FrictionLoad::eq5;  // forces.friction_load: the |F_n| of Eqs. 6–7
   std::optional<double> vdw_cutoff_gap_m;     // van_der_waals.cutoff_gap_m (auto: empty)
   double vdw_cutoff_force_tolerance = 1.0e-3; // van_der_waals.cutoff_force_tolerance
   std::int64_t vdw_far_interval_steps = 1;    // van_der_waals.far_update_interval_steps: far

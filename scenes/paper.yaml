@@ -23,6 +23,7 @@ box:
 
 initial:
   porosity: 0.94               # of the random loose column, height = N (pi/6) d^3 / ((1-eps) L^2)
+  random_speed_m_s: 0.0        # each particle starts at this speed in a random direction (0: at rest)
 
 forces:                        # a force switched off is not in the hot loop at all
   gravity: true                # m g along -z, g = 9.81 m/s^2
@@ -38,6 +39,7 @@ forces:                        # a force switched off is not in the hot loop at 
     rolling: true
     van_der_waals: true
   dashpot_tension: allow       # allow (Eq. 5 as printed: the dashpot may pull) | clip (F_n >= 0)
+  friction_load: eq5           # the |F_n| of Eqs. 6-7: eq5 (as printed) | elastic | elastic_plus_vdw | net
 
 van_der_waals:
   cutoff_gap_m: auto           # gap beyond which F_v is dropped; auto = where |F_v| = tol * m g

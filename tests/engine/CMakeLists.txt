@@ -32,6 +32,7 @@ packsim_test(test_force_hertz)
 packsim_test(test_force_tangential)
 packsim_test(test_force_vdw)
 packsim_test(test_force_rolling)
+packsim_test(test_force_friction_load)  # forces.friction_load, the |F_n| of Eqs. 6–7
 
 list(TRANSFORM PACKSIM_ENGINE_TESTS APPEND .cpp OUTPUT_VARIABLE _sources)
 add_executable(packsim_engine_tests ${_sources} test_support.cpp)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "initial_state.hpp"
 #include "test_support.hpp"
@@ -48,6 +50,32 @@ TEST(Bed, EarliestRestTimeIsTheColumnsFallPlusOneWindow) {
   EXPECT_NEAR(earliest_rest_time_s(s), 0.12770 + 0.05048, 2e-4);
   s.gravity = false;
   EXPECT_EQ(earliest_rest_time_s(s), 0.0);
+}
+
+}  // namespace
+}  // namespace packsim
+
+namespace packsim {
+namespace {
+
+// initial.random_speed_m_s: every particle at that speed, directions isotropic (the mean
+// velocity of N unit vectors is ~1/sqrt(N)), and the positions of the seed unchanged.
+TEST(Bed, RandomInitialSpeedKeepsPositionsAndIsIsotropic) {
+  const std::string yaml = testing::isolated_yaml(1e-4);
+  const Particles rest = initial_column(testing::resolved_scene(yaml, {{"particles.count", "1024"}}));
+  const Particles moving = initial_column(testing::resolved_scene(
+      yaml, {{"particles.count", "1024"}, {"initial.random_speed_m_s", "0.01"}}));
+  ASSERT_EQ(rest.size(), 1024u);
+  ASSERT_EQ(rest.size(), moving.size());
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t k = 0; k < rest.size(); ++k) {
+    EXPECT_EQ(rest.position[k], moving.position[k]);
+    EXPECT_EQ(rest.velocity[k], Vec3::Zero());
+    EXPECT_NEAR(moving.velocity[k].norm(), 0.01, 1e-15);
+    mean += moving.velocity[k] / 0.01;
+  }
+  mean /= static_cast<double>(rest.size());
+  EXPECT_LT(mean.norm(), 4.0 / std::sqrt(static_cast<double>(rest.size())));
 }
 
 }  // namespace

@@ -51,9 +51,8 @@ Case random_pairs(int pairs, std::uint64_t seed) {
   return c;
 }
 
-TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
-  const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6));
-  const Laws laws = make_laws(s);
+// The kernel of every combination of laws against pair_forces, with these coefficients.
+void expect_scalar_laws(const Laws& laws) {
   const double dt = 2e-9;
   int touching = 0, apart = 0;
   for (unsigned flags = 0; flags < kAllLaws; ++flags) {
@@ -92,6 +91,21 @@ TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
   }
   EXPECT_GT(touching, 1000);
   EXPECT_GT(apart, 1000);
+}
+
+TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
+  expect_scalar_laws(make_laws(testing::resolved_scene(testing::isolated_yaml(1e-6))));
+}
+
+// Each reading of |F_n| in Eqs. 6–7 (forces.friction_load) the same in both paths.
+TEST(PairKernel, EqualsTheScalarLawsForEveryFrictionLoad) {
+  for (const char* mode : {"elastic", "elastic_plus_vdw", "net"}) {
+    SCOPED_TRACE(mode);
+    const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6),
+                                            {{"forces.friction_load", mode}});
+    ASSERT_NE(s.friction_load, FrictionLoad::eq5);
+    expect_scalar_laws(make_laws(s));
+  }
 }
 
 // ForceInputs::range_test_first drops the pairs beyond the force range before the laws; it
