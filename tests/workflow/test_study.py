@@ -198,6 +198,18 @@ def test_variants_expand_to_their_own_paths(tmp_path, root, schema):
     assert "time_step.safety_factor=0.02" in studylib.set_arguments(study, "1000", "1", "reference")
 
 
+def test_a_variant_may_run_fewer_seeds_than_the_grid(tmp_path, root, schema):
+    study = variant_study(root)
+    study["grid"]["seeds"] = [1, 2, 3]
+    study["variants"][1]["seeds"] = [2]
+    f = tmp_path / "v.yaml"
+    f.write_text(yaml.safe_dump(study))
+    grid = studylib.run_grid(studylib.load_study(f, schema, root=root))
+    assert [r for r in grid if r[0] == "implicit_sf0.2"] == [("implicit_sf0.2", "1000", "2"),
+                                                            ("implicit_sf0.2", "100", "2")]
+    assert len([r for r in grid if r[0] == "reference"]) == 2 * 3
+
+
 def test_without_variants_the_paths_and_arguments_are_unchanged(root, schema):
     study = load(root, schema, "quick.yaml")
     assert not studylib.has_variants(study) and studylib.reference_variant(study) is None
@@ -215,6 +227,7 @@ BAD_VARIANTS = [  # (change to the variant study, text the message must contain)
     (lambda s: s["variants"][1].update(name="a/b"), "variants.1.name"),
     (lambda s: s["variants"][1].update(colour="red"), "unknown key"),
     (lambda s: s["tradeoff"].update(rdf_range_d=[3, 1]), "tradeoff.rdf_range_d: the lower end"),
+    (lambda s: s["variants"][1].update(seeds=[9]), "variants.1.seeds.0: 9 is not in grid.seeds"),
     (lambda s: s["variants"][0].update(diameters_um=[100]), "figures.snapshots.d_um: 1000 is not a size of the reference variant"),
 ]
 

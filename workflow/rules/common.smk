@@ -159,11 +159,23 @@ def tradeoff_outputs():
             *figure_files("fig_tradeoff")]
 
 
+def sensitivity_outputs():
+    """The sensitivity table, its Markdown and figure (studies with `sensitivity` only)."""
+    if not STUDY.get("sensitivity"):
+        return []
+    return [f"{RESULTS}/sensitivity/sensitivity.csv", f"{RESULTS}/sensitivity/sensitivity.md",
+            *figure_files("fig_sensitivity")]
+
+
 def tradeoff_report_files():
-    """The trade-off parts the report quotes: [markdown, figure PNG], or none."""
+    """The trade-off parts the report quotes: [markdown, figure PNG], then the sensitivity
+    section's [markdown, figure PNG] where the study has one; or none."""
     if not HAS_VARIANTS:
         return []
-    return [f"{RESULTS}/tradeoff/tradeoff.md", f"{RESULTS}/figures/fig_tradeoff.png"]
+    files = [f"{RESULTS}/tradeoff/tradeoff.md", f"{RESULTS}/figures/fig_tradeoff.png"]
+    if STUDY.get("sensitivity"):
+        files += [f"{RESULTS}/sensitivity/sensitivity.md", f"{RESULTS}/figures/fig_sensitivity.png"]
+    return files
 
 
 def check_required():
@@ -180,6 +192,7 @@ def final_outputs():
     for name in wanted_figures():
         out += figure_files(name)
     out += tradeoff_outputs()
+    out += sensitivity_outputs()
     out += [f"{REPORT_DIR}/report.md"]
     if check_required():
         out += [f"{RESULTS}/check/passed.txt"]

@@ -115,9 +115,25 @@ properties:
           minItems: 1
           uniqueItems: true
           items: {type: number, exclusiveMinimum: 0}
+        seeds:
+          description: run this variant with these seeds only (a subset of grid.seeds; default all)
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items: {type: integer, minimum: 0}
         note:
           type: string
           description: why the variant is left out at the other sizes (quoted in the table)
+
+  sensitivity:
+    description: >
+      make the one-factor-at-a-time sensitivity table and figure (workflow/rules/sensitivity.smk):
+      every variant and every measurement choice against the reference variant, with standard
+      errors, beside the gap to the paper's Table II
+    type: object
+    additionalProperties: false
+    properties:
+      note: {type: string, description: what the study asks (quoted nowhere; for readers)}
 
   tradeoff:
     description: how the variants are compared (required with `variants`)

@@ -69,15 +69,29 @@ def tradeoff_part():
     """The speed/accuracy section: only for a study with variants (inputs [md, png])."""
     if not inp.tradeoff:
         return ""
-    md, png = inp.tradeoff
+    md, png = inp.tradeoff[:2]
     Path(out.figures).mkdir(parents=True, exist_ok=True)
     shutil.copy2(png, Path(out.figures) / Path(png).name)
     rel = os.path.relpath(Path(out.figures) / Path(png).name, Path(out.report).parent)
     caption = ("Speed against accuracy: error of each variant against the reference variant, "
                "against its wall time, one column per size, one curve per knob, the default "
                "setting ringed.")
-    return ("## Speed against accuracy\n\n" + open(md).read() + "\n"
+    text = ("## Speed against accuracy\n\n" + open(md).read() + "\n"
             f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
+    return text + sensitivity_part(inp.tradeoff[2:])
+
+
+def sensitivity_part(files):
+    """The sensitivity section (inputs [md, png] of a study with `sensitivity`), or ''."""
+    if not files:
+        return ""
+    md, png = files
+    shutil.copy2(png, Path(out.figures) / Path(png).name)
+    rel = os.path.relpath(Path(out.figures) / Path(png).name, Path(out.report).parent)
+    caption = ("Sensitivity: each factor's difference from the baseline, ± 2 standard errors, "
+               "one colour per size; dashed: the paper's value minus the baseline's.")
+    return ("\n## Sensitivity: which choices move porosity and coordination\n\n" + open(md).read()
+            + "\n" f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
 
 
 def flatten(tree, prefix=""):

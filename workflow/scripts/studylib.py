@@ -107,6 +107,9 @@ def _variant_errors(study, in_grid):
         for j, d in enumerate(v.get("diameters_um", [])):
             if not in_grid(d):
                 messages.append(f"variants.{i}.diameters_um.{j}: {d} is not in grid.diameters_um")
+        for j, seed in enumerate(v.get("seeds", [])):
+            if seed not in study["grid"]["seeds"]:
+                messages.append(f"variants.{i}.seeds.{j}: {seed} is not in grid.seeds")
     tradeoff = study.get("tradeoff", {})
     for key in ("reference", "baseline"):
         if key in tradeoff and tradeoff[key] not in names:
@@ -196,8 +199,14 @@ def run_grid(study):
     seeds = [str(s) for s in study["grid"]["seeds"]]
     if not has_variants(study):
         return [(None, format_size(d), s) for d in study["grid"]["diameters_um"] for s in seeds]
-    return [(v["name"], format_size(d), s) for v in study["variants"]
-            for d in variant_sizes(study, v["name"]) for s in seeds]
+    return [(v["name"], format_size(d), str(s)) for v in study["variants"]
+            for d in variant_sizes(study, v["name"]) for s in variant_seeds(study, v["name"])]
+
+
+def variant_seeds(study, name):
+    """Seeds a variant runs (its `seeds`, a subset of grid.seeds; default all of them): a
+    one-factor screen runs one seed a variant against a reference with several."""
+    return list(variant(study, name).get("seeds") or study["grid"]["seeds"])
 
 
 def run_subdir(d_um, seed, variant_name=None):
