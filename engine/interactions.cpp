@@ -29,7 +29,9 @@ Laws make_laws(const Scene& s) {
   const Material& m = s.material;
   Laws l;
   l.hertz = HertzDashpot{m.contact_modulus_pa(), m.normal_damping_s, s.dashpot_clip};
-  l.tangential = PartialSlipTangential{m.sliding_friction, m.poisson_ratio};
+  l.tangential = PartialSlipTangential{m.sliding_friction, m.poisson_ratio,
+                                       s.tangential_law == TangentialLaw::linear_spring,
+                                       m.contact_modulus_pa()};
   l.rolling = RollingFriction{m.rolling_friction};
   l.vdw = VanDerWaals{m.hamaker_j, m.min_separation_m, s.vdw_cutoff_gap_m.value_or(0.0)};
   l.friction_load = s.friction_load;

@@ -65,6 +65,8 @@ struct LawConstants {
   VanDerWaals vdw;
   double cutoff_gap_m;        // van der Waals cut-off, 0 without van der Waals
   FrictionLoad friction_load; // the |F_n| of Eqs. 6–7 (forces/friction_load.hpp)
+  bool linear_spring;         // forces.tangential_law: linear_spring (PartialSlipTangential)
+  double tangential_stiffness_factor;  // k_t / (E √(R̄ξ_n)), linear_spring only
 };
 
 // The contacts and the largest overlap fraction of a block, over its first `valid` lanes.
@@ -117,10 +119,10 @@ template <unsigned F>
     if constexpr (kVdw) v = c.vdw.pair_over(ra, rb, dist - rsum, touch ? 1.0 : dist);
 
     // Eq. 5 (HertzDashpot::force), the implicit dashpot's |F_n| estimate (evaluate()).
-    double fnx = 0.0, fny = 0.0, fnz = 0.0, fn_abs = 0.0, dashpot_c = 0.0;
+    double fnx = 0.0, fny = 0.0, fnz = 0.0, fn_abs = 0.0, dashpot_c = 0.0, k = 0.0;
     if constexpr (kNorm) {
       const double rbar = ra * rb / rsum;
-      const double k = c.contact_modulus_pa * std::sqrt(rbar * overlap);
+      k = c.contact_modulus_pa * std::sqrt(rbar * overlap);
       const double elastic = (2.0 / 3.0) * k * overlap;
       const double damping = -c.damping_s * k * vn;
       double total;
@@ -171,12 +173,24 @@ template <unsigned F>
       const double u = 1.0 - s / s_max;
       const double stick = -limit * (1.0 - u * std::sqrt(u));
       const double slide = -limit;
-      fsx = moving ? (sliding ? slide * dx : stick * dx) : 0.0;
-      fsy = moving ? (sliding ? slide * dy : stick * dy) : 0.0;
-      fsz = moving ? (sliding ? slide * dz : stick * dz) : 0.0;
-      hx = sliding ? dx * s_max : hx;  // held at its saturation length
-      hy = sliding ? dy * s_max : hy;
-      hz = sliding ? dz * s_max : hz;
+      if (!c.linear_spring) {
+        fsx = moving ? (sliding ? slide * dx : stick * dx) : 0.0;
+        fsy = moving ? (sliding ? slide * dy : stick * dy) : 0.0;
+        fsz = moving ? (sliding ? slide * dz : stick * dz) : 0.0;
+        hx = sliding ? dx * s_max : hx;  // held at its saturation length
+        hy = sliding ? dy * s_max : hy;
+        hz = sliding ? dz * s_max : hz;
+      } else {  // PartialSlipTangential::linear_spring
+        const double kt = c.tangential_stiffness_factor * k;
+        const bool slides = moving && kt * s >= limit;
+        const double held = limit / kt;
+        fsx = moving ? (slides ? slide * dx : -kt * hx) : 0.0;
+        fsy = moving ? (slides ? slide * dy : -kt * hy) : 0.0;
+        fsz = moving ? (slides ? slide * dz : -kt * hz) : 0.0;
+        hx = slides ? dx * held : hx;
+        hy = slides ? dy * held : hy;
+        hz = slides ? dz * held : hz;
+      }
     }
 
     // Sum as evaluate() composes it: normal + tangential (+ van der Waals).
@@ -621,7 +635,9 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
                        in.dt_history,
                        laws.vdw,
                        (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0,
-                       laws.friction_load};
+                       laws.friction_load,
+                       tan.linear_spring,
+                       tan.stiffness_factor()};
   const std::int64_t n = static_cast<std::int64_t>(in.particles->size());
   // With the range test first, only the close pairs (ClosePairs), in blocks of kBlock of them.
   ClosePairs& close = results.close;

@@ -198,6 +198,18 @@ const std::vector<Field>& fields() {
                    s.dashpot_clip = (v == "clip");
                  },
                  [](const Scene& s) { return YAML::Node(s.dashpot_clip ? "clip" : "allow"); }});
+    f.push_back({"forces.tangential_law",
+                 [](Scene& s, const YAML::Node& n, const std::string& p) {
+                   std::string v;
+                   choice("", [&v](Scene&) -> std::string& { return v; }, {"partial_slip", "linear_spring"})
+                       .read(s, n, p);
+                   s.tangential_law = v == "linear_spring" ? TangentialLaw::linear_spring
+                                                           : TangentialLaw::partial_slip;
+                 },
+                 [](const Scene& s) {
+                   return YAML::Node(s.tangential_law == TangentialLaw::linear_spring ? "linear_spring"
+                                                                                      : "partial_slip");
+                 }});
     f.push_back({"forces.friction_load",
                  [](Scene& s, const YAML::Node& n, const std::string& p) {
                    static const std::vector<std::pair<std::string, FrictionLoad>> names{

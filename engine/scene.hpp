@@ -31,6 +31,9 @@ struct ForceSwitches {
   bool van_der_waals = true;  // Eq. 8
 };
 
+// forces.tangential_law: Eq. 6 (partial slip) or a linear spring capped at μ|F_n|.
+enum class TangentialLaw { partial_slip, linear_spring };
+
 struct Scene {
   Material material;                   // material.* (Table I)
   double diameter_m = 1.0e-3;          // particles.diameter_m, d
@@ -46,6 +49,7 @@ struct Scene {
   ForceSwitches floor_forces;          // forces.floor.*
   bool dashpot_clip = false;           // forces.dashpot_tension: allow (false) | clip (true)
   FrictionLoad friction_load = FrictionLoad::eq5;  // forces.friction_load: the |F_n| of Eqs. 6–7
+  TangentialLaw tangential_law = TangentialLaw::partial_slip;  // forces.tangential_law
   std::optional<double> vdw_cutoff_gap_m;     // van_der_waals.cutoff_gap_m (auto: empty)
   double vdw_cutoff_force_tolerance = 1.0e-3; // van_der_waals.cutoff_force_tolerance
   std::int64_t vdw_far_interval_steps = 1;    // van_der_waals.far_update_interval_steps: far

@@ -39,6 +39,7 @@ forces:                        # a force switched off is not in the hot loop at 
     rolling: true
     van_der_waals: true
   dashpot_tension: allow       # allow (Eq. 5 as printed: the dashpot may pull) | clip (F_n >= 0)
+  tangential_law: partial_slip # partial_slip (Eq. 6) | linear_spring (k_t of Eq. 6's start, capped at mu |F_n|)
   friction_load: eq5           # the |F_n| of Eqs. 6-7: eq5 (as printed) | elastic | elastic_plus_vdw | net
 
 van_der_waals:

@@ -92,6 +92,31 @@ variants:
     set: {forces.floor.van_der_waals: false}
     seeds: [1]
 
+  - name: friction_load_elastic
+    description: "|F_n| of Eqs. 6-7 is the elastic (Hertz) part only, without the dashpot"
+    knob: friction load
+    value: elastic
+    set: {forces.friction_load: elastic}
+    seeds: [1]
+  - name: friction_load_elastic_plus_vdw
+    description: "|F_n| of Eqs. 6-7 is the elastic part plus the van der Waals pull (adhesive models)"
+    knob: friction load
+    value: elastic + vdW
+    set: {forces.friction_load: elastic_plus_vdw}
+    seeds: [1]
+  - name: friction_load_net
+    description: "|F_n| of Eqs. 6-7 is the net normal force, van der Waals included"
+    knob: friction load
+    value: net
+    set: {forces.friction_load: net}
+    seeds: [1]
+  - name: tangential_linear_spring
+    description: a linear tangential spring capped at mu |F_n| instead of the partial-slip Eq. 6
+    knob: tangential law
+    value: linear spring
+    set: {forces.tangential_law: linear_spring}
+    seeds: [1]
+
   # --- material values the paper gives but a reader would vary ----------------------------
   - name: mu_0.2
     description: sliding friction mu = 0.2 (paper 0.3)
@@ -160,6 +185,12 @@ variants:
     knob: initial porosity
     value: 0.85
     set: {initial.porosity: 0.85}
+    seeds: [1]
+  - name: initial_speed_0.05
+    description: every particle starts at 0.05 m/s in a random direction (paper at rest)
+    knob: initial velocity
+    value: 0.05 m/s
+    set: {initial.random_speed_m_s: 0.05}
     seeds: [1]
   - name: rest_strict
     description: rest criterion ten times stricter (displacement 1e-4 d, speed 1e-4 sqrt(g d))

@@ -1,5 +1,6 @@
 // Tangential contact force of Eq. 6: a partial-slip (Mindlin-type) spring on the accumulated
-// tangential displacement ξ_s, saturating at Coulomb sliding μ|F_n|.
+// tangential displacement ξ_s, saturating at Coulomb sliding μ|F_n| (or, as an option, a
+// linear spring capped at μ|F_n|).
 //
 //   F_s = −μ |F_n| [1 − (1 − min(|ξ_s|, ξ_s,max)/ξ_s,max)^{3/2}] ξ̂_s,
 //   ξ_s,max = μ (2 − σ)/(2(1 − σ)) ξ_n.
@@ -24,6 +25,16 @@ namespace packsim {
 struct PartialSlipTangential {
   double sliding_friction = 0.0;  // μ
   double poisson_ratio = 0.0;     // σ
+  // forces.tangential_law: linear_spring. Instead of Eq. 6, a history spring of constant
+  // stiffness k_t = 2(1−σ)/(2−σ) E √(R̄ξ_n) (Mindlin's no-slip stiffness 8G*√(R̄ξ_n), the same
+  // as Eq. 6's initial stiffness) capped at μ|F_n|, the spring held at μ|F_n|/k_t while
+  // sliding: the common DEM alternative (LIGGGHTS' tangential history), without Eq. 6's
+  // softening towards the Coulomb limit.
+  bool linear_spring = false;
+  double contact_modulus_pa = 0.0;  // E (linear_spring only)
+
+  // k_t / (E √(R̄ξ_n)) = 2(1−σ)/(2−σ).
+  double stiffness_factor() const { return 2.0 * (1.0 - poisson_ratio) / (2.0 - poisson_ratio); }
 
   // ξ_s,max for an overlap ξ_n, m.
   double slip_displacement(double overlap_m) const {
@@ -50,6 +61,14 @@ struct PartialSlipTangential {
     const double s_max = slip_displacement(g.overlap_m);
     const double limit = sliding_friction * normal_force_abs;
     const Vec3 direction = xi_s * (1.0 / s);
+    if (linear_spring) {
+      const double kt = stiffness_factor() * (contact_modulus_pa * std::sqrt(g.effective_radius_m * g.overlap_m));
+      if (kt * s >= limit) {
+        xi_s = direction * (limit / kt);
+        return -limit * direction;
+      }
+      return -kt * xi_s;
+    }
     if (s >= s_max) {
       // Gross sliding: the spring is detached and held at its saturation length
       // (zero when ξ_n → 0), the force is Coulomb's along the accumulated slip.

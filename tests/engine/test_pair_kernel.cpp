@@ -97,6 +97,14 @@ TEST(PairKernel, EqualsTheScalarLawsForEveryCombination) {
   expect_scalar_laws(make_laws(testing::resolved_scene(testing::isolated_yaml(1e-6))));
 }
 
+// The linear tangential spring (forces.tangential_law) the same in both paths.
+TEST(PairKernel, EqualsTheScalarLawsWithTheLinearTangentialSpring) {
+  const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6),
+                                          {{"forces.tangential_law", "linear_spring"}});
+  ASSERT_EQ(s.tangential_law, TangentialLaw::linear_spring);
+  expect_scalar_laws(make_laws(s));
+}
+
 // Each reading of |F_n| in Eqs. 6–7 (forces.friction_load) the same in both paths.
 TEST(PairKernel, EqualsTheScalarLawsForEveryFrictionLoad) {
   for (const char* mode : {"elastic", "elastic_plus_vdw", "net"}) {
