@@ -230,5 +230,35 @@ TEST(ForceTangential, SaturatedForceScalesWithNormalForce) {
   }
 }
 
+// forces.tangential_law: linear_spring. At constant tangential speed v the force is
+// −k_t v t along the displacement, k_t = 2(1−σ)/(2−σ) E √(R̄ξ_n) (typed here), until
+// k_t s = μ|F_n|; then μ|F_n| with the spring held at μ|F_n|/k_t. Its initial stiffness equals
+// Eq. 6's, (3/2) μ|F_n|/s_max, when |F_n| is the Hertz force of the overlap.
+TEST(ForceTangential, LinearSpringLoadsLinearlyThenSlidesAtCoulomb) {
+  const Material mat;
+  PartialSlipTangential law{mat.sliding_friction, mat.poisson_ratio, true, mat.contact_modulus_pa()};
+  const long double nu = mat.poisson_ratio;
+  const long double kt = 2.0L * (1.0L - nu) / (2.0L - nu) * mat.contact_modulus_pa() *
+                         std::sqrt(2.5e-4L * kNormalOverlap);
+  const long double fn_hertz = 2.0L / 3.0L * mat.contact_modulus_pa() * std::sqrt(2.5e-4L) *
+                               std::pow((long double)kNormalOverlap, 1.5L);
+  EXPECT_NEAR(double(kt / (1.5L * mat.sliding_friction * fn_hertz / s_max_ref(mat, kNormalOverlap))), 1.0, 1e-12);
+  const double limit = mat.sliding_friction * kNormalForce;
+  const long double s_slide = limit / kt;
+  constexpr int kSteps = 1000;
+  const double dt = 1e-6, speed = double(s_slide) / (kSteps + 0.5) / dt;  // slides after step 1000
+  const Vec3 t_dir(1.0, 0.0, 0.0);
+  const ContactGeometry g = contact(Vec3::UnitZ(), kNormalOverlap, speed * t_dir);
+  Vec3 xi = Vec3::Zero();
+  for (int k = 1; k <= 2 * kSteps; ++k) {
+    const Vec3 f = law.force(g, kNormalForce, dt, xi);
+    const long double s = (long double)k * speed * dt;
+    const double expect = k <= kSteps ? double(kt * s) : limit;
+    ASSERT_NEAR(f.norm(), expect, 1e-12 * limit) << "step " << k;
+    ASSERT_LT(f.dot(t_dir), 0.0);  // opposes the displacement
+    if (k > kSteps) ASSERT_NEAR(xi.norm(), double(s_slide), 1e-12 * double(s_slide));
+  }
+}
+
 }  // namespace
 }  // namespace packsim
