@@ -5,7 +5,7 @@
 # Both stop at the same relative tolerance (1e-6 of the first correction, at most 50 passes);
 # the question is whether the packings agree within the trade-off thresholds and what the
 # faster solver saves. The difference of one seed is a chaotic divergence, so it is read
-# against the seed spread of table2_recommended (docs/workflow.md).
+# against the seed spread of table2_recommended (docs/measurements.md §1.2, §4).
 name: dashpot_solver
 description: >
   Gauss-Seidel against conjugate gradients for the implicit dashpot, 1 and 10 µm, N = 1024,

@@ -1,7 +1,7 @@
 # The quick study: what CI runs (target: under 15 minutes on 2 cores).
 # One coarse size, where gravity dominates, and one fine size, where van der Waals is
 # already ~20 m g at contact (SPEC §5); N = 1024 as in the paper. Sizes and seeds are
-# tentative until the engine's speed is measured (see docs/workflow.md).
+# tentative until the engine's speed is measured (see docs/measurements.md).
 name: quick
 description: >
   Smoke reproduction: 1000 µm and 100 µm spheres, one seed each, the paper's scene,
@@ -49,10 +49,11 @@ reference:
     # the sample definition make ~0.1 a defensible one-seed scatter. Tolerance = 3 x 0.1.
     - quantity: coordination_mean
       # Recorded disagreement (not a widened tolerance): at 100 µm our mean coordination is
-      # 5.18 against the paper's 5.57, with the paper's dashpot (5.213 with the engine of
-      # 09:59, 5.182 at 10:07, seed 1) and equally with forces.dashpot_tension: clip (5.183,
-      # porosity 0.407), so tensile dashpot stickiness is not the cause. Porosity agrees
-      # (0.413 vs 0.409). The row fails if our value moves by more than 0.1 from 5.18.
+      # 5.18 against the paper's 5.57, with the paper's dashpot (5.213 and 5.182 with two
+      # engine builds of 2026-12-13 before 15a81a8, seed 1) and equally with
+      # forces.dashpot_tension: clip (5.183, porosity 0.407), so tensile dashpot stickiness
+      # is not the cause. Porosity agrees (0.413 vs 0.409). The row fails if our value moves
+      # by more than 0.1 from 5.18.
       known_disagreements:
         - d_um: 100
           measured: 5.18

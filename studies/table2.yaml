@@ -1,5 +1,5 @@
 # The full reproduction of Table II and Figs. 2-12: all nine sizes of the paper, three seeds,
-# the critical-separation sweep of Fig. 9. However long it takes (see docs/workflow.md for
+# the critical-separation sweep of Fig. 9. However long it takes (see docs/measurements.md §4 for
 # the measured cost per size).
 name: table2
 description: >

@@ -1,21 +1,18 @@
 # Table II and Figs. 2-12 in the recommended speed settings of the trade-off study (issue 5):
 # the implicit dashpot for d <= 100 µm, at time-step safety factor 0.2 from 2 to 100 µm
 # (measured: at 100 µm against the explicit reference in tradeoff_ci, at 10 µm against factor
-# 0.05; see docs/workflow.md, "Measured") and at factor 0.05 at 1 µm (against the explicit
+# 0.05; docs/measurements.md §3) and at factor 0.05 at 1 µm (against the explicit
 # reference, bench/reference_1um.sh, N = 369: factor 0.2 gives a mean coordination 0.09-0.11
 # higher, outside the 0.1 tolerance; factor 0.05 takes 22x fewer steps than the explicit
 # scheme and differs by -0.0011 / +0.011 over three seeds each, within the seed spread;
-# docs/workflow.md, "The explicit 1 µm reference");
+# docs/measurements.md §2);
 # the paper's explicit scheme at its default factor for 200 and 1000 µm (cheap there, and
 # factor 0.2 or the implicit scheme was not within tolerance at 1000 µm in tradeoff_ci).
 # The implicit dashpot's system is solved by conjugate gradients (studies/dashpot_solver.yaml:
 # the packings of Gauss-Seidel within the seed spread at 1 and 10 µm, fewer passes), warm
 # started from the last impulses (integrator.dashpot_warm_start, the scene's default since
-# 11b44b1). Every other key as table2.yaml. Run time: docs/workflow.md. Before this study's
-# 1 µm entry moved to factor 0.05 (session 9), its numbers were recorded at factor 0.2 with
-# the cold solve (60164de, 103.9 min): docs/workflow.md keeps them.
-# In these settings (2e9dcee): 102.1 min on 2 cores, whole (docs/workflow.md, "timed whole in
-# the recommended settings").
+# 11b44b1). Every other key as table2.yaml. Run time, and the numbers of the earlier setting
+# (factor 0.2 at 1 µm, cold solve, 60164de): docs/measurements.md §4.
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,

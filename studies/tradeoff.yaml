@@ -19,7 +19,7 @@
 #     reports their porosity, coordination, steps and wall time without a difference. (Their
 #     steps against the explicit mode's are therefore not measured here either; issue 5's
 #     20x target at 1 µm is measured against explicit runs at N = 369 in a 6 d box, outside
-#     the workflow: bench/reference_1um.sh, docs/workflow.md "The explicit 1 µm reference".)
+#     the workflow: bench/reference_1um.sh, docs/measurements.md §2.)
 #   - 10 µm runs at N = 256 in a 5 d box (N / L^2, column height and bed depth as the paper's;
 #     ~4x cheaper per step), for every variant, so that the explicit reference (dt = 6.0e-10 s,
 #     dashpot-bound) is affordable. The N knob is therefore not swept at 10 µm (its reference
@@ -34,7 +34,7 @@
 #     uses the default 1e-3 (cut-off 1.7 d, fits the 10 d box) and the cut-off is not swept.
 #   - (Implicit safety factors 0.1 and 0.2 at 1 µm were unstable while the implicit dashpot
 #     was a single Gauss-Seidel sweep; with the converged sweeps factor 0.2 settles a 512-
-#     particle 1 µm bed: engine/README.md, "Why the sweeps repeat".)
+#     particle 1 µm bed: docs/measurements.md §1.1.)
 #   - Time-step safety factors above 0.2 in the implicit scheme: a run past stability stops
 #     with exit status 3 and would stop the workflow; measure them by hand first
 #     (`packsim run ... --set time_step.safety_factor=0.4`) before adding them here.
