@@ -16,7 +16,7 @@ default-resources:
   - mem_mb=1000
   - runtime=30
 # One thread a run: a study is many independent runs, and at the paper's N = 1024 a second
-# thread did not pay on the machine we measured (bench/run_bench.sh, engine/README.md "Speed":
+# thread did not pay on the machine we measured (bench/run_bench.sh at 60164de, docs/measurements.md §6.5:
 # 1000 µm 77.0 ns per particle-step on 1 thread, 142.8 on 2; 1 µm 268.5 and 295.6), so more
 # cores per run would only hold cores other runs could use. For N >= 8192 try 2 (68.2 against
 # 77.0 at 1000 µm, 292.8 against 405.2 at 1 µm), after a `packsim bench` on your nodes.
