@@ -40,16 +40,23 @@ def test_eq13_recovers_each_sign(sign, alpha, beta, lo, hi):
     other = fitlib.fit_eq13(chi, eps, -sign)
     trend = fitlib.spearman_sign(chi, eps)
     assert trend == (1 if sign < 0 else -1)
-    verdict = fitlib.supported_beta_sign(*(sorted([r, other], key=lambda x: x["beta"])), trend)
+    neg, pos = (r, other) if sign < 0 else (other, r)
+    verdict = fitlib.supported_beta_sign(neg, pos, trend)
     assert verdict.startswith("negative" if sign < 0 else "positive")
 
 
-def test_eq13_rising_data_support_negative_beta():
+def test_eq13_rising_data_support_negative_beta_and_the_flat_line_is_no_fit():
+    # Porosity rising with chi cannot take the beta > 0 shape (falling): the optimiser drives
+    # the exponential to zero and returns the mean porosity, a flat line. That is no fit.
     chi = np.logspace(-1, 5, 9)
     eps = fitlib.eq13(chi, 0.38, -6.0, -0.25)
-    neg, pos = fitlib.fit_eq13(chi, eps, -1), fitlib.fit_eq13(chi, eps, 1)
-    assert neg["sse"] < pos["sse"]
-    assert fitlib.supported_beta_sign(neg, pos, fitlib.spearman_sign(chi, eps)).startswith("negative")
+    pos = fitlib.fit_eq13(chi, eps, 1)
+    assert pos["status"].startswith("not fitted: the optimiser ended on a flat line")
+    assert np.isnan(pos["eps0"]) and np.isnan(pos["sse"])
+    neg = fitlib.fit_eq13(chi, eps, -1)
+    assert fitlib.variance_explained(eps, fitlib.eq13(chi, neg["eps0"], neg["alpha"], neg["beta"])) \
+        >= fitlib.MIN_VARIANCE_EXPLAINED
+    assert fitlib.supported_beta_sign(neg, pos, 1).startswith("negative")
 
 
 def test_eq13_ignores_nonpositive_and_needs_points():

@@ -12,6 +12,10 @@ import numpy as np
 from scipy.optimize import curve_fit
 
 MIN_POINTS = 4
+# Below this share of the porosity's variance explained, an Eq. 13 "fit" is the mean porosity
+# drawn as a flat line (the exponential term driven to zero), not the curve: reported as a
+# failed fit. (The β < 0 fit to table2_recommended's nine sizes explains 98.5 %.)
+MIN_VARIANCE_EXPLAINED = 0.01
 
 
 def eq10(eps, n0, m, n):
@@ -86,8 +90,19 @@ def fit_eq13(chi, porosity, beta_sign):
         popt, pcov = curve_fit(eq13, x, y, p0=p0, bounds=bounds, maxfev=20000)
     except (RuntimeError, ValueError) as err:
         return _result(f"not fitted: {err}", names, x=x)
+    explained = variance_explained(y, eq13(x, *popt))
+    if not explained >= MIN_VARIANCE_EXPLAINED:
+        return _result(f"not fitted: the optimiser ended on a flat line (it explains "
+                       f"{100 * max(explained, 0.0):.1f} % of the porosity's variance)", names, x=x)
     perr = np.sqrt(np.clip(np.diag(pcov), 0, None)) if np.all(np.isfinite(pcov)) else None
     return _result("fitted", names, popt, perr, x, y, eq13)
+
+
+def variance_explained(y, model):
+    """R², the share of y's variance about its mean that the model's values account for."""
+    y = np.asarray(y, dtype=float)
+    total = float(np.sum((y - y.mean()) ** 2))
+    return 1.0 - float(np.sum((y - np.asarray(model)) ** 2)) / total if total > 0 else math.nan
 
 
 def spearman_sign(x, y):
