@@ -19,7 +19,7 @@ ztop = max(float(np.max(p[:, 2] + r)) for _, p, r in frames) / d
 fig, axes = plt.subplots(1, len(frames), figsize=(1.3 * len(frames) + 0.6, 4.5), sharey=True, squeeze=False)
 for ax, (title, pos, rad) in zip(axes[0], frames):
     if len(pos) == 0:
-        no_data(ax)
+        no_data(ax, title)
         continue
     order = np.argsort(pos[:, 1])  # far particles first, near ones drawn on top
     size = 2 * rad[order] / d      # circles of the particles' diameters, in data units

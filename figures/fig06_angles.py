@@ -1,7 +1,7 @@
 """Fig. 6: angular distribution P(θ) of angles between contacts of the same particle."""
 import pandas as pd
 
-from plotlib import errorbar_std, plt, save, size_colours, size_label, start
+from plotlib import errorbar_std, no_data, plt, save, size_colours, size_label, start
 
 start(snakemake)
 ang = pd.read_csv(snakemake.input.angles)
@@ -19,5 +19,8 @@ for t in (60, 120):
 ax.set_xlim(0, 180)
 ax.set_xlabel("θ (degrees)")
 ax.set_ylabel("P(θ) (per degree)")
-ax.legend()
+if sizes:
+    ax.legend()
+else:
+    no_data(ax, "P(θ)")
 save(fig, snakemake.output)

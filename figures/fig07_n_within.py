@@ -1,7 +1,7 @@
 """Fig. 7: number of particle centres N(r) within r of a reference particle."""
 import pandas as pd
 
-from plotlib import errorbar_std, plt, save, size_colours, size_label, start
+from plotlib import errorbar_std, no_data, plt, save, size_colours, size_label, start
 
 start(snakemake)
 rdf = pd.read_csv(snakemake.input.rdf)
@@ -17,5 +17,8 @@ for d in sizes:
 ax.set_xlim(0.9, snakemake.params.r_max)
 ax.set_xlabel("r / d")
 ax.set_ylabel("N(r)")
-ax.legend()
+if sizes:
+    ax.legend()
+else:
+    no_data(ax, "N(r)")
 save(fig, snakemake.output)

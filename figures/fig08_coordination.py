@@ -2,7 +2,7 @@
 import numpy as np
 import pandas as pd
 
-from plotlib import errorbar_std, plt, save, size_colours, size_label, start
+from plotlib import errorbar_or_plot, errorbar_std, no_data, plt, save, size_colours, size_label, start
 
 start(snakemake)
 cn = pd.read_csv(snakemake.input.coordination)
@@ -14,9 +14,13 @@ colours = size_colours(sizes)
 fig, ax = plt.subplots(figsize=(4.5, 3.2))
 for d in sizes:
     part = cn[cn["d_um"] == d].sort_values("coordination")
-    ax.errorbar(part["coordination"], part["fraction_mean"], yerr=errorbar_std(part["fraction_std"]),
-                fmt="o-", ms=3, lw=1, capsize=2, color=colours[d], label=size_label(d))
+    errorbar_or_plot(ax, part["coordination"], part["fraction_mean"],
+                     yerr=errorbar_std(part["fraction_std"]), fmt="o-", ms=3, lw=1, capsize=2,
+                     color=colours[d], label=size_label(d))
+if not sizes:
+    no_data(ax, f"c = {c:g}")
 ax.set_xlabel(f"coordination number (c = {c:g})")
 ax.set_ylabel("frequency")
-ax.legend()
+if sizes:
+    ax.legend()
 save(fig, snakemake.output)

@@ -42,7 +42,7 @@ for j, d in enumerate(sizes):
         if j == 0:
             ax.set_ylabel(label)
         if part.empty:
-            no_data(ax, "no reference run\nat this size")
+            no_data(ax, f"{size_label(d)}, {label}", "no reference run\nat this size")
             continue
         x = 1.0 / part["wall_speedup"]
         ref = part[part["status"] == "reference"]

@@ -38,11 +38,32 @@ def errorbar_std(std):
 
 
 def save(fig, outputs):
-    """Save one figure to every output path (PNG and PDF)."""
+    """Save one figure to every output path (PNG and PDF). The tight bounding box of a 3-D
+    panel leaves out its z label (matplotlib 3.6): named, so that it is not cropped."""
+    labels = [ax.zaxis.label for ax in fig.axes if hasattr(ax, "zaxis")]
     for path in outputs:
-        fig.savefig(path)
+        fig.savefig(path, bbox_extra_artists=labels or None)
     plt.close(fig)
 
 
-def no_data(ax, text="no data for this panel"):
+def no_data(ax, what, text="no data"):
+    """A plain panel saying there is nothing to draw (and a line in the rule's log, so that an
+    empty sample is seen without opening the figure). `what` names the panel, e.g. a size."""
     ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes, color="0.4")
+    print(f"{what}: no data ({text})", file=sys.stderr)
+
+
+def fit_failure(status):
+    """Why a fit was not made, short enough for a legend: fitlib's status without the
+    'not fitted: ' prefix and the parenthesised detail."""
+    return str(status).removeprefix("not fitted: ").split(" (")[0]
+
+
+def errorbar_or_plot(ax, x, y, xerr=None, yerr=None, **style):
+    """Points with seed-std error bars; plain markers where no bar has a length (one seed),
+    so that the legend does not show error-bar caps that the plot lacks."""
+    bars = [np.asarray(e, dtype=float) for e in (xerr, yerr) if e is not None]
+    if any(np.any(b > 0) for b in bars):
+        return ax.errorbar(x, y, xerr=xerr, yerr=yerr, **style)
+    style = {k: v for k, v in style.items() if k not in ("capsize", "elinewidth", "ecolor")}
+    return ax.plot(x, y, style.pop("fmt", "o"), **style)

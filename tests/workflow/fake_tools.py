@@ -162,7 +162,11 @@ def _hist_pdf(values, lo, hi, width):
     return 0.5 * (e[1:] + e[:-1]), h
 
 
-def write_analysis(outdir, packing, seps, contact_sep):
+class EmptySample(Exception):
+    """No particle centre in the slab: packstat's exit 2 (analysis/README.md)."""
+
+
+def write_analysis(outdir, packing, seps, contact_sep, margins=(2.0, 2.0)):
     """A packstat output folder per docs/interfaces.md §4 (synthetic contents)."""
     with h5py.File(packing, "r") as f:
         r = f["particles/radius"][...]
@@ -173,7 +177,12 @@ def write_analysis(outdir, packing, seps, contact_sep):
                   "chi_c": f["particles/contact_force_net"][...] / w,
                   "chi_c_prime": f["particles/contact_force_sum"][...] / w}
         seed = int(f["provenance"].attrs["state_hash"], 16)
+        width_d = float(f["box"].attrs["length_x"]) / (2 * float(r.mean()))
     d = 2 * float(r.mean())
+    surface = float(pos[:, 2].max() / d)
+    in_slab = int(((pos[:, 2] / d > margins[0]) & (pos[:, 2] / d < surface - margins[1])).sum())
+    if in_slab == 0:
+        raise EmptySample(f"{packing}: the sample is empty (no particle centre in the slab)")
     d_um = d * 1e6
     rng = np.random.default_rng(seed * 31 + int(d_um * 1000))
     eps, cn = table2_like(d_um)
@@ -182,8 +191,8 @@ def write_analysis(outdir, packing, seps, contact_sep):
     n = len(r)
     out = Path(outdir)
     tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=out.name + ".tmp"))
-    summary = {"n_particles": n, "n_sample": int(0.7 * n), "sample": "slab", "porosity": eps,
-               "surface_z_d": float(pos[:, 2].max() / d), "diameter_m": d,
+    summary = {"n_particles": n, "n_sample": in_slab, "sample": "slab", "porosity": eps,
+               "surface_z_d": surface, "diameter_m": d,
                "coordination_mean": cn}
     for c in seps:
         summary[f"coordination_mean_c{c:g}"] = cn * (1 + 2.0 * (c - contact_sep) * (1 - eps) ** 2)
@@ -231,9 +240,15 @@ def write_analysis(outdir, packing, seps, contact_sep):
             for a, b in zip(x, h):
                 fh.write(f"{k},{a:.4g},{b:.6g}\n")
     with open(tmp / "contact_network.csv", "w") as fh:
+        # The real sample of Fig. 3 (analysis/README.md): both centres in the central sphere
+        # of the slab, radius min(half the slab height, half the box); in a small bed it holds
+        # no pair and the file is its header only, as packstat writes it.
         fh.write("i,j,xi_d,yi_d,zi_d,xj_d,yj_d,zj_d\n")
-        centre = np.array([5.0, 5.0, 0.5 * pos[:, 2].max() / d])
-        near = np.where(np.linalg.norm(pos / d - centre, axis=1) < 4)[0]
+        box = width_d
+        lo, hi = margins[0], surface - margins[1]
+        centre = np.array([box / 2, box / 2, (lo + hi) / 2])
+        near = np.where(np.linalg.norm(pos / d - centre, axis=1)
+                        < min((hi - lo) / 2, box / 2))[0]
         for a in near[:200]:
             b = near[(np.abs(near - a) < 4) & (near != a)][:2]
             for bb in b:
@@ -255,7 +270,12 @@ def packstat(argv):
     ap.add_argument("--contact-separation", type=float, default=1.005)
     a = ap.parse_args(argv)
     seps = [float(c) for c in a.critical_separations.split(",")]
-    write_analysis(a.o, a.packing, seps, a.contact_separation)
+    try:
+        write_analysis(a.o, a.packing, seps, a.contact_separation,
+                       (a.floor_margin_d, a.surface_margin_d))
+    except EmptySample as err:
+        print(f"packstat: {err}", file=sys.stderr)
+        return 2
     return 0
 
 

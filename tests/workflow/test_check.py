@@ -32,7 +32,8 @@ def test_breach_fails_and_says_so():
     assert list(t["verdict"]) == ["FAIL", "pass"]
     assert not checklib.passed(t)
     s = checklib.statement(t)
-    assert "DISAGREES" in s and "porosity at 100 µm" in s
+    assert s.count("FAILED") == 1 and "PASSED" not in s
+    assert s.index("porosity at 100 µm") < s.index("Within tolerance") < s.index("porosity at 1000 µm")
     md = checklib.to_markdown(t)
     assert "| FAIL |" in md and "test tolerance, 3 x 0.01" in md
 
@@ -118,7 +119,9 @@ def test_known_disagreement_is_reported_not_failed():
     assert t.loc[0, "verdict"] == checklib.KNOWN
     assert checklib.passed(t)
     assert "recorded in a test" in t.loc[0, "tolerance_source"]
-    assert "known disagreement" in checklib.statement(t)
+    s = checklib.statement(t)
+    assert s.count("PASSED") == 1 and "FAILED" not in s and "outside tolerance" not in s.lower()
+    assert "1 is a known disagreement" in s and "recorded in a test" in s
 
 
 def test_known_disagreement_that_moves_fails():
@@ -130,3 +133,26 @@ def test_known_disagreement_that_moves_fails():
 def test_known_disagreement_that_resolves_passes():
     t = _known_fixture(5.50)
     assert t.loc[0, "verdict"] == "pass"
+
+
+def test_statement_follows_the_check_once():
+    # A pass, a known disagreement and a breach: one verdict (the check's), each value listed
+    # under its own heading.
+    t = pd.concat([_known_fixture(5.19),
+                   checklib.compare(by_size(0.50, 0.39), TABLE2, COARSE,
+                                    [{"quantity": "porosity", "tolerance": TOL}])], ignore_index=True)
+    s = checklib.statement(t)
+    assert s.count("FAILED") == 1 and "PASSED" not in s
+    assert "1 of 3 checked values agree" in s and "1 is outside tolerance" in s
+    fails, known, good = (s.index(h) for h in ("Outside tolerance", "Known disagreements",
+                                               "Within tolerance"))
+    assert fails < s.index("porosity at 100 µm") < known < s.index("coordination mean at 100 µm") \
+        < good < s.index("porosity at 1000 µm")
+    assert checklib.statement(t.iloc[:0]).startswith("**The reference check FAILED**: no quantity")
+
+
+def test_footnotes_end_before_what_follows():
+    md = checklib.to_markdown(checklib.compare(by_size(0.41, 0.39), TABLE2, COARSE,
+                                               [{"quantity": "porosity", "tolerance": TOL}]))
+    notes = md.rstrip("\n").split("\n")[-1]
+    assert notes == "- [1] test tolerance, 3 x 0.01"

@@ -52,7 +52,7 @@ def test_quick_study_runs_and_reruns_nothing(repo):
     assert (dest / "results/quick/logs/runs/d_um~100/seed~1/analyse.log").is_file()
     report = (dest / "paper/generated/quick/report.md").read_text()
     assert "{{" not in report and "fake" in report  # provenance quoted from the packing files
-    assert "agrees within tolerance" in report
+    assert report.count("The reference check PASSED") == 1 and "FAILED" not in report
     again = snakemake(repo, "-n")
     assert again.returncode == 0
     assert "Nothing to be done" in again.stdout + again.stderr
@@ -70,7 +70,7 @@ def test_breach_fails_the_workflow_but_leaves_the_report(repo):
     assert "Reference check FAILED" in r.stdout
     table = pd.read_csv(dest / "results/strict/check/check.csv")
     assert (table["verdict"] == "FAIL").any()
-    assert "DISAGREES" in (dest / "paper/generated/strict/report.md").read_text()
+    assert "The reference check FAILED" in (dest / "paper/generated/strict/report.md").read_text()
     assert not (dest / "results/strict/check/passed.txt").exists()
 
 

@@ -134,31 +134,67 @@ def to_markdown(table):
                  _fmt(r["reference"]), _fmt(r["difference"], 3), _fmt(r["tolerance"], 3),
                  r["verdict"], f"[{sources.index(r['tolerance_source']) + 1}]"]
         lines.append("| " + " | ".join(cells) + " |")
-    lines.append("")
-    for i, s in enumerate(sources, 1):
-        lines.append(f"[{i}] {s}  ")
+    lines += ["", "Sources of the tolerances:", ""]
+    lines += [f"- [{i}] {s}" for i, s in enumerate(sources, 1)]
     return "\n".join(lines) + "\n"
 
 
+def _item(r):
+    what = str(r["quantity"]).replace("_", " ")
+    if r["against"] == "settled":
+        return f"{what} at {_fmt(r['d_um'])} µm: {r['value']}, not settled"
+    ref = r["reference"] if isinstance(r["reference"], str) else _fmt(r["reference"])
+    return (f"{what} at {_fmt(r['d_um'])} µm: {_fmt(r['value'])} against {ref} "
+            f"(difference {_fmt(r['difference'], 3)}, tolerance {_fmt(r['tolerance'], 3)})")
+
+
 def statement(table):
-    """A plain sentence or two: where we agree with the paper and where we do not."""
+    """The report's verdict: the check's own outcome (passed()) stated once, then the checked
+    values under it by verdict: breaches, known disagreements (with their recorded values and
+    reasons), agreements, and any other verdict under its own name."""
+    ok = passed(table)
+    head = f"**The reference check {'PASSED' if ok else 'FAILED'}**"
     if table.empty:
-        return "No quantity was checked against the paper.\n"
-    def item(r):
-        what = str(r["quantity"]).replace("_", " ")
-        ref = r["reference"] if isinstance(r["reference"], str) else _fmt(r["reference"])
-        if r["against"] == "settled":
-            return f"{what} at {_fmt(r['d_um'])} µm is {r['value']}, not settled"
-        return f"{what} at {_fmt(r['d_um'])} µm ({_fmt(r['value'])} against {ref}, tolerance {_fmt(r['tolerance'], 3)})"
-    good = [item(r) for _, r in table.iterrows() if r["verdict"] == "pass"]
-    bad = [item(r) + f": {r['verdict']}" for _, r in table.iterrows() if r["verdict"] != "pass"]
-    n_known = int((table["verdict"] == KNOWN).sum())
-    out = []
-    if bad:
-        known_note = (f" ({n_known} of them recorded as known disagreements, see the check's sources)"
-                      if n_known else "")
-        out.append(f"The study DISAGREES with the paper on {len(bad)} of {len(table)} checked values"
-                   + known_note + ": " + "; ".join(bad) + ".")
-    if good:
-        out.append(f"{'It' if bad else 'The study'} agrees within tolerance on {len(good)} of {len(table)}: " + "; ".join(good) + ".")
-    return " ".join(out) + "\n"
+        return head + ": no quantity was checked against the paper.\n"
+    verdicts = table["verdict"].astype(str)
+    groups = {"pass": [], KNOWN: [], "fail": [], "other": {}}
+    for (_, r), v in zip(table.iterrows(), verdicts):
+        if v == "pass" or v == KNOWN:
+            groups[v].append(r)
+        elif v.startswith("FAIL"):
+            groups["fail"].append(r)
+        else:
+            groups["other"].setdefault(v, []).append(r)
+    n = len(table)
+    counts = [f"{len(groups['pass'])} of {n} checked values agree with the paper within tolerance"]
+    if groups[KNOWN]:
+        counts.append(f"{len(groups[KNOWN])} {'is a' if len(groups[KNOWN]) == 1 else 'are'} "
+                      f"known disagreement{'s' if len(groups[KNOWN]) > 1 else ''}")
+    if groups["fail"]:
+        counts.append(f"{len(groups['fail'])} {'is' if len(groups['fail']) == 1 else 'are'} "
+                      "outside tolerance")
+    for v, rows in groups["other"].items():
+        counts.append(f"{len(rows)} {v}")
+    out = [head + ": " + ", ".join(counts) + "."]
+
+    def section(title, rows, extra=lambda r: ""):
+        if rows:
+            out.append("")
+            out.append(title)
+            out.append("")
+            out.extend(f"- {_item(r)}{extra(r)}" for r in rows)
+
+    section("Outside tolerance (the check fails on these):", groups["fail"],
+            lambda r: f": {r['verdict']}" if r["verdict"] != "FAIL" else "")
+    section("Known disagreements (recorded with the check; it fails if one moves beyond its "
+            "own tolerance):", groups[KNOWN], lambda r: _known_note(r["tolerance_source"]))
+    for v, rows in groups["other"].items():
+        section(f"{v[:1].upper()}{v[1:]}:", rows)
+    section("Within tolerance:", groups["pass"])
+    return "\n".join(out) + "\n"
+
+
+def _known_note(source):
+    """The recorded part of a known disagreement's source (compare() appends it)."""
+    marker = " Known disagreement at "
+    return f". {source[source.index(marker) + 1:]}" if marker in source else ""

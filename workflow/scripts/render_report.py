@@ -21,10 +21,10 @@ CAPTIONS = {  # what each figure shows (words only: the numbers are in the figur
     "fig06_angles": "Fig. 6. Angular distribution P(θ) of contact pairs.",
     "fig07_n_within": "Fig. 7. Number of particle centres N(r) within r.",
     "fig08_coordination": "Fig. 8. Coordination number distributions at the contact separation.",
-    "fig09_coordination_vs_porosity": "Fig. 9. Mean coordination against porosity, several critical separations, Eq. 10 fits.",
+    "fig09_coordination_vs_porosity": "Fig. 9. Mean coordination against porosity, several critical separations, our Eq. 10 fits where made and the paper's.",
     "fig10_vdw_ratio_pdf": "Fig. 10. PDF of log10 χ_v, van der Waals force over weight.",
     "fig11_contact_ratio_pdf": "Fig. 11. PDF of log10 χ_c, contact force over weight.",
-    "fig12_porosity_vs_force_ratio": "Fig. 12. Porosity against force ratio, Eq. 13 fits for both signs of β.",
+    "fig12_porosity_vs_force_ratio": "Fig. 12. Porosity against force ratio, our Eq. 13 fits where made (each sign of β) and the paper's.",
 }
 
 

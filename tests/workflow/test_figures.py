@@ -1,0 +1,87 @@
+"""Every figure of a small study of one's own draws (studies/smoke_small.yaml: sizes outside
+Table II, N = 128 in a 5 d box, one seed), with a "no data" panel where a sample is empty.
+
+The runs come from tests/workflow/fake_tools.py (synthetic numbers in packstat's layouts; its
+contact network uses packstat's central-sphere sample, empty in the coarse run's thin bed),
+drawn by the real rules and figure scripts."""
+import shutil
+import subprocess
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+import fake_tools
+
+SNAKEMAKE = "/usr/bin/snakemake"
+STUDY = "studies/smoke_small.yaml"
+
+
+def figure_names(root):
+    schema = yaml.safe_load((root / "workflow/schemas/study.schema.yaml").read_text())
+    return schema["properties"]["figures"]["properties"]["wanted"]["default"]
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory, request):
+    root = Path(__file__).resolve().parents[2]
+    dest = tmp_path_factory.mktemp("repo")
+    for item in ("Snakefile", "workflow", "figures", "paper", "scenes", "studies"):
+        src = root / item
+        (shutil.copytree if src.is_dir() else shutil.copy2)(src, dest / item)
+    shutil.rmtree(dest / "paper" / "generated", ignore_errors=True)
+    packsim, packstat = fake_tools.install(dest / "fake-tools")
+    name = yaml.safe_load((root / STUDY).read_text())["name"]
+    results = dest / "results" / name
+    targets = [str(Path("results", name, "figures", f"{fig}.{ext}"))
+               for fig in figure_names(root) for ext in ("png", "pdf")]
+    targets.append(f"paper/generated/{name}/report.md")
+
+    def run(*extra):
+        # The figures and the report only: whether this study's check passes is not the point.
+        return subprocess.run([SNAKEMAKE, "--cores", "1", *targets, *extra, "--config",
+                               f"packsim={packsim}", f"packstat={packstat}", f"study={STUDY}"],
+                              cwd=dest, capture_output=True, text=True)
+
+    r = run()
+    assert r.returncode == 0, r.stdout + r.stderr
+    return root, dest, results, run
+
+
+def test_every_figure_draws(small):
+    root, dest, results, _ = small
+    for fig in figure_names(root):
+        png = results / "figures" / f"{fig}.png"
+        assert png.stat().st_size > 5000, fig
+        assert (results / "figures" / f"{fig}.pdf").stat().st_size > 1000, fig
+        log = (results / "logs" / "figures" / f"{fig}.log").read_text()
+        assert "Traceback" not in log and "Warning" not in log, (fig, log)
+
+
+def test_empty_contact_network_is_a_no_data_panel(small):
+    _, _, results, _ = small
+    empty = [d for d in sorted((results / "runs").glob("d_um~*"))
+             if pd.read_csv(d / "seed~1/analysis/contact_network.csv").empty]
+    assert empty, "the coarse run's central sphere should hold no contact pair"
+    log = (results / "logs/figures/fig03_contact_network.log").read_text()
+    for d in empty:
+        size = d.name.split("~")[1]
+        assert f"{size} µm: no data" in log, log
+
+
+def test_figures_without_force_ratios_draw_no_data_panels(small):
+    # A packing without forces has no force-ratio tables (analysis/README.md): Figs. 10-12
+    # must still draw, saying so.
+    _, dest, results, run = small
+    for adir in results.glob("runs/*/seed~*/analysis"):
+        for table in adir.glob("force_ratio*.csv"):
+            table.unlink()
+        summary = pd.read_csv(adir / "summary.csv")
+        summary[[c for c in summary if "chi_" in c]] = float("nan")  # empty fields
+        summary.to_csv(adir / "summary.csv", index=False)
+    r = run("--forcerun", "aggregate_study")
+    assert r.returncode == 0, r.stdout + r.stderr
+    for fig in ("fig10_vdw_ratio_pdf", "fig11_contact_ratio_pdf", "fig12_porosity_vs_force_ratio"):
+        log = (results / "logs" / "figures" / f"{fig}.log").read_text()
+        assert "no data" in log and "Traceback" not in log, (fig, log)
