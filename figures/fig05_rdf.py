@@ -29,8 +29,7 @@ ax.set_xlim(0.5, rdf["r_d"].max() if len(rdf) else 5)
 # The contact peak is off the scale (it is a near-delta at r = d); show the structure beyond it.
 ax.set_ylim(-0.2, offset * max(len(sizes) - 1, 0) + snakemake.params.g_max)
 ax.set_xlabel("r / d")
-ax.set_ylabel(f"g(r) + {offset:g} k")
-ax.set_title(f"g(r) of each size shifted up by {offset:g} k, k = 0 for the finest size,\n"
-             f"one more per coarser size; first peak clipped; grey lines at r = 1.73 d, 2 d",
+ax.set_ylabel(f"g(r) + {offset:g} k\n(k = 0 for the finest size, +1 a size)")
+ax.set_title("g(r) per size, shifted; first peak clipped; grey lines at r = 1.73 d and 2 d",
              fontsize=8)
 save(fig, snakemake.output)

@@ -5,4 +5,4 @@ from force_pdf import plot_force_pdfs
 from plotlib import save, start
 
 start(snakemake)
-save(plot_force_pdfs(pd.read_csv(snakemake.input.pdf), "chi_v", "χ_v"), snakemake.output)
+save(plot_force_pdfs(pd.read_csv(snakemake.input.pdf), "chi_v", r"$\chi_v$", r"$\chi'_v$"), snakemake.output)

@@ -5,4 +5,4 @@ from force_pdf import plot_force_pdfs
 from plotlib import save, start
 
 start(snakemake)
-save(plot_force_pdfs(pd.read_csv(snakemake.input.pdf), "chi_c", "χ_c"), snakemake.output)
+save(plot_force_pdfs(pd.read_csv(snakemake.input.pdf), "chi_c", r"$\chi_c$", r"$\chi'_c$"), snakemake.output)

@@ -15,7 +15,7 @@ paper = pd.read_csv(snakemake.input.paper)
 stat = snakemake.params.statistic
 
 fig, axes = plt.subplots(1, 2, figsize=(8, 3.4), sharey=True)
-for ax, q, label in zip(axes, ("chi_v", "chi_v_prime"), ("χ_v (Eq. 11)", "χ′_v (Eq. 12)")):
+for ax, q, label in zip(axes, ("chi_v", "chi_v_prime"), (r"$\chi_v$ (Eq. 11)", r"$\chi'_v$ (Eq. 12)")):
     col = f"{q}_{stat}"
     x = by_size[f"{col}_mean"] if f"{col}_mean" in by_size else pd.Series(dtype=float)
     finite = x[np.isfinite(x) & (x > 0)]
@@ -25,7 +25,7 @@ for ax, q, label in zip(axes, ("chi_v", "chi_v_prime"), ("χ_v (Eq. 11)", "χ′
                          color="C0", label="this work")
         lo, hi = finite.min() / 10, finite.max() * 10
     else:
-        no_data(ax, label, f"no {label.split()[0]} in any sample")
+        no_data(ax, q, f"no {label.split()[0]} in any sample")
         lo, hi = 1e-2, 1e6  # the paper's range, for its curves
     chi = np.logspace(np.log10(lo), np.log10(hi), 300)
     unfitted = {}  # reason -> signs of beta, one legend line each
