@@ -8,7 +8,7 @@ from plotlib import no_data, plt, size_label
 def plot_force_pdfs(pdf, quantity, label, prime_label):
     """One panel a size; label and prime_label name the Eq. 11 and Eq. 12 ratios (mathtext)."""
     sizes = sorted(pdf["d_um"].unique(), reverse=True)
-    ncol = min(2, max(len(sizes), 1))
+    ncol = min(2 if len(sizes) <= 4 else 3, max(len(sizes), 1))  # the paper: 2 x 2 for 4 sizes
     nrow = max(math.ceil(len(sizes) / ncol), 1)
     fig, axes = plt.subplots(nrow, ncol, figsize=(3.2 * ncol, 2.3 * nrow + 0.4), squeeze=False,
                              sharex=True, sharey=True)
