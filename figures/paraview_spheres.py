@@ -7,11 +7,11 @@ The same settings by hand in the ParaView GUI (Properties panel, the gear shows 
 Representation "Point Gaussian", Shader Preset "Sphere", Scale By Array on with array
 "radius", Use Scale Function off, Gaussian Radius 1.
 
-Why each one: ParaView's default Point Gaussian draws small blurred splats of a fixed size
-(dots at packing scale); with Scale By Array alone the radius goes through a transfer function
-mapped to the array's range, and the range of a monosized packing is a single value, which
-maps to nothing (an empty view). With the function off, a splat's radius is Gaussian Radius
-times the array: 1 x radius, in metres like the positions.
+Why these: ParaView's default Point Gaussian draws blurred splats of one fixed size (dots at a
+packing's scale); with Scale By Array alone the radius goes through the scale function, fitted
+to the array's range, a single value in a monosized packing (an empty view). With the function
+off a splat's radius is Gaussian Radius times the array: 1 x radius, in metres like the
+positions. Not run here: the development machine has VTK's Python, not ParaView's.
 """
 import sys
 
