@@ -33,7 +33,7 @@ def test_breach_fails_and_says_so():
     assert not checklib.passed(t)
     s = checklib.statement(t)
     assert s.count("FAILED") == 1 and "PASSED" not in s
-    assert s.index("porosity at 100 µm") < s.index("Within tolerance") < s.index("porosity at 1000 µm")
+    assert "porosity at 100 µm" in s and "porosity at 1000 µm" not in s  # agreements counted
     md = checklib.to_markdown(t)
     assert "| FAIL |" in md and "test tolerance, 3 x 0.01" in md
 
@@ -120,7 +120,7 @@ def test_known_disagreement_is_reported_not_failed():
     assert checklib.passed(t)
     assert "recorded in a test" in t.loc[0, "tolerance_source"]
     s = checklib.statement(t)
-    assert s.count("PASSED") == 1 and "FAILED" not in s and "outside tolerance" not in s.lower()
+    assert s.count("PASSED") == 1 and "FAILED" not in s and "Failing" not in s
     assert "1 is a known disagreement" in s and "recorded in a test" in s
 
 
@@ -136,18 +136,17 @@ def test_known_disagreement_that_resolves_passes():
 
 
 def test_statement_follows_the_check_once():
-    # A pass, a known disagreement and a breach: one verdict (the check's), each value listed
-    # under its own heading.
+    # A pass, a known disagreement and a breach: one verdict (the check's), the values that
+    # are not plain agreements each under its own heading.
     t = pd.concat([_known_fixture(5.19),
                    checklib.compare(by_size(0.50, 0.39), TABLE2, COARSE,
                                     [{"quantity": "porosity", "tolerance": TOL}])], ignore_index=True)
     s = checklib.statement(t)
     assert s.count("FAILED") == 1 and "PASSED" not in s
-    assert "1 of 3 checked values agree" in s and "1 is outside tolerance" in s
-    fails, known, good = (s.index(h) for h in ("Outside tolerance", "Known disagreements",
-                                               "Within tolerance"))
-    assert fails < s.index("porosity at 100 µm") < known < s.index("coordination mean at 100 µm") \
-        < good < s.index("porosity at 1000 µm")
+    assert "1 of 3 checked values agree" in s and "1 fails" in s
+    fails, known = (s.index(h) for h in ("Failing", "Known disagreements"))
+    assert fails < s.index("porosity at 100 µm") < known < s.index("coordination mean at 100 µm")
+    assert "porosity at 1000 µm" not in s
     assert checklib.statement(t.iloc[:0]).startswith("**The reference check FAILED**: no quantity")
 
 

@@ -141,6 +141,7 @@ def to_markdown(table):
 
 def _item(r):
     what = str(r["quantity"]).replace("_", " ")
+    what += " (coarse limits)" if r["against"] == "coarse_limits" else ""
     if r["against"] == "settled":
         return f"{what} at {_fmt(r['d_um'])} µm: {r['value']}, not settled"
     ref = r["reference"] if isinstance(r["reference"], str) else _fmt(r["reference"])
@@ -149,9 +150,10 @@ def _item(r):
 
 
 def statement(table):
-    """The report's verdict: the check's own outcome (passed()) stated once, then the checked
-    values under it by verdict: breaches, known disagreements (with their recorded values and
-    reasons), agreements, and any other verdict under its own name."""
+    """The report's verdict: the check's own outcome (passed()) stated once with the count of
+    each verdict, then the values that are not plain agreements, by verdict: breaches, known
+    disagreements (with their recorded values and reasons), any other verdict under its own
+    name. The agreements are counted, not repeated: the check table lists every value."""
     ok = passed(table)
     head = f"**The reference check {'PASSED' if ok else 'FAILED'}**"
     if table.empty:
@@ -171,11 +173,10 @@ def statement(table):
         counts.append(f"{len(groups[KNOWN])} {'is a' if len(groups[KNOWN]) == 1 else 'are'} "
                       f"known disagreement{'s' if len(groups[KNOWN]) > 1 else ''}")
     if groups["fail"]:
-        counts.append(f"{len(groups['fail'])} {'is' if len(groups['fail']) == 1 else 'are'} "
-                      "outside tolerance")
+        counts.append(f"{len(groups['fail'])} fail{'s' if len(groups['fail']) == 1 else ''}")
     for v, rows in groups["other"].items():
         counts.append(f"{len(rows)} {v}")
-    out = [head + ": " + ", ".join(counts) + "."]
+    out = [head + ": " + ", ".join(counts) + " (every value in the table below)."]
 
     def section(title, rows, extra=lambda r: ""):
         if rows:
@@ -184,13 +185,12 @@ def statement(table):
             out.append("")
             out.extend(f"- {_item(r)}{extra(r)}" for r in rows)
 
-    section("Outside tolerance (the check fails on these):", groups["fail"],
+    section("Failing (outside tolerance, no value or reference, or not settled):", groups["fail"],
             lambda r: f": {r['verdict']}" if r["verdict"] != "FAIL" else "")
     section("Known disagreements (recorded with the check; it fails if one moves beyond its "
             "own tolerance):", groups[KNOWN], lambda r: _known_note(r["tolerance_source"]))
     for v, rows in groups["other"].items():
         section(f"{v[:1].upper()}{v[1:]}:", rows)
-    section("Within tolerance:", groups["pass"])
     return "\n".join(out) + "\n"
 
 
