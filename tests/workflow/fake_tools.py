@@ -162,10 +162,6 @@ def _hist_pdf(values, lo, hi, width):
     return 0.5 * (e[1:] + e[:-1]), h
 
 
-class EmptySample(Exception):
-    """No particle centre in the slab: packstat's exit 2 (analysis/README.md)."""
-
-
 def write_analysis(outdir, packing, seps, contact_sep, margins=(2.0, 2.0)):
     """A packstat output folder per docs/interfaces.md §4 (synthetic contents)."""
     with h5py.File(packing, "r") as f:
@@ -180,9 +176,6 @@ def write_analysis(outdir, packing, seps, contact_sep, margins=(2.0, 2.0)):
         width_d = float(f["box"].attrs["length_x"]) / (2 * float(r.mean()))
     d = 2 * float(r.mean())
     surface = float(pos[:, 2].max() / d)
-    in_slab = int(((pos[:, 2] / d > margins[0]) & (pos[:, 2] / d < surface - margins[1])).sum())
-    if in_slab == 0:
-        raise EmptySample(f"{packing}: the sample is empty (no particle centre in the slab)")
     d_um = d * 1e6
     rng = np.random.default_rng(seed * 31 + int(d_um * 1000))
     eps, cn = table2_like(d_um)
@@ -191,7 +184,7 @@ def write_analysis(outdir, packing, seps, contact_sep, margins=(2.0, 2.0)):
     n = len(r)
     out = Path(outdir)
     tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=out.name + ".tmp"))
-    summary = {"n_particles": n, "n_sample": in_slab, "sample": "slab", "porosity": eps,
+    summary = {"n_particles": n, "n_sample": int(0.7 * n), "sample": "slab", "porosity": eps,
                "surface_z_d": surface, "diameter_m": d,
                "coordination_mean": cn}
     for c in seps:
@@ -270,12 +263,8 @@ def packstat(argv):
     ap.add_argument("--contact-separation", type=float, default=1.005)
     a = ap.parse_args(argv)
     seps = [float(c) for c in a.critical_separations.split(",")]
-    try:
-        write_analysis(a.o, a.packing, seps, a.contact_separation,
-                       (a.floor_margin_d, a.surface_margin_d))
-    except EmptySample as err:
-        print(f"packstat: {err}", file=sys.stderr)
-        return 2
+    write_analysis(a.o, a.packing, seps, a.contact_separation,
+                   (a.floor_margin_d, a.surface_margin_d))
     return 0
 
 

@@ -85,3 +85,22 @@ def test_figures_without_force_ratios_draw_no_data_panels(small):
     for fig in ("fig10_vdw_ratio_pdf", "fig11_contact_ratio_pdf", "fig12_porosity_vs_force_ratio"):
         log = (results / "logs" / "figures" / f"{fig}.log").read_text()
         assert "no data" in log and "Traceback" not in log, (fig, log)
+
+
+def test_one_seed_draws_markers_without_error_bars():
+    import sys
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "figures"))
+    import plotlib
+    from matplotlib.container import ErrorbarContainer
+    fig, ax = plotlib.plt.subplots()
+    one = plotlib.errorbar_or_plot(ax, [1, 2], [3, 4], yerr=plotlib.errorbar_std([float("nan")] * 2),
+                                   fmt="o-", capsize=2, label="one seed")
+    three = plotlib.errorbar_or_plot(ax, [1, 2], [3, 4], yerr=plotlib.errorbar_std([0.1, 0.2]),
+                                     fmt="o-", capsize=2, label="three seeds")
+    assert not isinstance(one, ErrorbarContainer) and isinstance(three, ErrorbarContainer)
+    handles, labels = ax.get_legend_handles_labels()
+    assert labels == ["one seed", "three seeds"]
+    assert not isinstance(handles[0], ErrorbarContainer)
+    plotlib.plt.close(fig)
+    assert plotlib.fit_failure("not fitted: the optimiser ended on a flat line (it explains "
+                               "0.0 % of the porosity's variance)") == "the optimiser ended on a flat line"
