@@ -9,7 +9,7 @@ offset = snakemake.params.offset
 sizes = sorted(rdf["d_um"].unique(), reverse=True)  # coarse first: drawn at the top
 colours = size_colours(sizes)
 
-fig, ax = plt.subplots(figsize=(4.5, 1.2 + 0.7 * max(len(sizes), 1)))
+fig, ax = plt.subplots(figsize=(4.5, max(3.0, 1.2 + 0.7 * len(sizes))))
 for k, d in enumerate(sizes):
     part = rdf[rdf["d_um"] == d]
     shift = offset * (len(sizes) - 1 - k)
@@ -29,7 +29,7 @@ ax.set_xlim(0.5, rdf["r_d"].max() if len(rdf) else 5)
 # The contact peak is off the scale (it is a near-delta at r = d); show the structure beyond it.
 ax.set_ylim(-0.2, offset * max(len(sizes) - 1, 0) + snakemake.params.g_max)
 ax.set_xlabel("r / d")
-ax.set_ylabel(f"g(r) + {offset:g} k\n(k = 0 for the finest size, +1 a size)")
+ax.set_ylabel(f"g(r) + {offset:g} k\n(k: rank of the size, finest = 0)")
 ax.set_title("g(r) per size, shifted; first peak clipped; grey lines at r = 1.73 d and 2 d",
              fontsize=8)
 save(fig, snakemake.output)

@@ -45,5 +45,6 @@ for _, ref in paper.iterrows():
 ax.set_xlabel("porosity ε")
 ax.set_ylabel("mean coordination number N̄")
 ax.legend(handles, labels, handler_map={tuple: HandlerTuple(ndivide=None)}, fontsize=7,
-          title="ours: points and Eq. 10 fit", title_fontsize=7)
+          title="ours: points" + (" and Eq. 10 fit" if fits["status"].eq("fitted").any() else ""),
+          title_fontsize=7)
 save(fig, snakemake.output)
