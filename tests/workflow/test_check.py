@@ -155,3 +155,5 @@ def test_footnotes_end_before_what_follows():
                                                [{"quantity": "porosity", "tolerance": TOL}]))
     notes = md.rstrip("\n").split("\n")[-1]
     assert notes == "- [1] test tolerance, 3 x 0.01"
+    empty = checklib.compare(by_size(0.41, 0.39).iloc[:0], TABLE2, COARSE, [])
+    assert "Sources" not in checklib.to_markdown(empty)

@@ -134,8 +134,9 @@ def to_markdown(table):
                  _fmt(r["reference"]), _fmt(r["difference"], 3), _fmt(r["tolerance"], 3),
                  r["verdict"], f"[{sources.index(r['tolerance_source']) + 1}]"]
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", "Sources of the tolerances:", ""]
-    lines += [f"- [{i}] {s}" for i, s in enumerate(sources, 1)]
+    if sources:
+        lines += ["", "Sources of the tolerances:", ""]
+        lines += [f"- [{i}] {s}" for i, s in enumerate(sources, 1)]
     return "\n".join(lines) + "\n"
 
 
