@@ -5,6 +5,8 @@ Eq. 13: eps = eps0 + (1 - eps0) exp(alpha chi^beta)            (porosity vs forc
 
 Both have three parameters, so a fit needs at least four distinct points; with fewer, or
 when the optimiser fails, the result says so (status) instead of inventing numbers.
+An Eq. 13 optimum that is a flat line (the data's trend has the other sign of beta) counts as
+a failure too: no curve is drawn or tabulated for it.
 """
 import math
 
