@@ -48,9 +48,37 @@ def test_missing_value_or_reference_fails():
     t = checklib.compare(bs, TABLE2, COARSE, [{"quantity": "porosity", "tolerance": TOL}])
     assert t["verdict"].iloc[0] == "FAIL (no value)"
     bs = pd.concat([bs, pd.DataFrame({"d_um": [3.0], "n_seeds": [1], "porosity_mean": [0.7]})])
-    t = checklib.compare(bs, TABLE2, COARSE, [{"quantity": "porosity", "d_um": [3], "tolerance": TOL}])
+    t = checklib.compare(bs, TABLE2, COARSE, [{"quantity": "porosity", "d_um": [3], "tolerance": TOL}],
+                         require_all=True)
     assert t["verdict"].iloc[0] == "FAIL (no reference)"
+    assert not checklib.passed(t)
+    assert "require_all" in checklib.failure_reason(t)
     assert not checklib.passed(checklib.compare(bs.iloc[:0], TABLE2, COARSE, []))
+
+
+def test_size_without_reference_is_listed_not_failed():
+    """A study at sizes Table II does not have (3 and 500 µm) passes, one line per size."""
+    bs = pd.DataFrame({"d_um": [3.0, 500.0], "n_seeds": [1, 1], "porosity_mean": [0.7, 0.38],
+                       "coordination_mean_mean": [3.0, 5.9]})
+    checks = [{"quantity": "porosity", "tolerance": TOL},
+              {"quantity": "coordination_mean", "tolerance": TOL}]
+    t = checklib.compare(bs, TABLE2, COARSE, checks)
+    assert list(t["verdict"]) == [checklib.NO_REFERENCE] * 4
+    assert checklib.passed(t) and checklib.failure_reason(t) is None
+    assert checklib.no_reference_lines(t) == [
+        "3 µm: no reference at this size (porosity, coordination_mean)",
+        "500 µm: no reference at this size (porosity, coordination_mean)"]
+    assert "no value at 3, 500 µm" in checklib.statement(t)
+    strict = checklib.compare(bs, TABLE2, COARSE, checks, require_all=True)
+    assert not checklib.passed(strict)
+
+
+def test_breach_beside_a_size_without_reference_still_fails():
+    bs = pd.DataFrame({"d_um": [3.0, 100.0], "n_seeds": [1, 1], "porosity_mean": [0.7, 0.5]})
+    t = checklib.compare(bs, TABLE2, COARSE, [{"quantity": "porosity", "tolerance": TOL}])
+    assert list(t["verdict"]) == [checklib.NO_REFERENCE, "FAIL"]
+    assert not checklib.passed(t)
+    assert "outside its tolerance" in checklib.failure_reason(t)
 
 
 def test_seed_spread_widens_but_never_narrows():

@@ -74,6 +74,33 @@ def test_breach_fails_the_workflow_but_leaves_the_report(repo):
     assert not (dest / "results/strict/check/passed.txt").exists()
 
 
+def test_study_at_sizes_without_reference_passes(repo):
+    """3 and 500 µm are not in Table II: the check lists them and passes (issue: it failed
+    over an empty table); with reference.require_all it fails and says why."""
+    dest, _ = repo
+    study = yaml.safe_load((dest / "studies/quick.yaml").read_text())
+    study.update(name="offgrid", grid={"diameters_um": [500, 3], "seeds": [1]},
+                 overrides_by_size=[])
+    study["figures"] = {"snapshots": {"d_um": 500, "seed": 1},
+                        "contact_network": {"diameters_um": [500, 3], "seed": 1}}
+    for check in study["reference"]["checks"]:
+        check.pop("known_disagreements", None)
+    (dest / "studies/offgrid.yaml").write_text(yaml.safe_dump(study))
+    r = snakemake(repo, study="studies/offgrid.yaml")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "Reference check PASSED" in r.stdout
+    for d in (3, 500):
+        assert f"{d} µm: no reference at this size" in r.stdout
+    study.update(name="offgrid_strict")
+    study["figures"]["wanted"] = ["fig04_porosity_vs_size"]  # the check is what is tested
+    study["reference"]["require_all"] = True
+    (dest / "studies/offgrid_strict.yaml").write_text(yaml.safe_dump(study))
+    r = snakemake(repo, study="studies/offgrid_strict.yaml")
+    assert r.returncode != 0
+    assert "Reference check FAILED" in r.stdout and "require_all" in r.stdout
+    assert not (dest / "results/offgrid_strict/check/passed.txt").exists()
+
+
 def test_tradeoff_study_runs_variants_and_reports_them(repo):
     dest, _ = repo
     r = snakemake(repo, study="studies/tradeoff_ci.yaml")

@@ -19,6 +19,7 @@ rule compare_reference:
     params:
         checks=reference_checks(),
         require_settled=STUDY["reference"]["require_settled"],
+        require_all=STUDY["reference"]["require_all"],
     log:
         f"{LOGS}/check/compare_reference.log",
     conda:

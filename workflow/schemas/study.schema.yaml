@@ -216,6 +216,12 @@ properties:
         description: the check fails for any run that did not end at rest (stop_reason)
         type: boolean
         default: true
+      require_all:
+        description: >
+          the check fails at a size the paper gives no Table II value for (default: such a
+          size is listed as "no reference at this size" and does not fail the check)
+        type: boolean
+        default: false
       checks:
         type: array
         items:

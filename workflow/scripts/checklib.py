@@ -4,7 +4,9 @@ Each check of the study names a quantity (porosity, coordination_mean), what to 
 (the paper's Table II value at the same size, or the coarse random-packing limits), the sizes,
 and a tolerance with its source. A row passes when |mean - reference| <= tolerance
 (for the coarse limits: when the mean lies within [dense - tol, loose + tol]).
-A missing value or reference is a failure, never a silent pass.
+A missing value is a failure, never a silent pass. A size the paper has no value for (e.g. 3
+or 500 µm) is not a breach: its row says "no reference at this size" and does not fail the
+check, unless the study asks for `reference.require_all` (then it is "FAIL (no reference)").
 
 A check may list known disagreements (size, the value we measured, how far it may move, why):
 such a row outside the paper's tolerance is reported as "known disagreement" and does not fail
@@ -19,6 +21,9 @@ COLUMNS = ["quantity", "against", "d_um", "value", "seed_std", "n_seeds", "refer
 
 
 KNOWN = "known disagreement"
+NO_REFERENCE = "no reference at this size"
+# Verdicts that do not fail the check.
+NOT_FAILING = ("pass", KNOWN, NO_REFERENCE)
 
 
 def _size_key(d):
@@ -34,8 +39,9 @@ def tolerance_for(spec, std, n):
     return tol
 
 
-def compare(by_size, table2, coarse, checks):
-    """Rows of the check table (a DataFrame with COLUMNS)."""
+def compare(by_size, table2, coarse, checks, require_all=False):
+    """Rows of the check table (a DataFrame with COLUMNS). Every size of the study gets a row
+    per Table II check, so that a size without a reference is listed as such, not left out."""
     by_size = by_size.assign(_key=by_size["d_um"].map(_size_key)).set_index("_key")
     table2 = table2.assign(_key=table2["d_um"].map(_size_key)).set_index("_key")
     limits = dict(zip(coarse["name"], coarse["porosity"]))
@@ -45,8 +51,6 @@ def compare(by_size, table2, coarse, checks):
         against = check.get("against", "table2")
         if check.get("d_um"):
             sizes = [_size_key(d) for d in check["d_um"]]
-        elif against == "table2":
-            sizes = [k for k in by_size.index if k in table2.index]
         else:
             sizes = list(by_size.index)
         for key in sizes:
@@ -69,7 +73,7 @@ def compare(by_size, table2, coarse, checks):
             if not math.isfinite(value):
                 verdict = "FAIL (no value)"
             elif against == "table2" and not math.isfinite(reference):
-                verdict = "FAIL (no reference)"
+                verdict = "FAIL (no reference)" if require_all else NO_REFERENCE
             elif ok:
                 verdict = "pass"
             elif key in known:
@@ -105,7 +109,31 @@ def settled_rows(runs):
 
 
 def passed(table):
-    return bool(len(table)) and bool(table["verdict"].isin(["pass", KNOWN]).all())
+    """At least one row, and none that fails (an empty check has checked nothing)."""
+    return bool(len(table)) and bool(table["verdict"].isin(NOT_FAILING).all())
+
+
+def no_reference_lines(table):
+    """One line per size the paper has no value for: '3 µm: no reference at this size (...)'."""
+    rows = table[table["verdict"] == NO_REFERENCE]
+    lines = []
+    for d, group in rows.groupby("d_um", sort=True):
+        lines.append(f"{_fmt(float(d))} µm: {NO_REFERENCE} ({', '.join(dict.fromkeys(group['quantity']))})")
+    return lines
+
+
+def failure_reason(table):
+    """Why the check failed, in words (None when it passed)."""
+    if passed(table):
+        return None
+    if not len(table):
+        return "Nothing was checked: the study's reference.checks is empty."
+    verdicts = table["verdict"][~table["verdict"].isin(NOT_FAILING)]
+    if verdicts.eq("FAIL (no reference)").all():
+        return ("reference.require_all is set and the paper has no value at some sizes of the "
+                "study.")
+    return ("A value is outside its tolerance. Do not widen the tolerance to pass: find out why "
+            "(see the report), or record the disagreement.")
 
 
 def _fmt(v, digits=4):
@@ -150,10 +178,15 @@ def statement(table):
         if r["against"] == "settled":
             return f"{what} at {_fmt(r['d_um'])} µm is {r['value']}, not settled"
         return f"{what} at {_fmt(r['d_um'])} µm ({_fmt(r['value'])} against {ref}, tolerance {_fmt(r['tolerance'], 3)})"
+    no_ref = table[table["verdict"] == NO_REFERENCE]
+    table = table[table["verdict"] != NO_REFERENCE]
     good = [item(r) for _, r in table.iterrows() if r["verdict"] == "pass"]
     bad = [item(r) + f": {r['verdict']}" for _, r in table.iterrows() if r["verdict"] != "pass"]
     n_known = int((table["verdict"] == KNOWN).sum())
     out = []
+    if len(no_ref):
+        sizes = ", ".join(_fmt(d) for d in dict.fromkeys(no_ref["d_um"]))
+        out.append(f"The paper gives no value at {sizes} µm, so nothing is checked there.")
     if bad:
         known_note = (f" ({n_known} of them recorded as known disagreements, see the check's sources)"
                       if n_known else "")
