@@ -2,44 +2,93 @@
 # One entry point for a fresh Debian machine: installs what is missing, builds, and runs.
 #   ./run.sh quick   the quick study end to end (engine -> packstat -> figures -> report -> check)
 #   ./run.sh test    the unit and end-to-end tests (ctest), the workflow lint and dry run
-#   ./run.sh full    the full reproduction (studies/table2.yaml; hours)
+#   ./run.sh full    the full reproduction (studies/table2.yaml; days in the paper's explicit scheme)
 #   ./run.sh study studies/NAME.yaml   any study
 #   ./run.sh fuzz [SECONDS]            the fuzz targets, SECONDS each (default 30)
 #   ./run.sh setup | build
-# Each command does its own set-up. Environment: JOBS (default: nproc), BUILD_DIR (build).
+# Each command does its own set-up. Environment: JOBS (default: nproc), BUILD_DIR (build),
+# SNAKEMAKE (/usr/bin/snakemake).
+# quick, full and study build packsim and packstat only; test builds everything.
+
 set -euo pipefail
 cd "$(dirname "$0")"
 
 # Debian packages only (no PyPI): the Python side runs on /usr/bin/python3.
 PACKAGES=(cmake ninja-build g++ libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev
   libbenchmark-dev snakemake python3-pandas python3-matplotlib python3-h5py python3-yaml
-  python3-jsonschema python3-numpy python3-scipy python3-pytest python3-vtk9 hdf5-tools git)
+  python3-jsonschema python3-numpy python3-scipy python3-pytest hdf5-tools git)
 BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 PY=/usr/bin/python3
+SNAKEMAKE=${SNAKEMAKE:-/usr/bin/snakemake}
+# apt-get waits this long (s) for a package lock another program holds, instead of failing.
+APT_LOCK_WAIT=600
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 
 setup() {
+  # VTK's Python modules for the .vtp test: python3-paraview (pvpython) carries the same
+  # modules and conflicts with python3-vtk9, so apt would remove ParaView to install it.
+  installed python3-paraview || PACKAGES+=(python3-vtk9)
   local missing=()
-  for p in "${PACKAGES[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
+  for p in "${PACKAGES[@]}"; do installed "$p" || missing+=("$p"); done
   if ((${#missing[@]})); then
     echo "run.sh: installing Debian packages: ${missing[*]}" >&2
+    echo "run.sh: (apt-get waits up to ${APT_LOCK_WAIT} s if another program holds the package lock)" >&2
     local sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+    local apt=(apt-get -o "DPkg::Lock::Timeout=${APT_LOCK_WAIT}")
+    $sudo "${apt[@]}" update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo "${apt[@]}" install -y -qq --no-install-recommends "${missing[@]}"
   fi
 }
 
+# build [TARGET ...]: the named ninja targets (default: everything, the tests included).
 build() {
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-  ninja -C "$BUILD_DIR" -j "$JOBS"
+  ninja -C "$BUILD_DIR" -j "$JOBS" "$@"
+}
+
+# study_name STUDY.yaml: its `name` (results/<name>/), or nothing when it cannot be read.
+study_name() {
+  "$PY" -c 'import sys, yaml; print(yaml.safe_load(open(sys.argv[1]))["name"])' "$1" 2>/dev/null || true
+}
+
+# The last lines of a study run, whatever its outcome: the report, the check, the figures.
+summary() {
+  local name=$1 started=$2 rc=$3 results="results/$1" verdict
+  local log="$results/logs/check/check_reference.log"
+  if [ -f "$log" ] && [ "$(stat -c %Y "$log")" -ge "$started" ]; then
+    verdict=$(grep -o -m1 'Reference check [A-Z]*' "$log" || echo "see $log")
+    verdict="$verdict ($results/check/check.md)"
+  elif [ -f "$results/check/passed.txt" ]; then
+    verdict="Reference check PASSED earlier, nothing to redo ($results/check/check.md)"
+  elif [ "$rc" -ne 0 ]; then
+    verdict="not reached: the workflow stopped before the check (see the messages above)"
+  else
+    verdict="none asked for by this study"
+  fi
+  local report="paper/generated/$name/report.md"
+  [ -f "$report" ] || report="$report (not written)"
+  echo
+  echo "run.sh: report:  $report"
+  echo "run.sh: check:   $verdict"
+  echo "run.sh: figures: $results/figures/"
 }
 
 run_study() {
   # The Snakefile's own build rule builds the tools again if needed (a no-op here).
-  PATH="/usr/bin:$PATH" snakemake --profile profiles/local --cores "$JOBS" \
-    --config study="$1" --rerun-incomplete
+  local name started rc=0
+  name=$(study_name "$1"); started=$(date +%s)
+  PATH="/usr/bin:$PATH" "$SNAKEMAKE" --profile profiles/local --cores "$JOBS" \
+    --config study="$1" --rerun-incomplete || rc=$?
+  [ -z "$name" ] || summary "$name" "$started" "$rc"
+  return "$rc"
+}
+
+usage() {
+  # The comment block at the top of this file, up to its first blank line.
+  sed -n '2,/^$/{/^#/s/^# \{0,1\}//p}' "$0" >&2
+  exit 2
 }
 
 case "${1:-}" in
@@ -48,15 +97,18 @@ case "${1:-}" in
   test)
     setup; build
     (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS")
-    PATH="/usr/bin:$PATH" snakemake --lint --config study=studies/quick.yaml
-    PATH="/usr/bin:$PATH" snakemake -n --quiet --config study=studies/table2.yaml >/dev/null
+    PATH="/usr/bin:$PATH" "$SNAKEMAKE" --lint --config study=studies/quick.yaml
+    PATH="/usr/bin:$PATH" "$SNAKEMAKE" -n --quiet --config study=studies/table2.yaml >/dev/null
     ;;
-  quick) setup; build; run_study studies/quick.yaml ;;
-  full) setup; build; run_study studies/table2.yaml ;;
-  study) setup; build; run_study "${2:?usage: ./run.sh study studies/NAME.yaml}" ;;
+  quick) setup; build packsim packstat; run_study studies/quick.yaml ;;
+  full) setup; build packsim packstat; run_study studies/table2.yaml ;;
+  study)
+    [ -n "${2:-}" ] || usage
+    setup; build packsim packstat; run_study "$2"
+    ;;
   fuzz)
     PACKAGES+=(clang libclang-rt-14-dev); setup
     bash fuzz/run.sh "${2:-30}"
     ;;
-  *) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  *) usage ;;
 esac
