@@ -22,10 +22,15 @@ find_package(Threads REQUIRED)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # Provenance baked into the binaries: version, git revision, compiler, flags.
-execute_process(COMMAND git rev-parse --short=12 HEAD
+# The revision is the last commit that changed what is compiled into the tools, and "-dirty"
+# means uncommitted changes there: a commit or an edit elsewhere (docs and READMEs, studies,
+# the SLURM profile) leaves the build identity as it is, so it neither rebuilds the tools nor
+# makes their checkpoints "written by another build of packsim".
+set(FINEPACK_BUILD_PATHS engine analysis cmake CMakeLists.txt ":(exclude,glob)**/*.md")
+execute_process(COMMAND git log -1 --format=%h --abbrev=12 -- ${FINEPACK_BUILD_PATHS}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FINEPACK_GIT_REVISION
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no
+execute_process(COMMAND git status --porcelain --untracked-files=no -- ${FINEPACK_BUILD_PATHS}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FINEPACK_GIT_DIRTY
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT FINEPACK_GIT_REVISION)
