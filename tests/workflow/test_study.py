@@ -64,6 +64,14 @@ BAD = [  # (path to change, new value, text the message must contain)
     ("figures/snapshots", {"d_um": 3}, "figures.snapshots.d_um: 3 is not in grid"),
     ("reference/checks/0/d_um", [7], "reference.checks.0.d_um.0: 7 is not in grid"),
     ("scene", "scenes/missing.yaml", "scene: file scenes/missing.yaml not found"),
+    ("grid/seeds_by_size", [{"d_um": 7, "seeds": [1]}], "grid.seeds_by_size.0.d_um: 7 is not in grid"),
+    ("grid/seeds_by_size", [{"d_um": 100, "seeds": []}], "grid.seeds_by_size.0.seeds"),
+    ("grid/seeds_by_size", [{"d_um": 100, "seeds": [2]}, {"d_um": 100, "seeds": [3]}],
+     "grid.seeds_by_size.1.d_um: 100 is given twice"),
+    ("grid/seeds_by_size", [{"d_um": 1000, "seeds": [2]}],
+     "figures.snapshots.seed: 1 is not a seed of the size shown"),
+    ("grid/seeds_by_size", [{"d_um": 100, "seeds": [2]}],
+     "figures.contact_network.seed: 1 is not a seed of 100 µm"),
 ]
 
 
@@ -104,6 +112,18 @@ def test_set_arguments(root, schema):
     # every value parses back (as packsim parses it: YAML)
     for a in args:
         yaml.safe_load(a.split("=", 1)[1])
+
+
+def test_seeds_by_size(tmp_path, root, schema):
+    """Each size its own seeds: fewer at the dear size, more at the cheap one."""
+    study = yaml.safe_load((root / "studies" / "quick.yaml").read_text())
+    study["grid"]["seeds_by_size"] = [{"d_um": 1000, "seeds": [1, 2, 3]}]
+    f = tmp_path / "mine.yaml"
+    f.write_text(yaml.safe_dump(study))
+    study = studylib.load_study(f, schema, root=root)
+    grid = studylib.run_grid(study)
+    assert sorted(r[1:] for r in grid) == [("100", "1"), ("1000", "1"), ("1000", "2"), ("1000", "3")]
+    assert studylib.seeds_for(study, 100.0) == [1] and studylib.seeds_for(study, 1e3) == [1, 2, 3]
 
 
 def test_analysis_arguments(root, schema):

@@ -119,7 +119,7 @@ def snapshot_packing():
     """The run Fig. 2 shows: the study's choice, else the largest size and first seed."""
     snap = STUDY["figures"].get("snapshots", {})
     d_um = snap.get("d_um", max(reference_sizes()))
-    seed = snap.get("seed", STUDY["grid"]["seeds"][0])
+    seed = snap.get("seed", studylib.seeds_for(STUDY, d_um)[0])
     return run_path(d_um, seed, "packing.h5")
 
 
@@ -127,8 +127,7 @@ def network_analyses():
     """The analysis folders whose contact networks Fig. 3 shows."""
     net = STUDY["figures"].get("contact_network", {})
     sizes = net.get("diameters_um", sorted(reference_sizes(), reverse=True))
-    seed = net.get("seed", STUDY["grid"]["seeds"][0])
-    return [run_path(d, seed, "analysis") for d in sizes]
+    return [run_path(d, net.get("seed", studylib.seeds_for(STUDY, d)[0]), "analysis") for d in sizes]
 
 
 def reference_checks():
@@ -139,6 +138,13 @@ def report_figures():
     return [f"{RESULTS}/figures/{name}.png" for name in wanted_figures()]
 
 
+def grid_seeds():
+    """The grid's seeds: one list, or {size: seeds} when grid.seeds_by_size is used."""
+    if not STUDY["grid"]["seeds_by_size"]:
+        return STUDY["grid"]["seeds"]
+    return {studylib.format_size(d): studylib.seeds_for(STUDY, d) for d in STUDY["grid"]["diameters_um"]}
+
+
 def tradeoff_settings(wildcards):
     """What compare_variants needs to know of the variants (params: a change reruns it)."""
     t = STUDY["tradeoff"]
@@ -147,7 +153,7 @@ def tradeoff_settings(wildcards):
     return {"reference": t["reference"], "baseline": t.get("baseline"),
             "thresholds": t["thresholds"], "rdf_range_d": t["rdf_range_d"],
             "contact_separation": STUDY["analysis"]["contact_separation"],
-            "sizes": STUDY["grid"]["diameters_um"], "seeds": STUDY["grid"]["seeds"],
+            "sizes": STUDY["grid"]["diameters_um"], "seeds": grid_seeds(),
             "overrides": STUDY["overrides"], "variants": variants}
 
 

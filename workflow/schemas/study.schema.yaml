@@ -34,10 +34,28 @@ properties:
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0, maximum: 100000}
       seeds:
+        description: the seeds of every size (unless seeds_by_size gives a size its own)
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: integer, minimum: 0}
+      seeds_by_size:
+        description: >
+          seeds for some sizes instead of `seeds`, e.g. fewer seeds at an expensive size:
+          [{d_um: 1, seeds: [1]}, {d_um: 1000, seeds: [1, 2, 3, 4]}]
+        type: array
+        default: []
+        items:
+          type: object
+          additionalProperties: false
+          required: [d_um, seeds]
+          properties:
+            d_um: {type: number, exclusiveMinimum: 0}
+            seeds:
+              type: array
+              minItems: 1
+              uniqueItems: true
+              items: {type: integer, minimum: 0}
 
   overrides:
     description: scene keys (dotted paths, as for packsim --set) applied to every run

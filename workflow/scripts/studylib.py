@@ -55,17 +55,49 @@ def _same_size(a, b):
     return math.isclose(float(a), float(b), rel_tol=1e-9)
 
 
+def seeds_for(study, d_um):
+    """The seeds of one size: its grid.seeds_by_size entry, else grid.seeds."""
+    for entry in study["grid"].get("seeds_by_size", []):
+        if _same_size(entry["d_um"], d_um):
+            return list(entry["seeds"])
+    return list(study["grid"]["seeds"])
+
+
+def _seed_errors(study, in_grid):
+    """grid.seeds_by_size names sizes of the grid, once each; the figures' seeds are run."""
+    messages = []
+    seen = []
+    for i, entry in enumerate(study["grid"].get("seeds_by_size", [])):
+        if not in_grid(entry["d_um"]):
+            messages.append(f"grid.seeds_by_size.{i}.d_um: {entry['d_um']} is not in grid.diameters_um")
+        if any(_same_size(entry["d_um"], d) for d in seen):
+            messages.append(f"grid.seeds_by_size.{i}.d_um: {entry['d_um']} is given twice")
+        seen.append(entry["d_um"])
+    figs = study.get("figures", {})
+    snap = figs.get("snapshots", {})
+    if "seed" in snap:
+        sizes = [snap["d_um"]] if "d_um" in snap else study["grid"]["diameters_um"]
+        if not any(snap["seed"] in seeds_for(study, d) for d in sizes):
+            messages.append(f"figures.snapshots.seed: {snap['seed']} is not a seed of the size shown")
+    net = figs.get("contact_network", {})
+    if "seed" in net:
+        for d in net.get("diameters_um", study["grid"]["diameters_um"]):
+            if in_grid(d) and net["seed"] not in seeds_for(study, d):
+                messages.append(f"figures.contact_network.seed: {net['seed']} is not a seed of {d} µm")
+    return messages
+
+
 def consistency_errors(study, root="."):
     """Cross-key problems the schema cannot express."""
     messages = []
     sizes = study["grid"]["diameters_um"]
-    seeds = study["grid"]["seeds"]
 
     def in_grid(d):
         return any(_same_size(d, s) for s in sizes)
 
     if not (Path(root) / study["scene"]).is_file():
         messages.append(f"scene: file {study['scene']} not found")
+    messages += _seed_errors(study, in_grid)
     for i, entry in enumerate(study.get("overrides_by_size", [])):
         if not in_grid(entry["d_um"]):
             messages.append(f"overrides_by_size.{i}.d_um: {entry['d_um']} is not in grid.diameters_um")
@@ -73,14 +105,10 @@ def consistency_errors(study, root="."):
     snap = figs.get("snapshots", {})
     if "d_um" in snap and not in_grid(snap["d_um"]):
         messages.append(f"figures.snapshots.d_um: {snap['d_um']} is not in grid.diameters_um")
-    if "seed" in snap and snap["seed"] not in seeds:
-        messages.append(f"figures.snapshots.seed: {snap['seed']} is not in grid.seeds")
     net = figs.get("contact_network", {})
     for i, d in enumerate(net.get("diameters_um", [])):
         if not in_grid(d):
             messages.append(f"figures.contact_network.diameters_um.{i}: {d} is not in grid.diameters_um")
-    if "seed" in net and net["seed"] not in seeds:
-        messages.append(f"figures.contact_network.seed: {net['seed']} is not in grid.seeds")
     analysis = study.get("analysis", {})
     if "contact_separation" in analysis and "critical_separations" in analysis:
         if not any(math.isclose(analysis["contact_separation"], c) for c in analysis["critical_separations"]):
@@ -191,13 +219,14 @@ def reference_variant(study):
 
 
 def run_grid(study):
-    """Rows (variant, d_um, seed) of every run, as wildcard strings; without variants the
-    variant is None and the run folders are d_um~<d>/seed~<s> exactly as before variants."""
-    seeds = [str(s) for s in study["grid"]["seeds"]]
+    """Rows (variant, d_um, seed) of every run, as wildcard strings (each size its own seeds,
+    grid.seeds_by_size); without variants the variant is None and the run folders are d_um~<d>/seed~<s> exactly as before variants."""
+    def seeds(d):
+        return [str(s) for s in seeds_for(study, d)]
     if not has_variants(study):
-        return [(None, format_size(d), s) for d in study["grid"]["diameters_um"] for s in seeds]
+        return [(None, format_size(d), s) for d in study["grid"]["diameters_um"] for s in seeds(d)]
     return [(v["name"], format_size(d), s) for v in study["variants"]
-            for d in variant_sizes(study, v["name"]) for s in seeds]
+            for d in variant_sizes(study, v["name"]) for s in seeds(d)]
 
 
 def run_subdir(d_um, seed, variant_name=None):
