@@ -142,9 +142,13 @@ int command_run(const Args& a, const std::string& command_line) {
   packsim::Simulation sim = resuming ? packsim::read_checkpoint(ckpt, scene)
                                      : packsim::Simulation(scene, packsim::initial_column(scene));
   if (!a.quiet) {
-    std::fprintf(stderr, "packsim: N = %zu, d = %g m, dt = %.4g s (%s), threads = %d\n",
+    // The earliest rest time lets a reader of the log (workflow/scripts/run_packsim.py) say
+    // how far through the column's fall a run is.
+    std::fprintf(stderr, "packsim: N = %zu, d = %g m, dt = %.4g s (%s), threads = %d, "
+                 "column's fall + one window at t = %.4g s\n",
                  sim.particles().size(), scene.diameter_m, sim.time_step_s(),
-                 scene.time_step_s == limits.automatic_s ? limits.binding.c_str() : "given", sim.threads());
+                 scene.time_step_s == limits.automatic_s ? limits.binding.c_str() : "given", sim.threads(),
+                 packsim::earliest_rest_time_s(scene));
     if (resuming)
       std::fprintf(stderr, "packsim: resuming from %s at step %lld (t = %.6g s)\n", ckpt.c_str(),
                    static_cast<long long>(sim.steps()), sim.time_s());
@@ -183,7 +187,8 @@ int command_check(const Args& a) {
   const packsim::TimeStepLimits limits = packsim::resolve_scene(scene);
   std::cout << "# resolved scene\n" << packsim::scene_to_yaml(scene) << "---\n# time-step limits (s)\n"
             << packsim::limits_to_yaml(limits) << "neighbour_reach_m: "
-            << packsim::format_double(packsim::neighbour_reach_m(scene)) << "\n";
+            << packsim::format_double(packsim::neighbour_reach_m(scene)) << "\n"
+            << "earliest_rest_time_s: " << packsim::format_double(packsim::earliest_rest_time_s(scene)) << "\n";
   return 0;
 }
 
