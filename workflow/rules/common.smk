@@ -1,5 +1,6 @@
 # Helpers shared by all rule files - the study, its grid as a Paramspace, the paths.
 # Functions only (no rules), so the rules stay free of lambdas and string arithmetic.
+import os
 import re
 import shlex
 import sys
@@ -18,6 +19,7 @@ STUDY_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "study.sche
 config.setdefault("study", "studies/quick.yaml")
 config.setdefault("packsim", "build/engine/packsim")
 config.setdefault("packstat", "build/analysis/packstat")
+config.setdefault("progress_interval_s", 30)  # seconds between a run's progress lines
 
 try:
     STUDY = studylib.load_study(config["study"], STUDY_SCHEMA)
@@ -25,6 +27,9 @@ except studylib.StudyError as err:
     raise WorkflowError(str(err)) from None
 validate(STUDY, schema=STUDY_SCHEMA)
 
+# The progress interval reaches run_packsim.py through the environment, not params: a change
+# of it must not make Snakemake rerun the simulations.
+os.environ.update(FINEPACK_PROGRESS_INTERVAL_S=str(float(config["progress_interval_s"])))
 PACKSIM = config["packsim"]
 PACKSTAT = config["packstat"]
 RESULTS = f"results/{STUDY['name']}"
@@ -94,6 +99,14 @@ def simulate_sets(wildcards):
     """packsim --set options of one run: size, seed, the study's overrides, the variant's."""
     args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
     return " ".join(f"--set {shlex.quote(a)}" for a in args)
+
+
+def simulate_label(wildcards):
+    """How a run is named in its progress lines: size, seed (and variant)."""
+    label = f"d = {wildcards.d_um} µm, seed {wildcards.seed}"
+    if wildcards.get("variant"):
+        label = f"{wildcards.variant}: {label}"
+    return shlex.quote(label)
 
 
 def packstat_options(wildcards):

@@ -6,6 +6,9 @@
 # checkpoint is deliberately not an output: Snakemake deletes the outputs of a failed job,
 # and must leave the checkpoint. A checkpoint from another scene or packsim build is refused
 # (exit 2, the message names it): delete it to start over.
+# workflow/scripts/run_packsim.py runs packsim: its output to the log, a progress line per run
+# on the terminal every `progress_interval_s` (config), SIGINT/SIGTERM passed on to packsim, and a
+# finished run kept (OUT.h5.done) so that a job Snakemake lost track of is not simulated again.
 
 
 rule simulate_packing:
@@ -17,6 +20,7 @@ rule simulate_packing:
         vtp=f"{RESULTS}/runs/{RUN}/packing.vtp",
     params:
         sets=simulate_sets,
+        label=simulate_label,
     log:
         f"{LOGS}/runs/{RUN}/simulate.log",
     benchmark:
@@ -28,8 +32,9 @@ rule simulate_packing:
     conda:
         "../envs/build.yaml"
     shell:
-        "{input.packsim} run {input.scene} -o {output.packing} {params.sets}"
-        " --threads {threads} --resume > {log} 2>&1"
+        "workflow/scripts/run_packsim.py --label {params.label} --log {log} --"
+        " {input.packsim} run {input.scene} -o {output.packing} {params.sets}"
+        " --threads {threads} --resume"
 
 
 # The finest size's runs are by far the dearest (table2_recommended: the 1 µm runs take ≈ 40 %
