@@ -3,7 +3,7 @@
 docs/interfaces.md, with synthetic (not simulated!) numbers, so that the workflow can be
 exercised end to end before, or without, the real tools.
 
-    fake_tools.py packsim run SCENE.yaml -o OUT.h5 [--set k=v ...] [--threads N] [--resume]
+    fake_tools.py packsim run|check SCENE.yaml -o OUT.h5 [--set k=v ...] [--threads N] [--resume]
     fake_tools.py packstat PACKING.h5 -o OUTDIR [--critical-separations 1.001,1.005 ...]
     fake_tools.py install DIR      # writes DIR/packsim and DIR/packstat wrapper scripts
 
@@ -16,6 +16,7 @@ import os
 import shutil
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import h5py
@@ -131,11 +132,16 @@ def write_packing(out, scene, threads=1, command_line="fake"):
     Path(out).with_suffix(".vtp").write_text('<?xml version="1.0"?>\n<VTKFile type="PolyData"/>\n')
 
 
+# The sections of packsim's scene (`packsim check` prints them): a --set key elsewhere is refused.
+SECTIONS = {"material", "particles", "box", "initial", "forces", "van_der_waals", "time_step",
+            "integrator", "neighbour", "end", "output", "run"}
+
+
 def packsim(argv):
     ap = argparse.ArgumentParser(prog="packsim")
-    ap.add_argument("command", choices=["run"])
+    ap.add_argument("command", choices=["run", "check"])
     ap.add_argument("scene")
-    ap.add_argument("-o", required=True)
+    ap.add_argument("-o", required=False)  # required by run (below), not by check
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--quiet", action="store_true")
@@ -149,7 +155,20 @@ def packsim(argv):
         if not value:
             print(f"packsim: --set {item}: expected key=value", file=sys.stderr)
             return 2
+        if key.split(".")[0] not in SECTIONS:
+            print(f"packsim: error: --set {key}: unknown key", file=sys.stderr)
+            return 2
         _set_path(scene, key, yaml.safe_load(value))
+    if a.command == "check":
+        print(yaml.safe_dump(scene))
+        return 0
+    if not a.o:
+        print("packsim: error: run: -o OUT.h5 is required", file=sys.stderr)
+        return 2
+    if os.environ.get("FAKE_PACKSIM_CALLS"):  # tests count the simulations run
+        with open(os.environ["FAKE_PACKSIM_CALLS"], "a") as fh:
+            fh.write(a.o + "\n")
+    time.sleep(float(os.environ.get("FAKE_PACKSIM_SLEEP_S", 0)))  # a run that takes a while
     print(f"fake packsim: writing {a.o}", file=sys.stderr)
     write_packing(a.o, scene, a.threads, " ".join(["packsim", *argv]))
     Path(a.o + ".ckpt").unlink(missing_ok=True)  # as the real one, once the output is complete

@@ -7,10 +7,12 @@ import sys
 from pathlib import Path
 
 import pandas as pd
+from snakemake.common import Mode
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import Paramspace, validate
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
+import scenecheck  # noqa: E402  (workflow/scripts/scenecheck.py)
 import studylib  # noqa: E402  (workflow/scripts/studylib.py)
 
 STUDY_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "study.schema.yaml")
@@ -203,3 +205,28 @@ def final_outputs():
     if check_required():
         out += [f"{RESULTS}/check/passed.txt"]
     return out
+
+
+def check_overrides():
+    """Every scene override of the study through `packsim check` before any job (all bad keys
+    at once). Jobs that re-read the Snakefile (cluster jobs) do not check again; without a
+    packsim that is current, the check is left to the first simulation, and a note says so."""
+    if workflow.mode != Mode.default:
+        return
+    packsim = Path(PACKSIM)
+    if not packsim.is_file():
+        print(f"Scene overrides not checked before scheduling: {PACKSIM} is not built yet "
+              "(each simulation checks its own).", file=sys.stderr)
+        return
+    if PACKSIM == "build/engine/packsim" and any(
+            Path(s).stat().st_mtime > packsim.stat().st_mtime for s in tool_sources("engine")):
+        print(f"Scene overrides not checked before scheduling: {PACKSIM} is older than its "
+              "sources and is rebuilt first (each simulation checks its own).", file=sys.stderr)
+        return
+    errors = scenecheck.study_errors(str(packsim), STUDY)
+    if errors:
+        raise WorkflowError(f"study {config['study']}: packsim check refuses its scene settings "
+                            "(overrides, overrides_by_size, variants):\n  " + "\n  ".join(errors))
+
+
+check_overrides()
