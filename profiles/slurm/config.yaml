@@ -1,18 +1,30 @@
 # SLURM profile, Snakemake 7's own executor (--slurm, Snakemake >= 7.19):
+#   export SBATCH_ACCOUNT=myaccount SBATCH_PARTITION=mypartition   # your site; SBATCH_QOS too
 #   snakemake --profile profiles/slurm --config study=studies/table2.yaml
-# Edit the account and partition below for your cluster. Building the tools and every
-# small rule (aggregate, fits, figures, report, check) run on the submitting host
-# (localrules in the Snakefile and below); only simulations and analyses are submitted.
-# threads -> --cpus-per-task, mem_mb -> --mem, runtime (minutes) -> --time.
+# Site settings come from the environment, so this file stays as committed (an edit of it
+# changes no build identity, but keeps it out of the way of updates): the account and the
+# partition are read below from SBATCH_ACCOUNT and SBATCH_PARTITION (unset: Snakemake guesses
+# the account from sacct and takes the default partition); sbatch itself reads SBATCH_QOS
+# and its other SBATCH_* variables. Building the tools and every small rule (aggregate,
+# fits, figures, report, check) run on the submitting host (localrules in the Snakefile and
+# below); only simulations and analyses are submitted, named
+# simulate|analyse_<study>_d<size>um_s<seed>. threads -> --cpus-per-task, mem_mb -> --mem,
+# runtime (minutes) -> --time, per run from `packsim check` of its scene (docs/running.md).
+# Job logs: .snakemake/slurm_logs/rule_<rule>/<jobid>.log; each run's own log under
+# results/<study>/logs/runs/.
 slurm: true
 jobs: 100
 latency-wait: 60
 rerun-incomplete: true
 printshellcmds: true
 show-failed-logs: true
+# One failed job does not stop the others; a run stopped at its time limit wrote a checkpoint
+# (SIGTERM) and its resubmission, with more time, continues from it.
+keep-going: true
+restart-times: 2
 default-resources:
-  - slurm_account=CHANGE_ME
-  - slurm_partition=CHANGE_ME
+  - "slurm_account=__import__('os').environ.get('SBATCH_ACCOUNT', '')"
+  - "slurm_partition=__import__('os').environ.get('SBATCH_PARTITION', '')"
   - mem_mb=1000
   - runtime=30
 # One thread a run: a study is many independent runs, and at the paper's N = 1024 a second
@@ -25,10 +37,7 @@ set-threads:
   - simulate_packing_finest=1   # the same rule for the finest size (simulate.smk)
   - analyse_packing=1
 set-resources:
-  # Fine particles need many more (smaller) steps: 1 µm runs are the long ones.
   - simulate_packing:mem_mb=4000
-  - simulate_packing:runtime=2880
   - simulate_packing_finest:mem_mb=4000
-  - simulate_packing_finest:runtime=2880
   - analyse_packing:mem_mb=2000
   - analyse_packing:runtime=30

@@ -159,9 +159,17 @@ def packsim(argv):
             print(f"packsim: error: --set {key}: unknown key", file=sys.stderr)
             return 2
         _set_path(scene, key, yaml.safe_load(value))
-    if a.command == "check":
-        print(yaml.safe_dump(scene))
+    if a.command == "check":  # the two YAML documents of packsim check (a made-up time step)
+        d = float(_get(scene, "particles.diameter_m", 1e-3))
+        _set_path(scene, "time_step.value_s", d * 1e-3)
+        _set_path(scene, "particles.count", int(_get(scene, "particles.count", 1024)))
+        _set_path(scene, "end.max_time_s", float(_get(scene, "end.max_time_s", 5.0)))
+        print(yaml.safe_dump(scene) + "---\n" + yaml.safe_dump({"earliest_rest_time_s": 0.1}))
         return 0
+    fail = os.environ.get("FAKE_PACKSIM_FAIL_DIAMETER_M")  # tests: a run that fails
+    if fail and math.isclose(float(fail), float(_get(scene, "particles.diameter_m", 0))):
+        print("fake packsim: failing as FAKE_PACKSIM_FAIL_DIAMETER_M asks", file=sys.stderr)
+        return 1
     if not a.o:
         print("packsim: error: run: -o OUT.h5 is required", file=sys.stderr)
         return 2

@@ -17,6 +17,7 @@ rule analyse_packing:
     resources:
         mem_mb=1000,
         runtime=30,
+        slurm_extra=slurm_job_name,
     conda:
         "../envs/build.yaml"
     shell:

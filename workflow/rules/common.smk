@@ -1,8 +1,11 @@
 # Helpers shared by all rule files - the study, its grid as a Paramspace, the paths.
 # Functions only (no rules), so the rules stay free of lambdas and string arithmetic.
+import errno
+import functools
 import os
 import re
 import shlex
+import subprocess
 import sys
 from pathlib import Path
 
@@ -12,6 +15,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import Paramspace, validate
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
+import runtimelib  # noqa: E402  (workflow/scripts/runtimelib.py)
 import scenecheck  # noqa: E402  (workflow/scripts/scenecheck.py)
 import studylib  # noqa: E402  (workflow/scripts/studylib.py)
 
@@ -22,6 +26,13 @@ config.setdefault("study", "studies/quick.yaml")
 config.setdefault("packsim", "build/engine/packsim")
 config.setdefault("packstat", "build/analysis/packstat")
 config.setdefault("progress_interval_s", 30)  # seconds between a run's progress lines
+# The wall time a cluster is asked for, per run (workflow/scripts/runtimelib.py): a cost per
+# particle-step above the dearest measured on one core (1 µm, 268-296 ns, engine/README.md
+# "Speed"), times a safety factor, within [min, max] minutes. Set them for your nodes.
+config.setdefault("runtime_ns_per_particle_step", 400)
+config.setdefault("runtime_safety", 2)
+config.setdefault("runtime_min_minutes", 10)
+config.setdefault("runtime_max_minutes", 2880)
 
 try:
     STUDY = studylib.load_study(config["study"], STUDY_SCHEMA)
@@ -109,6 +120,32 @@ def simulate_label(wildcards):
     if wildcards.get("variant"):
         label = f"{wildcards.variant}: {label}"
     return shlex.quote(label)
+
+
+@functools.lru_cache(maxsize=None)
+def _packsim_check(packsim, args):
+    cmd = [packsim, "check", STUDY["scene"]] + [x for a in args for x in ("--set", a)]
+    return subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+
+
+def simulate_runtime(wildcards, input, attempt):
+    """Minutes of wall time for one run on a cluster (SLURM --time), from packsim check of
+    its scene; each further attempt asks for more (a resubmitted run resumes its checkpoint)."""
+    if not Path(input.packsim).is_file():  # not built yet: Snakemake asks again once it is
+        raise FileNotFoundError(errno.ENOENT, "not built yet", input.packsim)
+    args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
+    text = _packsim_check(input.packsim, tuple(a for a in args if not a.startswith("run.seed=")))
+    return attempt * runtimelib.minutes(
+        text, float(config["runtime_ns_per_particle_step"]), float(config["runtime_safety"]),
+        int(config["runtime_min_minutes"]), int(config["runtime_max_minutes"]))
+
+
+def slurm_job_name(wildcards, rulename):
+    """sbatch options naming a job by rule, study, size and seed (Snakemake 7.21's --slurm
+    names every job snakejob_<rule>_<n>; sbatch takes the last --job-name it is given)."""
+    variant = f"_{wildcards.variant}" if wildcards.get("variant") else ""
+    step = rulename.replace("_packing", "").replace("_finest", "")
+    return f"--job-name={step}_{STUDY['name']}{variant}_d{wildcards.d_um}um_s{wildcards.seed}"
 
 
 def packstat_options(wildcards):

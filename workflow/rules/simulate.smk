@@ -28,7 +28,8 @@ rule simulate_packing:
     threads: 1
     resources:
         mem_mb=2000,
-        runtime=720,
+        runtime=simulate_runtime,
+        slurm_extra=slurm_job_name,
     conda:
         "../envs/build.yaml"
     shell:
