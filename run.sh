@@ -9,6 +9,8 @@
 # Each command does its own set-up. Environment: JOBS (default: nproc), BUILD_DIR (build),
 # SNAKEMAKE (/usr/bin/snakemake).
 # quick, full and study build packsim and packstat only; test builds everything.
+# FINEPACK_SLURM_TEST=1 ./run.sh test also installs munge and SLURM (slurmctld, slurmd) for the
+# test that runs the SLURM profile on a private one-node cluster (otherwise it is skipped).
 
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -95,6 +97,7 @@ case "${1:-}" in
   setup) setup ;;
   build) setup; build ;;
   test)
+    [ "${FINEPACK_SLURM_TEST:-0}" = 1 ] && PACKAGES+=(munge slurmctld slurmd slurm-client)
     setup; build
     (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS")
     PATH="/usr/bin:$PATH" "$SNAKEMAKE" --lint --config study=studies/quick.yaml

@@ -1,4 +1,11 @@
 # The workflow's Python tests (schema, check, fits, aggregation, a fake-tool run of the
-# Snakefile) as one ctest entry. Needs Debian's python3-pytest, snakemake, python3-pandas ...
-add_test(NAME workflow_py COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(workflow_py PROPERTIES TIMEOUT 600 LABELS workflow)
+# Snakefile, the SLURM profile against stand-in commands) as one ctest entry. Needs Debian's
+# python3-pytest, snakemake, python3-pandas ... The real-SLURM test is an entry of its own:
+# it starts a private cluster and takes minutes (skipped, with the reason, where munge and
+# slurm are not installed: FINEPACK_SLURM_TEST=1 ./run.sh test installs them).
+add_test(NAME workflow_py COMMAND /usr/bin/python3 -m pytest -q -rs
+         --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_real.py ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(workflow_py PROPERTIES TIMEOUT 900 LABELS workflow)
+add_test(NAME workflow_slurm COMMAND /usr/bin/python3 -m pytest -q -rs
+         ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_real.py)
+set_tests_properties(workflow_slurm PROPERTIES TIMEOUT 900 LABELS workflow)

@@ -26,11 +26,15 @@ def fake(tmp_path):
     installed.write_text("")
     _tool(bin_dir, "dpkg-query",
           f'grep -qx "${{@: -1}}" {installed} && echo "install ok installed" || exit 1')
-    for name in ("apt-get", "cmake", "ninja"):
+    # Every tool run.sh calls is a stand-in (a real ctest here would run the whole suite,
+    # this test included, without end).
+    for name in ("apt-get", "cmake", "ninja", "ctest"):
         _tool(bin_dir, name, f'echo "{name} $*" >> {calls}')
     _tool(bin_dir, "sudo", '"$@"')
+    build = tmp_path / "build"
+    build.mkdir()
     env = dict(os.environ, PATH=f"{bin_dir}:{os.environ['PATH']}",
-               SNAKEMAKE=str(bin_dir / "snakemake"))
+               SNAKEMAKE=str(bin_dir / "snakemake"), BUILD_DIR=str(build))
     _tool(bin_dir, "snakemake", f'echo "snakemake $*" >> {calls}')
     return {"bin": bin_dir, "calls": calls, "installed": installed, "env": env}
 
@@ -102,3 +106,16 @@ def test_summary_when_the_workflow_stops_before_the_check(fake, tmp_path):
     assert r.returncode == 1
     last = r.stdout.strip().splitlines()[-3:]
     assert "(not written)" in last[0] and "not reached" in last[1]
+
+
+def test_slurm_packages_only_when_asked(fake):
+    fake["env"]["FINEPACK_SLURM_TEST"] = "1"
+    r = run_sh(fake, "test")
+    assert r.returncode == 0, r.stderr
+    assert any(c.startswith("ctest") for c in calls(fake))
+    install = [c for c in calls(fake) if " install " in c][0].split()
+    assert {"munge", "slurmctld", "slurmd", "slurm-client"} <= set(install)
+    fake["calls"].unlink()
+    del fake["env"]["FINEPACK_SLURM_TEST"]
+    run_sh(fake, "test")
+    assert "slurmd" not in [c for c in calls(fake) if " install " in c][0].split()
