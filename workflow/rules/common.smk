@@ -134,7 +134,10 @@ def simulate_runtime(wildcards, input, attempt):
     if not Path(input.packsim).is_file():  # not built yet: Snakemake asks again once it is
         raise FileNotFoundError(errno.ENOENT, "not built yet", input.packsim)
     args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
-    text = _packsim_check(input.packsim, tuple(a for a in args if not a.startswith("run.seed=")))
+    try:
+        text = _packsim_check(input.packsim, tuple(a for a in args if not a.startswith("run.seed=")))
+    except subprocess.CalledProcessError:  # e.g. a key only the rebuilt packsim knows: ask the most
+        return attempt * int(config["runtime_max_minutes"])
     return attempt * runtimelib.minutes(
         text, float(config["runtime_ns_per_particle_step"]), float(config["runtime_safety"]),
         int(config["runtime_min_minutes"]), int(config["runtime_max_minutes"]))
