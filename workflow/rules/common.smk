@@ -1,15 +1,22 @@
 # Helpers shared by all rule files - the study, its grid as a Paramspace, the paths.
 # Functions only (no rules), so the rules stay free of lambdas and string arithmetic.
+import errno
+import functools
+import os
 import re
 import shlex
+import subprocess
 import sys
 from pathlib import Path
 
 import pandas as pd
+from snakemake.common import Mode
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import Paramspace, validate
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
+import runtimelib  # noqa: E402  (workflow/scripts/runtimelib.py)
+import scenecheck  # noqa: E402  (workflow/scripts/scenecheck.py)
 import studylib  # noqa: E402  (workflow/scripts/studylib.py)
 
 STUDY_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "study.schema.yaml")
@@ -18,6 +25,14 @@ STUDY_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "study.sche
 config.setdefault("study", "studies/quick.yaml")
 config.setdefault("packsim", "build/engine/packsim")
 config.setdefault("packstat", "build/analysis/packstat")
+config.setdefault("progress_interval_s", 30)  # seconds between a run's progress lines
+# The wall time a cluster is asked for, per run (workflow/scripts/runtimelib.py): a cost per
+# particle-step above the dearest measured on one core (1 µm, 268-296 ns, engine/README.md
+# "Speed"), times a safety factor, within [min, max] minutes. Set them for your nodes.
+config.setdefault("runtime_ns_per_particle_step", 400)
+config.setdefault("runtime_safety", 2)
+config.setdefault("runtime_min_minutes", 10)
+config.setdefault("runtime_max_minutes", 2880)
 
 try:
     STUDY = studylib.load_study(config["study"], STUDY_SCHEMA)
@@ -25,6 +40,9 @@ except studylib.StudyError as err:
     raise WorkflowError(str(err)) from None
 validate(STUDY, schema=STUDY_SCHEMA)
 
+# The progress interval reaches run_packsim.py through the environment, not params: a change
+# of it must not make Snakemake rerun the simulations.
+os.environ.update(FINEPACK_PROGRESS_INTERVAL_S=str(float(config["progress_interval_s"])))
 PACKSIM = config["packsim"]
 PACKSTAT = config["packstat"]
 RESULTS = f"results/{STUDY['name']}"
@@ -96,6 +114,43 @@ def simulate_sets(wildcards):
     return " ".join(f"--set {shlex.quote(a)}" for a in args)
 
 
+def simulate_label(wildcards):
+    """How a run is named in its progress lines: size, seed (and variant)."""
+    label = f"d = {wildcards.d_um} µm, seed {wildcards.seed}"
+    if wildcards.get("variant"):
+        label = f"{wildcards.variant}: {label}"
+    return shlex.quote(label)
+
+
+@functools.lru_cache(maxsize=None)
+def _packsim_check(packsim, args):
+    cmd = [packsim, "check", STUDY["scene"]] + [x for a in args for x in ("--set", a)]
+    return subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+
+
+def simulate_runtime(wildcards, input, attempt):
+    """Minutes of wall time for one run on a cluster (SLURM --time), from packsim check of
+    its scene; each further attempt asks for more (a resubmitted run resumes its checkpoint)."""
+    if not Path(input.packsim).is_file():  # not built yet: Snakemake asks again once it is
+        raise FileNotFoundError(errno.ENOENT, "not built yet", input.packsim)
+    args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
+    try:
+        text = _packsim_check(input.packsim, tuple(a for a in args if not a.startswith("run.seed=")))
+    except subprocess.CalledProcessError:  # e.g. a key only the rebuilt packsim knows: ask the most
+        return attempt * int(config["runtime_max_minutes"])
+    return attempt * runtimelib.minutes(
+        text, float(config["runtime_ns_per_particle_step"]), float(config["runtime_safety"]),
+        int(config["runtime_min_minutes"]), int(config["runtime_max_minutes"]))
+
+
+def slurm_job_name(wildcards, rulename):
+    """sbatch options naming a job by rule, study, size and seed (Snakemake 7.21's --slurm
+    names every job snakejob_<rule>_<n>; sbatch takes the last --job-name it is given)."""
+    variant = f"_{wildcards.variant}" if wildcards.get("variant") else ""
+    step = rulename.replace("_packing", "").replace("_finest", "")
+    return f"--job-name={step}_{STUDY['name']}{variant}_d{wildcards.d_um}um_s{wildcards.seed}"
+
+
 def packstat_options(wildcards):
     return " ".join(shlex.quote(a) for a in studylib.analysis_arguments(STUDY))
 
@@ -119,7 +174,7 @@ def snapshot_packing():
     """The run Fig. 2 shows: the study's choice, else the largest size and first seed."""
     snap = STUDY["figures"].get("snapshots", {})
     d_um = snap.get("d_um", max(reference_sizes()))
-    seed = snap.get("seed", STUDY["grid"]["seeds"][0])
+    seed = snap.get("seed", studylib.seeds_for(STUDY, d_um)[0])
     return run_path(d_um, seed, "packing.h5")
 
 
@@ -127,8 +182,7 @@ def network_analyses():
     """The analysis folders whose contact networks Fig. 3 shows."""
     net = STUDY["figures"].get("contact_network", {})
     sizes = net.get("diameters_um", sorted(reference_sizes(), reverse=True))
-    seed = net.get("seed", STUDY["grid"]["seeds"][0])
-    return [run_path(d, seed, "analysis") for d in sizes]
+    return [run_path(d, net.get("seed", studylib.seeds_for(STUDY, d)[0]), "analysis") for d in sizes]
 
 
 def reference_checks():
@@ -139,6 +193,13 @@ def report_figures():
     return [f"{RESULTS}/figures/{name}.png" for name in wanted_figures()]
 
 
+def grid_seeds():
+    """The grid's seeds: one list, or {size: seeds} when grid.seeds_by_size is used."""
+    if not STUDY["grid"]["seeds_by_size"]:
+        return STUDY["grid"]["seeds"]
+    return {studylib.format_size(d): studylib.seeds_for(STUDY, d) for d in STUDY["grid"]["diameters_um"]}
+
+
 def tradeoff_settings(wildcards):
     """What compare_variants needs to know of the variants (params: a change reruns it)."""
     t = STUDY["tradeoff"]
@@ -147,7 +208,7 @@ def tradeoff_settings(wildcards):
     return {"reference": t["reference"], "baseline": t.get("baseline"),
             "thresholds": t["thresholds"], "rdf_range_d": t["rdf_range_d"],
             "contact_separation": STUDY["analysis"]["contact_separation"],
-            "sizes": STUDY["grid"]["diameters_um"], "seeds": STUDY["grid"]["seeds"],
+            "sizes": STUDY["grid"]["diameters_um"], "seeds": grid_seeds(),
             "overrides": STUDY["overrides"], "variants": variants}
 
 
@@ -197,3 +258,28 @@ def final_outputs():
     if check_required():
         out += [f"{RESULTS}/check/passed.txt"]
     return out
+
+
+def check_overrides():
+    """Every scene override of the study through `packsim check` before any job (all bad keys
+    at once). Jobs that re-read the Snakefile (cluster jobs) do not check again; without a
+    packsim that is current, the check is left to the first simulation, and a note says so."""
+    if workflow.mode != Mode.default:
+        return
+    packsim = Path(PACKSIM)
+    if not packsim.is_file():
+        print(f"Scene overrides not checked before scheduling: {PACKSIM} is not built yet "
+              "(each simulation checks its own).", file=sys.stderr)
+        return
+    if PACKSIM == "build/engine/packsim" and any(
+            Path(s).stat().st_mtime > packsim.stat().st_mtime for s in tool_sources("engine")):
+        print(f"Scene overrides not checked before scheduling: {PACKSIM} is older than its "
+              "sources and is rebuilt first (each simulation checks its own).", file=sys.stderr)
+        return
+    errors = scenecheck.study_errors(str(packsim), STUDY)
+    if errors:
+        raise WorkflowError(f"study {config['study']}: packsim check refuses its scene settings "
+                            "(overrides, overrides_by_size, variants):\n  " + "\n  ".join(errors))
+
+
+check_overrides()
