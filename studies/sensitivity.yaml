@@ -56,10 +56,13 @@ variants:
 
   # --- choices SPEC.md names as ours or unstated ------------------------------------------
   - name: tension_clip
-    description: the dashpot may not pull (F_n clipped at 0; the paper's Eq. 5 lets it)
+    description: >-
+      the dashpot may not pull (F_n clipped at 0; the paper's Eq. 5 lets it), solved by
+      Gauss-Seidel (conjugate gradients cannot keep F_n >= 0; studies/dashpot_solver.yaml found
+      the two solvers' packings within the seed spread)
     knob: dashpot tension
     value: clip
-    set: {forces.dashpot_tension: clip}
+    set: {forces.dashpot_tension: clip, integrator.dashpot_solver: gauss_seidel}
     seeds: [1]
   - name: hmin_0.4nm
     description: van der Waals held below h_min = 0.4 nm (paper 1 nm)
