@@ -21,8 +21,9 @@ def run_cost(check_output):
     limits = docs[1]
     dt = float(scene["time_step"]["value_s"])
     n = int(scene["particles"]["count"])
-    simulated = min(END_RATIO_RANGE[1] * float(limits["earliest_rest_time_s"]),
-                    float(scene["end"]["max_time_s"]))
+    simulated = float(scene["end"]["max_time_s"])
+    if "earliest_rest_time_s" in limits:  # (a packsim built before it printed it: the cap)
+        simulated = min(END_RATIO_RANGE[1] * float(limits["earliest_rest_time_s"]), simulated)
     return simulated / dt * n, dt
 
 
