@@ -76,6 +76,14 @@ reference:
         source: >-
           measured: 3 x seed std x sqrt(1 + 1/n) over this study's seeds, floor 0.1
           (expected one-seed scatter for N = 1024; the paper gives no uncertainty)
+        # The paper's own scatter, for the second verdict only (it never decides the check).
+        reference_std:
+          value: 0.20
+          source: >-
+            the scatter of the paper's Table II about its own Eq. 10 fit at c = 1.005: RMS
+            0.16 over the nine sizes, 0.20 with Eq. 10's three fitted parameters counted
+            (the 20 µm value alone is 0.44 below it); each Table II value is one packing.
+            The paper gives nothing comparable for porosity.
     # The coarse limit: a poured packing of 1000 µm spheres should lie between random dense
     # (0.36) and random loose (0.40) packing, as the paper's 0.378 does.
     - quantity: porosity

@@ -185,3 +185,21 @@ def test_footnotes_end_before_what_follows():
     assert notes == "- [1] test tolerance, 3 x 0.01"
     empty = checklib.compare(by_size(0.41, 0.39).iloc[:0], TABLE2, COARSE, [])
     assert "Sources" not in checklib.to_markdown(empty)
+
+
+def test_the_references_own_scatter_gives_a_second_verdict_never_the_first():
+    by_size = pd.DataFrame({"d_um": [20.0, 100.0], "coordination_mean_mean": [4.80, 5.24],
+                            "coordination_mean_std": [0.03, 0.05], "n_seeds": [3, 3]})
+    table2 = pd.DataFrame({"d_um": [20.0, 100.0], "porosity": [0.539, 0.409],
+                           "coordination_mean": [4.17, 5.57]})
+    coarse = pd.DataFrame({"name": ["random_dense", "random_loose"], "porosity": [0.36, 0.40]})
+    spec = {"abs": 0.1, "seed_spread_factor": 3, "source": "test tolerance, 3 x seed spread",
+            "reference_std": {"value": 0.2, "source": "test: Table II about its Eq. 10"}}
+    t = checklib.compare(by_size, table2, coarse, [{"quantity": "coordination_mean", "tolerance": spec}])
+    # 3 sqrt(s² 4/3 + 0.2²): 20 µm 0.609 < |0.63|, 100 µm 0.634 > |−0.33|
+    assert list(t["verdict"]) == ["FAIL", "FAIL"]
+    assert t["tolerance_with_reference"].iloc[0] == pytest.approx(3 * math.sqrt(0.03 ** 2 * 4 / 3 + 0.04))
+    assert list(t["verdict_with_reference"]) == ["outside", "pass"]
+    assert not checklib.passed(t)
+    md = checklib.to_markdown(t)
+    assert "with σ_ref" in md and "Table II about its Eq. 10" in md

@@ -312,3 +312,15 @@ properties:
                   description: where the number comes from (measured spread, stated uncertainty)
                   type: string
                   minLength: 10
+                reference_std:
+                  description: >
+                    the reference's own one-packing scatter σ_ref, estimated from what the paper
+                    gives. It never changes the verdict: the check reports a second verdict,
+                    "with the reference's scatter", at tolerance max(abs, k sqrt(s²(1 + 1/n) +
+                    σ_ref²)) beside the first (our seed spread only)
+                  type: object
+                  additionalProperties: false
+                  required: [value, source]
+                  properties:
+                    value: {type: number, exclusiveMinimum: 0}
+                    source: {type: string, minLength: 10}

@@ -17,7 +17,8 @@ import math
 import pandas as pd
 
 COLUMNS = ["quantity", "against", "d_um", "value", "seed_std", "n_seeds", "reference",
-           "difference", "tolerance", "verdict", "tolerance_source"]
+           "difference", "tolerance", "verdict", "tolerance_source",
+           "tolerance_with_reference", "verdict_with_reference"]
 
 
 KNOWN = "known disagreement"
@@ -37,6 +38,17 @@ def tolerance_for(spec, std, n):
     if k is not None and n and n > 1 and std is not None and math.isfinite(std):
         tol = max(tol, float(k) * float(std) * math.sqrt(1.0 + 1.0 / n))
     return tol
+
+
+def tolerance_with_reference(spec, std, n):
+    """The tolerance with the reference's own scatter σ_ref (tolerance.reference_std) added in
+    quadrature to ours: max(abs, k sqrt(s²(1 + 1/n) + σ_ref²)); NaN without a σ_ref."""
+    ref = spec.get("reference_std")
+    if not ref:
+        return math.nan
+    k = float(spec.get("seed_spread_factor") or 1.0)
+    ours = float(std) ** 2 * (1.0 + 1.0 / n) if n and n > 1 and math.isfinite(std) else 0.0
+    return max(float(spec["abs"]), k * math.sqrt(ours + float(ref["value"]) ** 2))
 
 
 def compare(by_size, table2, coarse, checks, require_all=False):
@@ -83,13 +95,22 @@ def compare(by_size, table2, coarse, checks, require_all=False):
                            f"FAIL (moved {moved:.3g} from the recorded known disagreement {k['measured']:g})")
             else:
                 verdict = "FAIL"
-            rows.append({"quantity": q, "against": against, "d_um": float(key), "value": value,
+            tol_ref = tolerance_with_reference(check["tolerance"], std, n)
+            verdict_ref = ""
+            if math.isfinite(tol_ref) and against == "table2" and math.isfinite(reference) \
+                    and math.isfinite(value):
+                verdict_ref = "pass" if abs(diff) <= tol_ref else "outside"
+            rows.append({"tolerance_with_reference": tol_ref, "verdict_with_reference": verdict_ref,
+                         "quantity": q, "against": against, "d_um": float(key), "value": value,
                          "seed_std": std, "n_seeds": n, "reference": reference,
                          "difference": diff, "tolerance": tol, "verdict": verdict,
                          "tolerance_source": check["tolerance"]["source"] + (
                              f" Known disagreement at {known[key]['d_um']:g} µm (recorded "
                              f"{known[key]['measured']:g}, may move {known[key]['tolerance']:g}): "
-                             f"{known[key]['reason']}" if verdict != "pass" and key in known else "")})
+                             f"{known[key]['reason']}" if verdict != "pass" and key in known else "")
+                         + (f" Reference's own scatter σ_ref = {check['tolerance']['reference_std']['value']:g}:"
+                            f" {check['tolerance']['reference_std']['source']}"
+                            if check["tolerance"].get("reference_std") else "")})
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
@@ -152,15 +173,21 @@ def _fmt(v, digits=4):
 def to_markdown(table):
     """The check table as Markdown (sources as numbered notes below it)."""
     sources = list(dict.fromkeys(table["tolerance_source"]))
+    second = table["verdict_with_reference"].fillna("").astype(str) if len(table) else pd.Series(dtype=str)
+    with_ref = bool(second.str.len().gt(0).any())
     head = ["quantity", "d (µm)", "value", "seed std", "seeds", "reference", "difference",
             "tolerance", "verdict", "source"]
+    if with_ref:  # the second verdict: the reference's own scatter added (never decides)
+        head[-1:-1] = ["tolerance with σ_ref", "with σ_ref"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for _, r in table.iterrows():
+    for i, (_, r) in enumerate(table.iterrows()):
         suffix = {"table2": "", "coarse_limits": " (coarse limits)"}.get(r["against"], "")
         cells = [r["quantity"] + suffix,
                  _fmt(r["d_um"]), _fmt(r["value"]), _fmt(r["seed_std"], 2), str(r["n_seeds"]),
                  _fmt(r["reference"]), _fmt(r["difference"], 3), _fmt(r["tolerance"], 3),
                  r["verdict"], f"[{sources.index(r['tolerance_source']) + 1}]"]
+        if with_ref:
+            cells[-1:-1] = [_fmt(r["tolerance_with_reference"], 3), second.iloc[i] or "—"]
         lines.append("| " + " | ".join(cells) + " |")
     if sources:
         lines += ["", "Sources of the tolerances:", ""]
