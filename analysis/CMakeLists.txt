@@ -16,9 +16,12 @@ add_library(packstat_core
   src/analyse.cpp
   src/output.cpp
   src/generate.cpp
-  src/cli.cpp)
+  src/plausibility.cpp
+  src/cli.cpp
+  # The seal of packsim's files (shared with the engine; it needs only HDF5).
+  ${CMAKE_SOURCE_DIR}/engine/file_integrity.cpp)
 target_include_directories(packstat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  PRIVATE ${CMAKE_BINARY_DIR}/generated ${CMAKE_SOURCE_DIR}/engine)
 target_link_libraries(packstat_core PUBLIC Eigen3::Eigen)
 if(TARGET hdf5::hdf5)
   target_link_libraries(packstat_core PUBLIC hdf5::hdf5)

@@ -2,6 +2,7 @@
 add_library(packsim_core STATIC
   scene.cpp
   resolve.cpp
+  given_step.cpp
   time_step.cpp
   initial_state.cpp
   neighbour_list.cpp
@@ -13,6 +14,10 @@ add_library(packsim_core STATIC
   dashpot_cg.cpp
   simulation.cpp
   checkpoint.cpp
+  restored_state.cpp
+  file_integrity.cpp
+  pending_file.cpp
+  output_lock.cpp
   hdf5_write.cpp
   resources.cpp
   output_hdf5.cpp

@@ -26,6 +26,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
 #include <ctime>
 #include <cstdio>
@@ -34,7 +35,10 @@
 #include <vector>
 
 #include "build_info.hpp"
+#include "file_integrity.hpp"
 #include "hdf5_write.hpp"
+#include "pending_file.hpp"
+#include "restored_state.hpp"
 
 namespace packsim {
 
@@ -151,18 +155,6 @@ std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t h = 146959810
     h *= 1099511628211ull;
   }
   return h;
-}
-
-void sync_path(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
-std::string directory_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
 }
 
 // First line where the two YAML texts differ, with its section, for the refusal message.
@@ -464,6 +456,19 @@ struct CheckpointAccess {
     sim.timeseries_ = std::move(ts);
     sim.snapshots_ = std::move(snaps);
     sim.loop_ = std::move(loop);
+    // The state check_restored_state cannot see: finite, or a resumed run would carry it on.
+    const auto finite = [&fail](const char* what, const auto& v) {
+      for (const auto& x : v)
+        if (!std::isfinite(static_cast<double>(x.squaredNorm()))) fail(std::string("dataset ") + what + " holds a non-finite value");
+    };
+    finite("/far_force", sim.far_force_);
+    finite("/run/window_start", sim.loop_.window_start);
+    for (const auto* warm : {&sim.dashpot_.warm_pair_, &sim.dashpot_.warm_floor_})
+      for (double x : *warm)
+        if (!std::isfinite(x)) fail("dataset /dashpot_warm holds a non-finite value");
+    if (!std::isfinite(sim.energy_bound_j_) || !std::isfinite(sim.loop_.disp_ratio) || !std::isfinite(sim.loop_.last_disp) ||
+        !std::isfinite(sim.stats_.max_overlap_fraction) || !std::isfinite(sim.loop_.wall_s))
+      fail("an attribute of /run is not finite");
     return sim;
   }
 };
@@ -503,37 +508,38 @@ std::string scene_identity(const Scene& resolved) {
 }
 
 void write_checkpoint(const std::string& path, const Simulation& sim) {
-  const std::string tmp = path + ".tmp";
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error(path + ": cannot create the checkpoint file " + tmp);
+  std::vector<char> bytes;
   try {
-    const Scene& scene = CheckpointAccess::scene(sim);
-    write_attr(file, "format", std::string("packsim-checkpoint"));
-    write_attr(file, "format_version", std::int64_t{5});
-    write_attr(file, "build", build_identity());
-    write_attr(file, "scene_identity", scene_identity(scene));
-    write_attr(file, "scene_resolved", scene_to_yaml(scene));
-    write_attr(file, "scene_given", scene.given_yaml);
-    CheckpointAccess::save(file, sim);
+    bytes = finepack::sealed_hdf5([&sim](hid_t file) {
+      const Scene& scene = CheckpointAccess::scene(sim);
+      write_attr(file, "format", std::string("packsim-checkpoint"));
+      write_attr(file, "format_version", std::int64_t{5});
+      write_attr(file, "build", build_identity());
+      write_attr(file, "scene_identity", scene_identity(scene));
+      write_attr(file, "scene_resolved", scene_to_yaml(scene));
+      write_attr(file, "scene_given", scene.given_yaml);
+      CheckpointAccess::save(file, sim);
+    });
   } catch (const std::exception& e) {
-    H5Fclose(file);
-    std::remove(tmp.c_str());
     throw std::runtime_error(path + ": checkpoint not written: " + e.what());
   }
-  if (H5Fclose(file) < 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": checkpoint not written: cannot close " + tmp);
+  try {
+    PendingFile file(path, bytes);  // fsync'ed before the rename makes it the checkpoint
+    file.commit();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("checkpoint not written: ") + e.what());
   }
-  sync_path(tmp);  // the data on disk before the rename makes it the checkpoint
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": checkpoint not written: cannot rename " + tmp);
-  }
-  sync_path(directory_of(path));  // the rename itself on disk
 }
 
 Simulation read_checkpoint(const std::string& path, const Scene& scene) {
+  // Every byte checked before HDF5 parses any (it can crash or hang on a damaged file).
+  try {
+    if (finepack::verify_sealed(path) != finepack::Seal::sealed)
+      throw SceneError(path + ": a checkpoint without an integrity header (written by an older packsim); "
+                       "delete it to start over");
+  } catch (const finepack::IntegrityError& e) {
+    throw SceneError(path + ": damaged checkpoint: " + e.what() + " (delete it to start over)");
+  }
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw SceneError(path + ": cannot open as an HDF5 checkpoint (delete it to start over)");
@@ -553,6 +559,7 @@ Simulation read_checkpoint(const std::string& path, const Scene& scene) {
       throw SceneError(path + ": written for a different scene (" + first_difference(stored, mine) +
                        "); resume with the same scene and --set options, or delete it to start over");
     Simulation sim = CheckpointAccess::load(file, scene);
+    check_restored_state(sim, scene);  // a sound checksum does not make sound numbers
     H5Fclose(file);
     return sim;
   } catch (const SceneError&) {

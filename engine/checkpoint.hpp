@@ -16,8 +16,10 @@
 //               flags, build type and an FNV-1a hash of the executable's bytes)
 // There is no random state to save: the generator is used only for the initial column.
 //
-// Atomic: written to PATH.tmp, fsync'ed, renamed over PATH, directory fsync'ed. A kill at
-// any point leaves either the previous checkpoint or the new one, never a partial file.
+// Atomic: sealed (file_integrity.hpp), written to PATH.tmp-<pid>, fsync'ed, renamed over PATH,
+// directory fsync'ed. A kill at any point leaves either the previous checkpoint or the new
+// one, never a partial file. Reading checks the seal before HDF5 opens the file, then the
+// restored state (restored_state.hpp).
 // Checkpoints are taken only between steps (Simulation::run's at_boundary), where the state
 // above is complete: a resumed run repeats exactly the steps the uninterrupted one takes.
 #pragma once

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "file_integrity.hpp"
 #include "output.hpp"
 
 namespace packsim {
@@ -30,6 +31,11 @@ std::vector<double> read_doubles(hid_t file, const std::string& path, const char
 }  // namespace
 
 Particles read_particles_hdf5(const std::string& path, double density_kg_m3) {
+  try {
+    finepack::verify_sealed(path);  // before HDF5 parses it; an unsealed file (another writer) is read as is
+  } catch (const finepack::IntegrityError& e) {
+    throw SceneError(path + ": damaged file: " + e.what());
+  }
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw SceneError(path + ": cannot open as HDF5");

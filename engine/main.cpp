@@ -1,5 +1,8 @@
 // packsim: the command line (docs/interfaces.md §1): run, check, bench.
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cerrno>
 #include <chrono>
@@ -17,6 +20,8 @@
 #include "checkpoint.hpp"
 #include "initial_state.hpp"
 #include "output.hpp"
+#include "output_lock.hpp"
+#include "pending_file.hpp"
 #include "resolve.hpp"
 #include "resources.hpp"
 #include "scene.hpp"
@@ -47,11 +52,15 @@ bench   run the scene for N steps (default: to its end) and print ns per particl
 --resume               run: continue from OUT.h5.ckpt if it exists (same scene, --set and
                        build, else refused); without it a run starts afresh
 
-exit status: 0 settled or reached end.max_time_s; 2 bad input (the message names the key or
-file); 3 numerical instability (the message names the remedy); 4 interrupted by SIGINT or
-SIGTERM, checkpoint written (resume with --resume); 1 other failure.
-run writes OUT.h5.ckpt every run.checkpoint_interval_wall_s and on SIGINT/SIGTERM, and
-removes it once OUT.h5 is complete.
+exit status: 0 settled or reached end.max_time_s; 2 bad input (the message names the key,
+file or dataset; also a damaged checkpoint, and another packsim writing the same OUT.h5);
+3 numerical instability (the message names the cause); 4 interrupted by SIGINT or SIGTERM,
+checkpoint written (resume with --resume); 1 other failure, e.g. an output that cannot be
+written (a full disk): OUT.h5, OUT.vtp and OUT.h5.ckpt are then left as they were.
+run holds an exclusive lock on OUT.h5.lock (with its PID) for the whole run, writes
+OUT.h5.ckpt every run.checkpoint_interval_wall_s and on SIGINT/SIGTERM, and removes it once
+OUT.h5 is complete. Files are written under OUT...tmp-<pid> and renamed when whole; a run
+removes such files left by a writer that died, and a .vtp left without its .h5.
 Scene keys, units and defaults: engine/README.md.
 )";
 
@@ -120,21 +129,46 @@ void print_progress(const packsim::ProgressInfo& p) {
                duration(p.eta_s).c_str());
 }
 
-void check_writable(const std::string& path) {
+void warn_about_the_step(const packsim::Scene& scene, const packsim::TimeStepLimits& limits) {
+  for (const std::string& w : packsim::given_step_warnings(scene, limits))
+    std::fprintf(stderr, "packsim: warning: %s\n", w.c_str());
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat x {}, y {};
+  return ::stat(a.c_str(), &x) == 0 && ::stat(b.c_str(), &y) == 0 && x.st_dev == y.st_dev && x.st_ino == y.st_ino;
+}
+
+// Before the run, not after it: an -o that cannot take a file, or would overwrite the scene.
+void check_output(const std::string& path, const std::string& scene) {
   if (path.empty()) throw packsim::SceneError("run: -o OUT.h5 is required");
-  const auto slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  if (path.back() == '/')
+    throw packsim::SceneError("-o " + path + ": names a folder; give the file, e.g. -o " + path + "packing.h5");
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw packsim::SceneError("-o " + path + ": is an existing folder; give the file, e.g. -o " + path + "/packing.h5");
+  for (const std::string& written : {path, packsim::vtp_path_for(path), packsim::checkpoint_path_for(path),
+                                     packsim::lock_path_for(path)})
+    if (same_file(written, scene))
+      throw packsim::SceneError("-o " + path + ": the run would overwrite its scene file " + scene + " (as " +
+                                written + ")");
+  const std::string dir = packsim::directory_of(path);
   if (::access(dir.c_str(), W_OK) != 0)
     throw packsim::SceneError("-o " + path + ": directory '" + dir + "' does not exist or is not writable");
 }
 
 int command_run(const Args& a, const std::string& command_line) {
-  check_writable(a.output);
+  check_output(a.output, a.scene);
   packsim::Scene scene = packsim::load_scene(a.scene, a.sets);
   if (a.threads > 0) scene.threads = a.threads;
   const packsim::TimeStepLimits limits = packsim::resolve_scene(scene);
+  warn_about_the_step(scene, limits);
   packsim::check_resources(scene);  // before anything is allocated or written
   const std::string ckpt = packsim::checkpoint_path_for(a.output);
+  const std::string vtp = packsim::vtp_path_for(a.output);
+  const packsim::OutputLock lock(a.output);  // for the whole run: one writer per output
+  for (const std::string& gone : packsim::remove_leftovers(a.output, vtp, ckpt))
+    if (!a.quiet) std::fprintf(stderr, "packsim: removed %s, left by a writer that did not finish\n", gone.c_str());
   const bool resuming = a.resume && ::access(ckpt.c_str(), F_OK) == 0;
   if (a.resume && !resuming && !a.quiet)
     std::fprintf(stderr, "packsim: --resume: no checkpoint %s, starting from the beginning\n", ckpt.c_str());
@@ -159,16 +193,16 @@ int command_run(const Args& a, const std::string& command_line) {
     return 4;
   }
   const packsim::RunRecord record{&scene, &limits, &sim, &summary, command_line};
-  const std::string vtp = packsim::vtp_path_for(a.output);
-  packsim::write_particles_vtp(vtp, sim.particles());
-  try {
-    packsim::write_packing_hdf5(a.output, record);
-  } catch (...) {
-    std::remove(vtp.c_str());
-    throw;
+  {
+    // Both files whole under temporary names before either is renamed: a failure (a full disk)
+    // leaves the earlier OUT.h5 and OUT.vtp as they were. The .h5 last: its presence says the
+    // run is complete.
+    packsim::PendingFile h5(a.output, packsim::packing_hdf5_bytes(record));
+    packsim::PendingFile vtp_file(vtp, packsim::particles_vtp_text(sim.particles()));
+    vtp_file.commit();
+    h5.commit();
   }
   std::remove(ckpt.c_str());  // the output is complete: the checkpoint has served
-  std::remove((ckpt + ".tmp").c_str());
   std::printf("packsim: %s after %lld steps, %.6g s simulated, %.3f s wall, %.4g particle-steps/s "
               "(%.1f ns per particle-step), state_hash %s\n",
               summary.stop_reason.c_str(), static_cast<long long>(summary.steps), summary.simulated_time_s,
@@ -181,6 +215,7 @@ int command_check(const Args& a) {
   packsim::Scene scene = packsim::load_scene(a.scene, a.sets);
   if (a.threads > 0) scene.threads = a.threads;
   const packsim::TimeStepLimits limits = packsim::resolve_scene(scene);
+  warn_about_the_step(scene, limits);
   std::cout << "# resolved scene\n" << packsim::scene_to_yaml(scene) << "---\n# time-step limits (s)\n"
             << packsim::limits_to_yaml(limits) << "neighbour_reach_m: "
             << packsim::format_double(packsim::neighbour_reach_m(scene)) << "\n";
@@ -191,7 +226,7 @@ int command_bench(const Args& a) {
   packsim::Scene scene = packsim::load_scene(a.scene, a.sets);
   if (a.threads > 0) scene.threads = a.threads;
   if (a.steps > 0) scene.max_time_s = 0.0;  // replaced below
-  packsim::resolve_scene(scene);
+  warn_about_the_step(scene, packsim::resolve_scene(scene));
   if (a.steps > 0) scene.max_time_s = static_cast<double>(a.steps) * *scene.time_step_s;
   if (a.tile > 1 && a.from.empty()) throw packsim::SceneError("--tile: needs --from PACKING.h5");
   packsim::Simulation sim(scene, a.from.empty() ? packsim::initial_column(scene)
@@ -221,6 +256,9 @@ int command_bench(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
+  // instead of killing the process with the earlier output's temporary files left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::string command_line;
   for (int k = 0; k < argc; ++k) command_line += (k ? " " : "") + std::string(argv[k]);
   try {

@@ -1,6 +1,7 @@
 // Writers of a finished run: the HDF5 packing file and the ParaView .vtp beside it.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "scene.hpp"
 #include "simulation.hpp"
@@ -16,10 +17,14 @@ struct RunRecord {
   std::string command_line;
 };
 
-// docs/interfaces.md §2, written to PATH.tmp-<pid> and renamed. Throws std::runtime_error.
+// docs/interfaces.md §2, sealed (file_integrity.hpp): the bytes of the file.
+std::vector<char> packing_hdf5_bytes(const RunRecord& record);
+// The same written to PATH.tmp-<pid> and renamed (pending_file.hpp). Throws std::runtime_error.
 void write_packing_hdf5(const std::string& path, const RunRecord& record);
 
 // VTK XML PolyData: particles as points with `radius`, `velocity`, `angular_velocity`.
+std::string particles_vtp_text(const Particles& particles);
+// The same written to PATH.tmp-<pid> and renamed. Throws std::runtime_error.
 void write_particles_vtp(const std::string& path, const Particles& particles);
 
 // The particles of a packing file (positions, velocities, angular velocities, radii; masses

@@ -1,14 +1,15 @@
 // HDF5 packing file (docs/interfaces.md §2) through the HDF5 C API.
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
 
 #include "build_info.hpp"
+#include "file_integrity.hpp"
 #include "hdf5_write.hpp"
 #include "output.hpp"
+#include "pending_file.hpp"
 
 namespace packsim {
 namespace {
@@ -122,22 +123,13 @@ void write_all(hid_t file, const RunRecord& r) {
 
 }  // namespace
 
+std::vector<char> packing_hdf5_bytes(const RunRecord& record) {
+  return finepack::sealed_hdf5([&record](hid_t file) { write_all(file, record); });
+}
+
 void write_packing_hdf5(const std::string& path, const RunRecord& record) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions with our message
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error(path + ": cannot create the output file");
-  try {
-    write_all(file, record);
-  } catch (...) {
-    H5Fclose(file);
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (H5Fclose(file) < 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot finish the output file");
-  }
+  PendingFile file(path, packing_hdf5_bytes(record));
+  file.commit();
 }
 
 }  // namespace packsim

@@ -1,11 +1,8 @@
 // ParaView particles file: VTK XML PolyData (.vtp), ASCII, one vertex per particle.
-#include <unistd.h>
-
-#include <cstdio>
-#include <fstream>
-#include <stdexcept>
+#include <sstream>
 
 #include "output.hpp"
+#include "pending_file.hpp"
 
 namespace packsim {
 
@@ -14,11 +11,9 @@ std::string vtp_path_for(const std::string& h5) {
   return h5 + ".vtp";
 }
 
-void write_particles_vtp(const std::string& path, const Particles& p) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+std::string particles_vtp_text(const Particles& p) {
   {
-    std::ofstream o(tmp);
-    if (!o) throw std::runtime_error(path + ": cannot create the output file");
+    std::ostringstream o;
     o.precision(17);
     const std::size_t n = p.size();
     o << "<?xml version=\"1.0\"?>\n"
@@ -41,15 +36,13 @@ void write_particles_vtp(const std::string& path, const Particles& p) {
     o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
     for (std::size_t k = 0; k < n; ++k) o << k + 1 << "\n";
     o << "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-    if (!o) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": cannot write the output file");
-    }
+    return o.str();
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot finish the output file");
-  }
+}
+
+void write_particles_vtp(const std::string& path, const Particles& p) {
+  PendingFile file(path, particles_vtp_text(p));
+  file.commit();
 }
 
 }  // namespace packsim

@@ -1,6 +1,7 @@
 // Resolution of `auto` scene values (see resolve.hpp).
 #include "resolve.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -11,6 +12,20 @@ namespace packsim {
 double neighbour_reach_m(const Scene& s) {
   const double cutoff = s.particle.van_der_waals ? s.vdw_cutoff_gap_m.value_or(0.0) : 0.0;
   return s.diameter_m + cutoff + s.skin_diameters * s.diameter_m;
+}
+
+void check_rest_window(const Scene& s) {
+  // In a shorter window a sphere falling freely from rest, ½ g w², moves less than the
+  // displacement tolerance: a column that has not begun to fall would count as at rest.
+  const double tol_m = s.displacement_tolerance_diameters * s.diameter_m;
+  const double fall_s = std::sqrt(2.0 * tol_m / s.gravity_m_s2);
+  const double steps_s = 10.0 * *s.time_step_s;  // and a displacement needs steps to build up
+  const double lower = std::max(fall_s, steps_s);
+  if (*s.window_s < lower)
+    throw SceneError("scene: end.window_s: " + format_double(*s.window_s) + " s is below " + format_double(lower) +
+                     " s, the longer of the time in which a sphere falling freely from rest moves "
+                     "end.displacement_tolerance_diameters (" + format_double(fall_s) + " s) and 10 time steps (" +
+                     format_double(steps_s) + " s): in it a falling column would count as at rest");
 }
 
 TimeStepLimits resolve_scene(Scene& s) {
@@ -37,6 +52,7 @@ TimeStepLimits resolve_scene(Scene& s) {
   TimeStepLimits limits = time_step_limits(s);
   if (!s.time_step_s) s.time_step_s = limits.automatic_s;
   limits.chosen_s = *s.time_step_s;
+  check_rest_window(s);
   const double steps = s.max_time_s / *s.time_step_s;
   if (steps > 1e13)
     throw SceneError("scene: end.max_time_s: " + format_double(steps) +

@@ -1,5 +1,8 @@
 // Resolution of a parsed scene: `auto` values filled in and cross-key checks.
 #pragma once
+#include <string>
+#include <vector>
+
 #include "scene.hpp"
 #include "time_step.hpp"
 
@@ -12,5 +15,13 @@ double neighbour_reach_m(const Scene& scene);
 // output.timeseries_interval_s where they are auto; checks the box against the reach.
 // Returns the time-step limits. Throws SceneError naming the key.
 TimeStepLimits resolve_scene(Scene& scene);
+
+// end.window_s against its meaningful lower bound (called by resolve_scene): at least the time
+// a sphere falling from rest needs to move end.displacement_tolerance_diameters, and 10 steps.
+void check_rest_window(const Scene& resolved_scene);
+
+// Warnings for a time step given in the scene (time_step.value_s) above a stability limit
+// that binds for the scheme (packsim check prints them): one line each, empty if none.
+std::vector<std::string> given_step_warnings(const Scene& resolved_scene, const TimeStepLimits& limits);
 
 }  // namespace packsim

@@ -288,8 +288,11 @@ void read_map(Scene& scene, const YAML::Node& map, const std::string& prefix) {
       if (kv.second.IsMap()) fail(path, "expected a value, got a mapping");
       f->read(scene, kv.second, path);
     } else if (is_section(path)) {
-      if (kv.second.IsNull()) continue;  // an empty section keeps its defaults
-      if (!kv.second.IsMap()) fail(path, "expected a mapping of keys, got '" + scalar_text(kv.second) + "'");
+      // `section: ~` (or nothing) is refused like `section: 5`: an empty section is more
+      // likely a deleted block than a request for defaults, which `section: {}` states.
+      if (!kv.second.IsMap())
+        fail(path, "expected a mapping of keys, got '" + scalar_text(kv.second) + "'" +
+                       (kv.second.IsNull() ? " (write " + path + ": {} for its defaults)" : ""));
       read_map(scene, kv.second, path);
     } else {
       fail(path, "unknown key");
@@ -343,7 +346,12 @@ Scene parse_scene(const std::string& yaml_text, const std::vector<Override>& ove
                   const std::string& source) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    // YAML::Load would silently take the first of several documents.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
+    if (documents.size() > 1)
+      throw SceneError(source + ": holds " + std::to_string(documents.size()) +
+                       " YAML documents (separated by ---); a scene is one document");
+    if (!documents.empty()) root = documents[0];
   } catch (const YAML::Exception& e) {
     throw SceneError(source + ": not valid YAML: " + printable(e.what()));
   }

@@ -18,7 +18,16 @@
 namespace packsim {
 namespace {
 
-std::string remedy() {
+// The likely cause of an overlap beyond the guard or a non-finite position, and its remedy.
+// `first_step`: the state before it was the initial one.
+std::string remedy(const Scene& s, bool first_step) {
+  if (!s.particle.normal || (s.floor && !s.floor_forces.normal))
+    return std::string("forces.") + (!s.particle.normal ? "particle" : "floor") +
+           ".normal is false: nothing keeps the spheres apart, so overlaps grow until the guard "
+           "(time_step.max_overlap_fraction) stops the run; switch the normal force on";
+  if (first_step)
+    return "the initial positions already overlap (or the first step moved a sphere by that much); "
+           "check the initial state, else set a smaller time_step.value_s or time_step.safety_factor";
   return "the time step is too large; set a smaller time_step.value_s or time_step.safety_factor";
 }
 
@@ -139,7 +148,7 @@ void Simulation::step() {
   }
   ++steps_;
   if (!drift.finite)
-    throw InstabilityError("non-finite position at t = " + num(time_s()) + " s: " + remedy());
+    throw InstabilityError("non-finite position at t = " + num(time_s()) + " s: " + remedy(scene_, steps_ == 1));
   if (4.0 * drift.max_displacement2 > skin_ * skin_) rebuild();
   evaluate_forces(dt_);
   second_half(p_, dt_, threads_);
@@ -150,7 +159,7 @@ void Simulation::step() {
   if (stats_.max_overlap_fraction > scene_.max_overlap_fraction)
     throw InstabilityError("an overlap reached " + num(stats_.max_overlap_fraction) +
                            " R at t = " + num(time_s()) + " s (time_step.max_overlap_fraction = " +
-                           num(scene_.max_overlap_fraction) + "): " + remedy());
+                           num(scene_.max_overlap_fraction) + "): " + remedy(scene_, steps_ == 1));
 }
 
 void Simulation::note_dashpot_sweeps() {
@@ -180,11 +189,11 @@ Vec3 Simulation::unwrapped_position(std::size_t i) const {
 
 void Simulation::check_energy(double ke) const {
   if (!std::isfinite(ke))
-    throw InstabilityError("non-finite kinetic energy at t = " + num(time_s()) + " s: " + remedy());
+    throw InstabilityError("non-finite kinetic energy at t = " + num(time_s()) + " s: " + remedy(scene_, steps_ == 1));
   if (ke > 1.5 * energy_bound_j_ + std::numeric_limits<double>::min())
     throw InstabilityError("kinetic energy " + num(ke) + " J at t = " + num(time_s()) +
                            " s exceeds what gravity and van der Waals can supply (" +
-                           num(energy_bound_j_) + " J): " + remedy());
+                           num(energy_bound_j_) + " J): " + remedy(scene_, steps_ == 1));
 }
 
 void Simulation::sample() {

@@ -15,6 +15,7 @@
 #include "packstat/generate.hpp"
 #include "packstat/io.hpp"
 #include "packstat/output.hpp"
+#include "packstat/plausibility.hpp"
 
 namespace packstat {
 
@@ -147,8 +148,15 @@ int run_analysis(const std::vector<std::string>& argv, std::ostream& out, std::o
   if (input.empty()) throw InputError("no packing file given (see packstat --help)");
   if (outdir.empty()) throw InputError("no output folder given: -o OUTDIR");
   check_options(o);  // before reading a possibly large file
+  check_output_folder(outdir, input);
   const Packing p = read_packing(input, o.forces);
+  const auto dot = input.rfind('.');
+  const std::string ext = dot == std::string::npos ? "" : input.substr(dot);
+  check_plausible(p, input, ext == ".h5" || ext == ".hdf5"
+                                ? BoxNames{"attribute /box@length_x", "attribute /box@length_y"}
+                                : BoxNames{"the box line's LX", "the box line's LY"});
   const Analysis a = analyse(p, o);
+  check_porosity(a.porosity, input);
   write_outputs(a, outdir);
   if (!p.forces && o.forces)
     err << "packstat: note: " << input

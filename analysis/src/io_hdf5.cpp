@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "file_integrity.hpp"
 #include "packstat/errors.hpp"
 #include "packstat/io.hpp"
 
@@ -195,6 +196,11 @@ Packing read_hdf5_packing(const std::string& path, bool read_forces) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) throw InputError(path + ": no such file (or not readable)");
     std::fclose(f);
+  }
+  try {
+    finepack::verify_sealed(path);  // every byte, before HDF5 parses any; unsealed files pass
+  } catch (const finepack::IntegrityError& e) {
+    throw InputError(path + ": damaged file: " + e.what());
   }
   if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file");
   Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);

@@ -76,7 +76,9 @@ Packing read_packing(const std::string& path, bool read_forces) {
   char sig[8] = {0};
   in.read(sig, 8);
   static const char kHdf5Signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
-  const bool hdf5_signature = in.gcount() == 8 && std::equal(sig, sig + 8, kHdf5Signature);
+  // packsim's sealed files begin with their integrity header (engine/file_integrity.hpp).
+  const bool hdf5_signature = in.gcount() == 8 && (std::equal(sig, sig + 8, kHdf5Signature) ||
+                                                   std::equal(sig, sig + 8, "finepack"));
   const auto dot = path.rfind('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
   if (hdf5_signature || ext == ".h5" || ext == ".hdf5") return read_hdf5_packing(path, read_forces);

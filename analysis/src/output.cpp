@@ -7,7 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
+#include <algorithm>
 #include <stdexcept>
+
+#include "packstat/errors.hpp"
 
 namespace packstat {
 
@@ -129,9 +133,54 @@ void write_all(const Analysis& a, const fs::path& dir) {
 
 }  // namespace
 
+namespace {
+
+const char* const kTables[] = {"summary.csv", "porosity_profile.csv", "rdf.csv", "angles.csv",
+                               "coordination.csv", "force_ratios.csv", "force_ratio_pdf.csv",
+                               "contact_network.csv", "sample_sensitivity.csv"};
+
+fs::path without_trailing_slash(const std::string& s) {
+  fs::path p(s);
+  while (!p.empty() && !p.has_filename()) p = p.parent_path();  // "dir/"
+  return p;
+}
+
+// An existing OUTDIR is replaced whole: only if it holds nothing but packstat's tables.
+void check_replaceable(const fs::path& outdir) {
+  std::error_code ec;
+  if (!fs::exists(outdir, ec)) return;
+  if (!fs::is_directory(outdir, ec))
+    throw InputError("-o " + outdir.string() + ": is an existing file, not a folder; packstat replaces only "
+                     "a folder of its own tables");
+  for (const auto& e : fs::directory_iterator(outdir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (std::find(std::begin(kTables), std::end(kTables), name) == std::end(kTables) || !e.is_regular_file(ec))
+      throw InputError("-o " + outdir.string() + ": the folder holds " + name +
+                       ", which packstat did not write; it replaces only a folder of its own tables "
+                       "(choose another -o, or empty it)");
+  }
+}
+
+}  // namespace
+
+void check_output_folder(const std::string& outdir_in, const std::string& input) {
+  const fs::path outdir = without_trailing_slash(outdir_in);
+  if (outdir.empty()) throw InputError("-o: empty folder name");
+  std::error_code ec;
+  const fs::path out = fs::weakly_canonical(fs::absolute(outdir), ec);
+  const fs::path in = fs::weakly_canonical(fs::absolute(input), ec);
+  // The input itself, or inside the folder that would be replaced.
+  const auto [o_end, i_at] = std::mismatch(out.begin(), out.end(), in.begin(), in.end());
+  if (o_end == out.end())
+    throw InputError("-o " + outdir_in + ": " + (in == out ? "is" : "contains") + " the input " + input +
+                     "; the tables must go to another folder");
+  (void)i_at;
+  check_replaceable(outdir);
+}
+
 void write_outputs(const Analysis& a, const std::string& outdir_in) {
-  fs::path outdir(outdir_in);
-  while (!outdir.empty() && !outdir.has_filename()) outdir = outdir.parent_path();  // "dir/"
+  const fs::path outdir = without_trailing_slash(outdir_in);
+  check_replaceable(outdir);
   const std::string pid = std::to_string(::getpid());
   const fs::path tmp = outdir.string() + ".tmp-" + pid;
   const fs::path old = outdir.string() + ".old-" + pid;

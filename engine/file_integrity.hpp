@@ -1,0 +1,47 @@
+// Sealed HDF5 files: a checksum over every byte of the file, checked before HDF5 parses it.
+//
+// packsim writes its packing files and checkpoints as [integrity header][HDF5 file]: the
+// header is an HDF5 user block (512·2^k bytes, so any HDF5 reader opens the file as usual)
+// holding ASCII lines
+//   finepack-integrity 1
+//   image <bytes> <fnv1a64>          the HDF5 part (everything after the header)
+//   dataset <offset> <bytes> <fnv1a64> <name>   the raw data of each non-empty dataset
+//   header <fnv1a64>                 the lines above
+// and NUL padding. A damaged byte anywhere (header, padding, HDF5 metadata, attributes, data)
+// or a truncated or extended file fails the check; the dataset lines name the dataset whose
+// data is damaged. HDF5's own parser is never given a damaged file: it can crash or hang
+// on one (fuzz/known_upstream).
+#pragma once
+#include <hdf5.h>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace finepack {
+
+class IntegrityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The sealed bytes of an HDF5 file built in memory by `fill` (which creates groups, datasets
+// and attributes in the file it is given; it must not close the file). Throws
+// std::runtime_error if HDF5 fails.
+std::vector<char> sealed_hdf5(const std::function<void(hid_t file)>& fill);
+
+enum class Seal { sealed, unsealed };
+
+// Checks `path` before it is opened with HDF5. Returns Seal::sealed if the header and every
+// checksum agree, Seal::unsealed if the file is a plain HDF5 file (signature at byte 0, no
+// header). Throws IntegrityError with a message naming the damaged part ("the data of dataset
+// /particles/mass", "the integrity header", "the HDF5 metadata or attributes, ...", or
+// "truncated or extended"); callers add the file's name and "damaged".
+Seal verify_sealed(const std::string& path);
+
+// Rewrites the header of a sealed file after it was changed through HDF5 (tests that edit a
+// file on purpose use it to reach the checks behind the seal). Throws std::runtime_error.
+void reseal_file(const std::string& path);
+
+}  // namespace finepack

@@ -1,0 +1,82 @@
+// The output lock and the clean-up after dead writers (see output_lock.hpp).
+#include "output_lock.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "pending_file.hpp"
+#include "scene.hpp"
+
+namespace packsim {
+
+std::string lock_path_for(const std::string& output) { return output + ".lock"; }
+
+OutputLock::OutputLock(const std::string& output) : lock_path_(lock_path_for(output)) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+      throw SceneError("-o " + output + ": cannot create the lock file " + lock_path_ + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      char pid[32] = {0};
+      const ssize_t got = ::pread(fd_, pid, sizeof pid - 1, 0);
+      ::close(fd_);
+      fd_ = -1;
+      if (err != EWOULDBLOCK)
+        throw SceneError("-o " + output + ": cannot lock " + lock_path_ + ": " + std::strerror(err));
+      std::string holder(pid, got > 0 ? static_cast<std::size_t>(got) : 0);
+      while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+      throw SceneError("-o " + output + ": another packsim (PID " + (holder.empty() ? "unknown" : holder) +
+                       ") is writing this output (it holds " + lock_path_ +
+                       "); wait for it to end or stop it, or choose another -o");
+    }
+    struct stat held {}, now {};
+    if (::fstat(fd_, &held) == 0 && ::stat(lock_path_.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
+        held.st_dev == now.st_dev)
+      break;
+    ::close(fd_);  // a writer that was releasing removed the file we locked: take the new one
+    fd_ = -1;
+  }
+  if (fd_ < 0) throw SceneError("-o " + output + ": cannot take the lock " + lock_path_);
+  const std::string me = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size())) {
+    // The lock holds without the PID; a second writer's message then says "unknown".
+  }
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ < 0) return;
+  ::unlink(lock_path_.c_str());  // before the release: a waiter then finds its file gone and retries
+  ::close(fd_);
+}
+
+std::vector<std::string> remove_leftovers(const std::string& output, const std::string& vtp,
+                                          const std::string& checkpoint) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> removed;
+  const fs::path dir = directory_of(output);
+  const auto is_temporary_of = [](const std::string& name, const std::string& base) {
+    const std::string prefix = base + ".tmp-";
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return false;
+    return name.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+  };
+  const std::string bases[] = {fs::path(output).filename().string(), fs::path(vtp).filename().string(),
+                               fs::path(checkpoint).filename().string()};
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    bool stale = name == bases[2] + ".tmp";
+    for (const std::string& base : bases) stale = stale || is_temporary_of(name, base);
+    if (stale && entry.is_regular_file(ec) && fs::remove(entry.path(), ec)) removed.push_back(entry.path().string());
+  }
+  if (!fs::exists(output, ec) && fs::is_regular_file(vtp, ec) && fs::remove(vtp, ec)) removed.push_back(vtp);
+  return removed;
+}
+
+}  // namespace packsim
