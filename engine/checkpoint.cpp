@@ -466,9 +466,12 @@ struct CheckpointAccess {
     for (const auto* warm : {&sim.dashpot_.warm_pair_, &sim.dashpot_.warm_floor_})
       for (double x : *warm)
         if (!std::isfinite(x)) fail("dataset /dashpot_warm holds a non-finite value");
-    if (!std::isfinite(sim.energy_bound_j_) || !std::isfinite(sim.loop_.disp_ratio) || !std::isfinite(sim.loop_.last_disp) ||
-        !std::isfinite(sim.stats_.max_overlap_fraction) || !std::isfinite(sim.loop_.wall_s))
-      fail("an attribute of /run is not finite");
+    // (The energy bound and the window ratios are infinite until first set.)
+    for (const auto& [name, v] : {std::pair{"energy_bound_j", sim.energy_bound_j_}, std::pair{"disp_ratio", sim.loop_.disp_ratio},
+                                  std::pair{"last_disp", sim.loop_.last_disp}})
+      if (std::isnan(v) || v < 0.0) fail(std::string("attribute /run@") + name + " is NaN or negative");
+    for (const auto& [name, v] : {std::pair{"max_overlap_fraction", sim.stats_.max_overlap_fraction}, std::pair{"wall_s", sim.loop_.wall_s}})
+      if (!(std::isfinite(v) && v >= 0.0)) fail(std::string("attribute /run@") + name + " is not finite and >= 0");
     return sim;
   }
 };
