@@ -452,3 +452,34 @@ TEST(HostileInput, DirectoryAsPacking) {
   EXPECT_NE(e.str().find("is a directory"), std::string::npos) << e.str();
   EXPECT_FALSE(fs::exists(d.parent_path() / "out"));
 }
+
+// ---- packings that read well but are not packings (issue 26) -------------------------------------
+
+TEST(HostileInput, BoxOfAMillionMetres) {
+  const fs::path f = write_spec("megabox", good_spec());
+  Edit(f).attr("/box", "length_x", 1e6);
+  expect_refused(f, {"/box@length_x", "neighbour grid"});
+}
+
+TEST(HostileInput, BoxNarrowerThanASphere) {
+  for (const double lx : {5e-6, 1e-12}) {
+    const fs::path f = write_spec("narrowbox", good_spec());
+    Edit(f).attr("/box", "length_x", lx);
+    expect_refused(f, {"/box@length_x", "narrower than a sphere"});
+  }
+}
+
+TEST(HostileInput, DuplicatedSpheres) {
+  testh5::Spec s = good_spec();
+  const std::size_t n = s.position.size();
+  s.position.push_back(s.position[3]);
+  s.radius.push_back(s.radius[3]);
+  for (auto* v : {&s.weight, &s.vdw_net, &s.vdw_sum, &s.contact_net, &s.contact_sum}) v->push_back(v->back());
+  expect_refused(write_spec("duplicate", s), {"spheres 3 and " + std::to_string(n), "overlap"});
+}
+
+TEST(HostileInput, PositionsInMicrometresRadiiInMetres) {
+  testh5::Spec s = good_spec();
+  for (auto& x : s.position) x.z() *= 1e6;
+  expect_refused(write_spec("micrometres", s), {"neighbour grid", "bed height"});
+}
