@@ -7,11 +7,15 @@ mkdir run1
   { echo "setup run failed"; exit 2; }
 cp run1/packing.h5 packing.before
 
+# Each case from the same state (a packstat that deletes its input would spoil the next).
+restore() { rm -rf run1 && mkdir run1 && cp packing.before run1/packing.h5; }
 for out in run1/packing.h5 run1 run1/ . "$work"; do
+  restore
   rc=$(status_of "$packstat" run1/packing.h5 -o "$out" --quiet)
   why="exit $rc, expected 2: $(cat err)"; check "output-${out//\//_}-refused" test "$rc" = 2
   why="the input is gone or changed"; check "output-${out//\//_}-input-kept" cmp -s run1/packing.h5 packing.before
 done
+restore
 mkdir mine && echo "my notes" > mine/notes.txt
 rc=$(status_of "$packstat" run1/packing.h5 -o mine --quiet)
 why="exit $rc: $(cat err)"; check "folder-with-foreign-file-refused" test "$rc" = 2
@@ -20,6 +24,7 @@ echo "a file" > plain
 rc=$(status_of "$packstat" run1/packing.h5 -o plain --quiet)
 why="exit $rc: $(cat err)"; check "existing-file-refused" test "$rc" = 2
 check "existing-file-kept" grep -q "a file" plain
+restore
 # packstat's own earlier tables are replaced (the only folder it replaces).
 "$packstat" run1/packing.h5 -o tables --quiet; rc=$?
 rc2=$(status_of "$packstat" run1/packing.h5 -o tables --quiet)
