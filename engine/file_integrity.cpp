@@ -141,7 +141,8 @@ Seal verify_sealed(const std::string& path) {
   if (f.size() >= 8 && std::memcmp(f.data(), kSignature, 8) == 0) return Seal::unsealed;
   const std::size_t magic = sizeof kMagic - 1;
   if (f.size() < magic || std::memcmp(f.data(), kMagic, magic) != 0)
-    damaged("neither an integrity header nor an HDF5 signature at byte 0");
+    throw IntegrityError("neither an integrity header nor an HDF5 signature at byte 0 (not such a file, or its "
+                         "first bytes are damaged)");
   // The header is the text up to the first NUL; its last line checks the lines before it.
   const std::size_t end = std::find(f.begin(), f.end(), '\0') - f.begin();
   const std::string text(f.data(), end);

@@ -18,6 +18,8 @@
 #include <thread>
 
 #include "checkpoint.hpp"
+#include "file_integrity.hpp"
+#include "pending_file.hpp"
 #include "initial_state.hpp"
 #include "random.hpp"
 #include "test_support.hpp"
@@ -150,6 +152,7 @@ TEST(Checkpoint, AFineBedsFarPairsComeBackExactly) {
     H5Dclose(set);
     H5Fclose(f);
   }
+  finepack::reseal_file(unsorted);  // past the checksum, to the check of the rows
   const std::string m = refusal(unsorted, s);
   EXPECT_NE(m.find(": damaged checkpoint: /pairs/far_j: the row of particle 0 is not sorted"), std::string::npos) << m;
 }
@@ -242,6 +245,7 @@ void overwrite_string_attribute(const std::string& path, const char* name, const
 TEST(Checkpoint, AnotherBuildIsRefused) {
   const std::string path = small_checkpoint("other-build.ckpt");
   overwrite_string_attribute(path, "build", "packsim 0.0 deadbeef; gcc 1; Debug; -O0");
+  finepack::reseal_file(path);  // as another build would have written it
   const std::string m = refusal(path, dense_scene(1));
   EXPECT_NE(m.find(path + ": written by another build of packsim"), std::string::npos) << m;
 }
@@ -259,7 +263,8 @@ TEST(Checkpoint, DamagedFilesAreRefusedNamingTheFileAndDataset) {
   const std::string text = temp("text.ckpt");
   std::ofstream(text) << "particles: {count: 300}\n";
   m = refusal(text, s);
-  EXPECT_NE(m.find(text + ": cannot open as an HDF5 checkpoint"), std::string::npos) << m;
+  EXPECT_NE(m.find(text + ": damaged checkpoint: neither an integrity header nor an HDF5 signature"),
+            std::string::npos) << m;
   // 3. a pair index out of range
   const std::string bad = temp("bad-pair.ckpt");
   std::filesystem::copy_file(path, bad, std::filesystem::copy_options::overwrite_existing);
@@ -276,6 +281,9 @@ TEST(Checkpoint, DamagedFilesAreRefusedNamingTheFileAndDataset) {
     H5Dclose(set);
     H5Fclose(f);
   }
+  m = refusal(bad, s);  // the checksum finds the edit first
+  EXPECT_NE(m.find(bad + ": damaged checkpoint: the data of dataset /pairs/j"), std::string::npos) << m;
+  finepack::reseal_file(bad);  // as if written so: the structure check behind the seal
   m = refusal(bad, s);
   EXPECT_NE(m.find(bad + ": damaged checkpoint: /pairs: pair"), std::string::npos) << m;
   // 4. a dataset missing
@@ -286,6 +294,7 @@ TEST(Checkpoint, DamagedFilesAreRefusedNamingTheFileAndDataset) {
     H5Ldelete(f, "/particles/torque", H5P_DEFAULT);
     H5Fclose(f);
   }
+  finepack::reseal_file(gone);
   m = refusal(gone, s);
   EXPECT_NE(m.find(gone + ": damaged checkpoint: no dataset /particles/torque"), std::string::npos) << m;
 }
@@ -295,18 +304,19 @@ TEST(Checkpoint, FailedWriteLeavesThePreviousOneIntact) {
   const Scene s = dense_scene(1);
   const std::uint64_t before = read_checkpoint(path, s).state_hash();
   // A directory where the temporary file must go: the write fails before the rename.
-  std::filesystem::remove_all(path + ".tmp");
-  std::filesystem::create_directory(path + ".tmp");
+  const std::string tmp = temporary_path_for(path);
+  std::filesystem::remove_all(tmp);
+  std::filesystem::create_directory(tmp);
   Simulation sim = dense_simulation(s);
   for (int k = 0; k < 80; ++k) sim.step();
   EXPECT_THROW(write_checkpoint(path, sim), std::runtime_error);
   EXPECT_EQ(read_checkpoint(path, s).state_hash(), before);
-  std::filesystem::remove_all(path + ".tmp");
+  std::filesystem::remove_all(tmp);
   // A stale temporary file (a writer killed mid-write) is simply overwritten.
-  std::ofstream(path + ".tmp") << "half a checkpoint";
+  std::ofstream(tmp) << "half a checkpoint";
   write_checkpoint(path, sim);
   EXPECT_EQ(read_checkpoint(path, s).state_hash(), sim.state_hash());
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_FALSE(std::filesystem::exists(tmp));
 }
 
 // Each in a child process (death-test style "threadsafe": a fresh exec, no inherited state).

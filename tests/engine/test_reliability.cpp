@@ -1,0 +1,228 @@
+// Damaged checkpoints and the causes named on a stop (issue 26): byte flips anywhere in a
+// checkpoint are refused (the fuzz target fuzz/fuzz_checkpoint_reader does the same without
+// end), flips in a dataset's data name it, and states that pass the checksum but no run could
+// reach (edited, then resealed) are refused naming the dataset; an overlap stop in a scene
+// without the normal force, or from overlapping initial positions, says so.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "checkpoint.hpp"
+#include "file_integrity.hpp"
+#include "initial_state.hpp"
+#include "stability.hpp"
+#include "test_support.hpp"
+
+namespace packsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 300 spheres of 1 mm (as test_checkpoint), every law on.
+Scene scene() {
+  return testing::resolved_scene("particles: {count: 300}\ninitial: {porosity: 0.7}\nend: {max_time_s: 0.01}\n"
+                                 "output: {snapshot_times_s: [0.0001]}\n",
+                                 {{"run.seed", "11"}});
+}
+
+struct Valid {
+  std::string path;
+  std::vector<char> bytes;
+  std::uint64_t hash = 0;
+};
+
+std::vector<char> read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+void write_bytes(const std::string& path, const std::vector<char>& b) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(b.data(), static_cast<std::streamsize>(b.size()));
+}
+
+// A checkpoint written by run() 3000 steps in (time series and a snapshot taken), its bytes
+// and its state hash.
+Valid make_valid(const std::string& name) {
+  Valid c;
+  const Scene s = scene();
+  c.path = ::testing::TempDir() + "/" + name;
+  Simulation sim(s, initial_column(s));
+  struct Stop {};
+  try {
+    sim.run({}, [&c](const Simulation& x) {
+      if (x.steps() < 3000) return;
+      write_checkpoint(c.path, x);
+      c.hash = x.state_hash();
+      throw Stop{};
+    });
+  } catch (const Stop&) {
+  }
+  c.bytes = read_bytes(c.path);
+  return c;
+}
+
+// read_checkpoint's refusal, or "(accepted)".
+std::string refusal(const std::string& path) {
+  try {
+    read_checkpoint(path, scene());
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+// File offset of a dataset's raw data.
+std::uint64_t data_offset(const std::string& path, const char* dataset) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, dataset, H5P_DEFAULT);
+  const haddr_t at = H5Dget_offset(d);
+  H5Dclose(d);
+  H5Fclose(f);
+  return at;
+}
+
+TEST(DamagedCheckpoint, EveryByteFlipIsRefused) {
+  const Valid c = make_valid("flips.ckpt");
+  ASSERT_EQ(refusal(c.path), "(accepted)");
+  const std::string work = ::testing::TempDir() + "/flipped.ckpt";
+  std::mt19937_64 rng(26);
+  int refused = 0, tries = 300;
+  for (int k = 0; k < tries; ++k) {
+    std::vector<char> b = c.bytes;
+    const int flips = 1 + static_cast<int>(rng() % 4);
+    for (int q = 0; q < flips; ++q) b[rng() % b.size()] ^= static_cast<char>(1u << (rng() % 8));
+    write_bytes(work, b);
+    const std::string m = refusal(work);
+    if (b == c.bytes) {  // the flips cancelled: the file is the valid one
+      EXPECT_EQ(m, "(accepted)");
+      continue;
+    }
+    EXPECT_EQ(m.rfind(work + ": damaged checkpoint: ", 0), 0u) << "try " << k << ": " << m;
+    refused += m != "(accepted)";
+  }
+  EXPECT_GT(refused, tries / 2);
+  // A truncated and an extended file.
+  std::vector<char> b(c.bytes.begin(), c.bytes.end() - 1);
+  write_bytes(work, b);
+  EXPECT_NE(refusal(work).find("truncated or extended"), std::string::npos) << refusal(work);
+  b = c.bytes;
+  b.push_back('\0');
+  write_bytes(work, b);
+  EXPECT_NE(refusal(work).find("truncated or extended"), std::string::npos) << refusal(work);
+}
+
+TEST(DamagedCheckpoint, AFlipInADatasetsDataNamesIt) {
+  const Valid c = make_valid("named.ckpt");
+  for (const char* dataset : {"/particles/mass", "/particles/angular_velocity", "/pairs/history"}) {
+    std::vector<char> b = c.bytes;
+    b[data_offset(c.path, dataset) + 5] ^= 0x10;
+    const std::string work = ::testing::TempDir() + "/named-flipped.ckpt";
+    write_bytes(work, b);
+    const std::string m = refusal(work);
+    EXPECT_NE(m.find(std::string("the data of dataset ") + dataset), std::string::npos) << m;
+  }
+}
+
+// Edits through HDF5, resealed: the state check behind the seal must refuse them.
+void edit_doubles(const std::string& path, const char* dataset, const std::function<void(std::vector<double>&)>& f) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(file, dataset, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  EXPECT_FALSE(v.empty()) << dataset;  // an edit that cannot miss (the indices used are small)
+  if (!v.empty()) f(v);
+  H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(file);
+  finepack::reseal_file(path);
+}
+
+TEST(DamagedCheckpoint, ImpossibleStatesBehindAValidSealAreRefused) {
+  const Valid c = make_valid("states.ckpt");
+  struct Case {
+    const char* dataset;
+    std::function<void(std::vector<double>&)> edit;
+    const char* expect;
+  };
+  const double nan = std::nan("");
+  const std::vector<Case> cases = {
+      {"/particles/angular_velocity", [nan](auto& v) { v[7] = nan; }, "/particles/angular_velocity: row 2 is not finite"},
+      {"/particles/velocity", [](auto& v) { v[0] = INFINITY; }, "/particles/velocity: row 0 is not finite"},
+      {"/particles/mass", [](auto& v) { v[4] *= 1.0 + 1e-15; }, "/particles/mass: row 4 does not match"},
+      {"/particles/inv_mass", [](auto& v) { v[9] *= 2.0; }, "/particles/inv_mass: row 9"},
+      {"/particles/inv_inertia", [](auto& v) { v[1] *= 0.5; }, "/particles/inv_inertia: row 1"},
+      {"/particles/radius", [](auto& v) { v[3] *= 1.01; }, "/particles/mass: row 3 does not match"},
+      {"/particles/position", [](auto& v) { v[3 * 5] += 1.0; }, "/particles/position: row 5"},
+      {"/particles/position", [](auto& v) { v[3 * 6 + 2] = -1.0; }, "/particles/position: row 6"},
+      {"/pairs/history", [nan](auto& v) { v[0] = nan; }, "/pairs/history: row 0 is not finite"},
+      {"/floor_history", [nan](auto& v) { v[2] = nan; }, "/floor_history: row 0 is not finite"},
+      {"/timeseries/kinetic_energy", [](auto& v) { v[0] = -1.0; }, "/timeseries/kinetic_energy: row 0"},
+      {"/timeseries/time", [](auto& v) { v.back() = 1e306; }, "/timeseries/time"},
+  };
+  for (const Case& k : cases) {
+    const std::string work = ::testing::TempDir() + "/state-edit.ckpt";
+    write_bytes(work, c.bytes);
+    edit_doubles(work, k.dataset, k.edit);
+    const std::string m = refusal(work);
+    EXPECT_NE(m.find(work + ": damaged checkpoint: "), std::string::npos) << k.dataset << ": " << m;
+    EXPECT_NE(m.find(k.expect), std::string::npos) << k.dataset << ": " << m;
+  }
+  // The unedited file, resealed, is still accepted with its state: the check is not blind.
+  const std::string work = ::testing::TempDir() + "/state-resealed.ckpt";
+  write_bytes(work, c.bytes);
+  finepack::reseal_file(work);
+  EXPECT_EQ(read_checkpoint(work, scene()).state_hash(), c.hash);
+}
+
+TEST(DamagedCheckpoint, AnUnsealedCheckpointIsRefused) {
+  const Valid c = make_valid("unsealed.ckpt");
+  // The HDF5 part alone (what an older packsim wrote): no integrity header.
+  const std::size_t userblock = std::stoul(std::string(c.bytes.data()).substr(std::string(c.bytes.data()).find("userblock ") + 10));
+  const std::vector<char> b(c.bytes.begin() + static_cast<std::ptrdiff_t>(userblock), c.bytes.end());
+  const std::string work = ::testing::TempDir() + "/unsealed-hdf5.ckpt";
+  write_bytes(work, b);
+  EXPECT_NE(refusal(work).find("without an integrity header"), std::string::npos) << refusal(work);
+}
+
+// ---- the cause named on an overlap stop ----
+
+std::string instability(const Scene& s, const Particles& p, int steps) {
+  try {
+    Simulation sim(s, p);
+    for (int k = 0; k < steps; ++k) sim.step();
+  } catch (const InstabilityError& e) {
+    return e.what();
+  }
+  return "(no stop)";
+}
+
+TEST(StopCause, NormalForceOffIsNamed) {
+  const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-3, "time_step: {value_s: 1.0e-6}\n"));
+  Particles p;
+  p.add(Vec3(0.004, 0.005, 0.005), 0.5e-3, s.material.density_kg_m3, Vec3(1, 0, 0));
+  p.add(Vec3(0.006, 0.005, 0.005), 0.5e-3, s.material.density_kg_m3, Vec3(-1, 0, 0));
+  const std::string m = instability(s, p, 2000);
+  EXPECT_NE(m.find("forces.particle.normal is false"), std::string::npos) << m;
+  EXPECT_EQ(m.find("time step is too large"), std::string::npos) << m;
+}
+
+TEST(StopCause, InitialOverlapIsNamed) {
+  const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-3, "time_step: {value_s: 1.0e-8}\n"),
+                                          {{"forces.particle.normal", "true"}});
+  Particles p;  // centres 0.5 R apart: an overlap of 1.5 R, beyond the guard from the start
+  p.add(Vec3(0.005, 0.005, 0.005), 0.5e-3, s.material.density_kg_m3);
+  p.add(Vec3(0.00525, 0.005, 0.005), 0.5e-3, s.material.density_kg_m3);
+  const std::string m = instability(s, p, 10);
+  EXPECT_NE(m.find("initial positions already overlap"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace packsim
