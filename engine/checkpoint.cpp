@@ -538,8 +538,8 @@ Simulation read_checkpoint(const std::string& path, const Scene& scene) {
   // Every byte checked before HDF5 parses any (it can crash or hang on a damaged file).
   try {
     if (finepack::verify_sealed(path) != finepack::Seal::sealed)
-      throw SceneError(path + ": a checkpoint without an integrity header (written by an older packsim); "
-                       "delete it to start over");
+      throw SceneError(path + ": cannot open as an HDF5 checkpoint of this packsim: it has no integrity header "
+                       "(written by an older packsim, or not a checkpoint); delete it to start over");
   } catch (const finepack::IntegrityError& e) {
     throw SceneError(path + ": damaged checkpoint: " + e.what() + " (delete it to start over)");
   }

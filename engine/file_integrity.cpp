@@ -17,7 +17,6 @@ namespace finepack {
 namespace {
 
 constexpr char kMagic[] = "finepack-integrity 1\n";
-constexpr char kSignature[] = "\x89HDF\r\n\x1a\n";
 constexpr std::size_t kMaxHeader = std::size_t{1} << 20;
 
 std::uint64_t checksum(const char* data, std::size_t n) {
@@ -138,11 +137,13 @@ std::vector<char> sealed_hdf5(const std::function<void(hid_t)>& fill) {
 
 Seal verify_sealed(const std::string& path) {
   const std::vector<char> f = read_all(path);
-  if (f.size() >= 8 && std::memcmp(f.data(), kSignature, 8) == 0) return Seal::unsealed;
   const std::size_t magic = sizeof kMagic - 1;
-  if (f.size() < magic || std::memcmp(f.data(), kMagic, magic) != 0)
-    throw IntegrityError("neither an integrity header nor an HDF5 signature at byte 0 (not such a file, or its "
-                         "first bytes are damaged)");
+  // Ours if the first line is the magic, or nearly (a flip in it is damage, not another
+  // format); anything else (plain HDF5, text, junk) is left to the caller's own checks.
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < std::min(magic, f.size()); ++k) same += f[k] == kMagic[k];
+  if (same < magic - 4) return Seal::unsealed;
+  if (same != magic) throw IntegrityError("the integrity header's first line");
   // The header is the text up to the first NUL; its last line checks the lines before it.
   const std::size_t end = std::find(f.begin(), f.end(), '\0') - f.begin();
   const std::string text(f.data(), end);

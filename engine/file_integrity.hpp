@@ -34,8 +34,8 @@ std::vector<char> sealed_hdf5(const std::function<void(hid_t file)>& fill);
 enum class Seal { sealed, unsealed };
 
 // Checks `path` before it is opened with HDF5. Returns Seal::sealed if the header and every
-// checksum agree, Seal::unsealed if the file is a plain HDF5 file (signature at byte 0, no
-// header). Throws IntegrityError with a message naming the damaged part ("the data of dataset
+// checksum agree, Seal::unsealed if the file does not begin with the header's first line
+// (nor with something within 4 bytes of it): a plain HDF5 file, or not HDF5 at all. Throws IntegrityError with a message naming the damaged part ("the data of dataset
 // /particles/mass", "the integrity header", "the HDF5 metadata or attributes, ...", or
 // "truncated or extended"); callers add the file's name and "damaged".
 Seal verify_sealed(const std::string& path);

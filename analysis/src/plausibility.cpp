@@ -27,15 +27,18 @@ void check_plausible(const Packing& raw, const std::string& source, const BoxNam
   }
   const double height = (z_hi - z_lo) / d + 1.0;
   const double cells = std::ceil(lx) * std::ceil(ly) * std::ceil(height);
-  if (!(cells <= kMaxGridCells)) {
-    // The factor at fault: a side or the height beyond what this many spheres can fill.
-    const double n = static_cast<double>(raw.size());
-    std::string culprit = "the bed height (" + std::to_string(height) + " mean diameters for " +
-                          std::to_string(raw.size()) + " spheres)";
-    if (lx * ly > std::max(n, 1e4) * 1e3) culprit = (lx >= ly ? names.x : names.y) + " (" +
-                                                     std::to_string(std::max(lx, ly)) + " mean diameters)";
+  const double limit = std::max(kMinGridCells, kMaxGridCellsPerSphere * static_cast<double>(raw.size()));
+  if (!(cells <= limit)) {
+    // The factor at fault: the box's floor alone, or else the height.
+    std::ostringstream culprit;
+    if (std::ceil(lx) * std::ceil(ly) > limit)
+      culprit << (lx >= ly ? names.x : names.y) << " (" << (lx >= ly ? raw.lx : raw.ly) << ", "
+              << std::max(lx, ly) << " mean diameters)";
+    else
+      culprit << "the bed height (" << height << " mean diameters for " << raw.size() << " spheres)";
     std::ostringstream m;
-    m << "the neighbour grid would have " << cells << " cells (limit " << kMaxGridCells << "): " << culprit
+    m << "the neighbour grid would have " << cells << " cells (limit " << limit << ", "
+      << kMaxGridCellsPerSphere << " a sphere): " << culprit.str()
       << " is absurd for the spheres' size; are positions, radii and box in the same unit?";
     throw InputError(source + ": " + m.str());
   }

@@ -196,17 +196,35 @@ TEST(Cli, BadTextPackings) {
 TEST(Cli, FailureKeepsAnExistingOutdirAndSuccessReplacesIt) {
   const fs::path d = fresh_dir("replace");
   fs::create_directories(d / "out");
-  std::ofstream(d / "out" / "marker") << "old";
+  std::ofstream(d / "out" / "summary.csv") << "old";  // an earlier packstat's table
   const CliRun bad = run({(d / "nope.h5").string(), "-o", (d / "out").string()});
   EXPECT_EQ(bad.rc, 2);
-  EXPECT_TRUE(fs::exists(d / "out" / "marker"));
+  EXPECT_EQ(first_line(d / "out" / "summary.csv"), "old");
   write_text_packing(fcc_lattice(4, 4, 8), (d / "fcc.txt").string(), "fcc");
   const CliRun good = run({(d / "fcc.txt").string(), "-o", (d / "out").string()});
   EXPECT_EQ(good.rc, 0) << good.err;
-  EXPECT_FALSE(fs::exists(d / "out" / "marker"));
-  EXPECT_TRUE(fs::exists(d / "out" / "summary.csv"));
+  EXPECT_NE(first_line(d / "out" / "summary.csv"), "old");
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().filename().string().find("out."), std::string::npos) << e.path();
+}
+
+// A folder holding anything packstat does not write is not replaced (its files are not
+// packstat's to delete), nor is a file, nor the input or a folder holding it.
+TEST(Cli, OutdirWithForeignFilesOrTheInputIsRefused) {
+  const fs::path d = fresh_dir("foreign");
+  write_text_packing(fcc_lattice(4, 4, 8), (d / "fcc.txt").string(), "fcc");
+  fs::create_directories(d / "out");
+  std::ofstream(d / "out" / "marker") << "mine";
+  CliRun r = run({(d / "fcc.txt").string(), "-o", (d / "out").string()});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("marker, which packstat did not write"), std::string::npos) << r.err;
+  EXPECT_EQ(first_line(d / "out" / "marker"), "mine");
+  for (const std::string& out : {(d / "fcc.txt").string(), d.string(), d.string() + "/"}) {
+    r = run({(d / "fcc.txt").string(), "-o", out});
+    EXPECT_EQ(r.rc, 2) << out << ": " << r.err;
+    EXPECT_NE(r.err.find("the input"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(d / "fcc.txt"));
+  }
 }
 
 TEST(Cli, FilesAndColumnsOfTheInterface) {

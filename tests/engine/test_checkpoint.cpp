@@ -263,8 +263,7 @@ TEST(Checkpoint, DamagedFilesAreRefusedNamingTheFileAndDataset) {
   const std::string text = temp("text.ckpt");
   std::ofstream(text) << "particles: {count: 300}\n";
   m = refusal(text, s);
-  EXPECT_NE(m.find(text + ": damaged checkpoint: neither an integrity header nor an HDF5 signature"),
-            std::string::npos) << m;
+  EXPECT_NE(m.find(text + ": cannot open as an HDF5 checkpoint"), std::string::npos) << m;
   // 3. a pair index out of range
   const std::string bad = temp("bad-pair.ckpt");
   std::filesystem::copy_file(path, bad, std::filesystem::copy_options::overwrite_existing);

@@ -189,7 +189,7 @@ TEST(DamagedCheckpoint, AnUnsealedCheckpointIsRefused) {
   const std::vector<char> b(c.bytes.begin() + static_cast<std::ptrdiff_t>(userblock), c.bytes.end());
   const std::string work = ::testing::TempDir() + "/unsealed-hdf5.ckpt";
   write_bytes(work, b);
-  EXPECT_NE(refusal(work).find("without an integrity header"), std::string::npos) << refusal(work);
+  EXPECT_NE(refusal(work).find("it has no integrity header"), std::string::npos) << refusal(work);
 }
 
 // ---- the cause named on an overlap stop ----

@@ -12,9 +12,12 @@ namespace packstat {
 // Spheres may overlap by at most this fraction of the smaller radius (DEM contacts overlap by
 // far less; a duplicated sphere overlaps by 2).
 constexpr double kMaxOverlapFraction = 0.5;
-// The neighbour grid has about (L_x / d)(L_y / d)(bed height / d) cells; beyond this the input
-// is taken to be in inconsistent units (1e8 cells ≈ 0.8 GB of cell index alone).
-constexpr double kMaxGridCells = 1e8;
+// The neighbour grid has about (L_x / d)(L_y / d)(bed height / d) cells, a packing about one
+// sphere a cell (a ballistic deposit, porosity 0.85, 0.3). Beyond this many cells a sphere (or
+// kMinGridCells, whichever is more) the input is taken to be in inconsistent units: the work
+// and memory grow with the cells (positions in µm read as m: minutes and gigabytes).
+constexpr double kMaxGridCellsPerSphere = 1000.0;
+constexpr double kMinGridCells = 1e6;
 
 // Where the box lengths come from, for the messages (e.g. "attribute /box@length_x").
 struct BoxNames {
@@ -22,7 +25,7 @@ struct BoxNames {
 };
 
 // Throws InputError naming `source` and what is wrong: a box side below one mean diameter,
-// a neighbour grid beyond kMaxGridCells (naming the box side or the bed height at fault),
+// a neighbour grid beyond its limit (naming the box side or the bed height at fault),
 // or two spheres overlapping by more than kMaxOverlapFraction of the smaller radius.
 // `p` is as read (after validate and wrap_lateral).
 void check_plausible(const Packing& p, const std::string& source, const BoxNames& names);
