@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets (clang, libFuzzer + ASan + UBSan) and runs each for a bounded time.
-#   fuzz/run.sh [SECONDS_PER_TARGET] [TARGET...]     default 60 s, both targets
+#   fuzz/run.sh [SECONDS_PER_TARGET] [TARGET...]     default 60 s, every target
 #   fuzz/run.sh --build-only
 # Exit status: 0 nothing found; 1 a target crashed, hung, leaked or broke its contract (the
 # reproducer is copied to build-fuzz/findings/ and its path printed); 2 the build failed.
@@ -15,7 +15,7 @@ build_only=0
 if [[ ${1:-} == --build-only ]]; then build_only=1; shift; fi
 if [[ ${1:-} =~ ^[0-9]+$ ]]; then seconds=$1; shift; fi
 targets=("$@")
-[[ ${#targets[@]} -eq 0 ]] && targets=(fuzz_packing_reader fuzz_scene_parser)
+[[ ${#targets[@]} -eq 0 ]] && targets=(fuzz_packing_reader fuzz_scene_parser fuzz_checkpoint_reader)
 
 if [[ ! -f $build/build.ninja ]]; then
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_C_COMPILER="${CC:-clang}" \

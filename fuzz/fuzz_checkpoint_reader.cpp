@@ -1,0 +1,109 @@
+// libFuzzer target: byte flips into a valid checkpoint, through packsim's read_checkpoint.
+//
+// At start-up the target runs a small scene 300 steps and writes its checkpoint (a checkpoint
+// is tied to the build that wrote it, so the seed cannot be a file from elsewhere). Each input
+// is a list of flips, 5 bytes each: a 32-bit little-endian offset (modulo the file's size) and
+// an XOR mask (0 is taken as 1). The contract (engine/checkpoint.hpp, issue 26): a changed
+// file is refused with a SceneError naming it; the unchanged file (flips that cancel) resumes
+// to the state that was written; an accepted state passes check_restored_state and steps on
+// without fault. Any other exception, a crash, a hang, a leak or an open HDF5 identifier is a
+// finding.
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "checkpoint.hpp"
+#include "initial_state.hpp"
+#include "resolve.hpp"
+#include "restored_state.hpp"
+#include "scene.hpp"
+
+namespace {
+
+std::string temp_path() {
+  const char* dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  return std::string(dir) + "/fuzz_checkpoint_reader." + std::to_string(getpid()) + ".ckpt";
+}
+
+[[noreturn]] void finding(const std::string& what) {
+  std::fprintf(stderr, "fuzz_checkpoint_reader: %s\n", what.c_str());
+  std::abort();
+}
+
+struct Valid {
+  packsim::Scene scene;
+  std::vector<char> bytes;
+  std::uint64_t hash = 0;
+};
+
+Valid* g_valid = nullptr;
+
+// 64 spheres of 1 mm, every law on, a snapshot and time series samples taken.
+Valid make_valid() {
+  Valid v;
+  v.scene = packsim::parse_scene("particles: {count: 64}\ninitial: {porosity: 0.7}\nend: {max_time_s: 0.01}\n"
+                                 "output: {snapshot_times_s: [0.0001]}\nrun: {seed: 3}\n",
+                                 {}, "fuzz scene");
+  packsim::resolve_scene(v.scene);
+  packsim::Simulation sim(v.scene, packsim::initial_column(v.scene));
+  const std::string path = temp_path();
+  struct Stop {};
+  try {
+    sim.run({}, [&](const packsim::Simulation& s) {
+      if (s.steps() < 300) return;
+      packsim::write_checkpoint(path, s);
+      v.hash = s.state_hash();
+      throw Stop{};
+    });
+  } catch (const Stop&) {
+  }
+  std::ifstream in(path, std::ios::binary);
+  v.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  std::remove(path.c_str());
+  if (v.bytes.empty()) finding("could not write the seed checkpoint");
+  return v;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  g_valid = new Valid(make_valid());
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const Valid& v = *g_valid;
+  std::vector<char> b = v.bytes;
+  for (std::size_t k = 0; k + 5 <= size && k < 5 * 64; k += 5) {
+    std::uint32_t offset;
+    std::memcpy(&offset, data + k, 4);
+    b[offset % b.size()] ^= static_cast<char>(data[k + 4] ? data[k + 4] : 1);
+  }
+  const std::string path = temp_path();
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(b.data(), static_cast<std::streamsize>(b.size()));
+  }
+  const bool changed = b != v.bytes;
+  try {
+    packsim::Simulation sim = packsim::read_checkpoint(path, v.scene);
+    if (changed) finding("accepted a changed checkpoint");
+    if (sim.state_hash() != v.hash) finding("the unchanged checkpoint resumed to another state");
+    packsim::check_restored_state(sim, v.scene);
+    for (int k = 0; k < 20; ++k) sim.step();
+  } catch (const packsim::SceneError& e) {
+    if (!changed) finding(std::string("refused the unchanged checkpoint: ") + e.what());
+    if (std::string(e.what()).rfind(path + ": ", 0) != 0) finding(std::string("a refusal not naming the file: ") + e.what());
+  }
+  std::remove(path.c_str());
+  if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) != 0) finding("an HDF5 identifier was left open");
+  return 0;
+}
