@@ -48,26 +48,9 @@ target_compile_options(fuzz_scene_parser PRIVATE ${FUZZ_FLAGS})
 target_link_options(fuzz_scene_parser PRIVATE ${FUZZ_FLAGS})
 target_link_libraries(fuzz_scene_parser PRIVATE Eigen3::Eigen yaml-cpp)
 
-# Byte flips into a valid checkpoint (issue 26): the whole engine, as a checkpoint holds the
-# state the step loop reads and the target steps a restored run on.
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-add_executable(fuzz_checkpoint_reader fuzz_checkpoint_reader.cpp
-  ${ROOT}/engine/scene.cpp ${ROOT}/engine/resolve.cpp ${ROOT}/engine/given_step.cpp
-  ${ROOT}/engine/time_step.cpp ${ROOT}/engine/initial_state.cpp ${ROOT}/engine/neighbour_list.cpp
-  ${ROOT}/engine/far_kernel.cpp ${ROOT}/engine/interactions.cpp ${ROOT}/engine/pair_kernel.cpp
-  ${ROOT}/engine/integrator.cpp ${ROOT}/engine/dashpot_implicit.cpp ${ROOT}/engine/dashpot_cg.cpp
-  ${ROOT}/engine/simulation.cpp ${ROOT}/engine/checkpoint.cpp ${ROOT}/engine/restored_state.cpp
-  ${ROOT}/engine/file_integrity.cpp ${ROOT}/engine/pending_file.cpp ${ROOT}/engine/hdf5_write.cpp)
-target_include_directories(fuzz_checkpoint_reader PRIVATE ${ROOT}/engine ${CMAKE_CURRENT_BINARY_DIR}/generated
-  ${HDF5_INCLUDE_DIRS})
-target_compile_options(fuzz_checkpoint_reader PRIVATE ${FUZZ_FLAGS} -fno-math-errno -fno-trapping-math -ffp-contract=off)
-target_link_options(fuzz_checkpoint_reader PRIVATE ${FUZZ_FLAGS})
-target_link_libraries(fuzz_checkpoint_reader PRIVATE Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
-# checkpoint.cpp stamps the build into each checkpoint (build_info.hpp).
-set(FINEPACK_GIT_REVISION fuzz)
-set(FINEPACK_CXX_FLAGS "${CMAKE_CXX_FLAGS}")
-set(PROJECT_VERSION 0)
-configure_file(${ROOT}/cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.hpp @ONLY)
+# The checkpoint reader's flip driver (fuzz_checkpoint_reader.cpp) needs the whole engine,
+# which compiles with GCC only (vector builtins, target_clones): the main build makes it, as
+# a random driver (tests/fuzz/CMakeLists.txt); fuzz/run.sh runs that one.
 
 # Seed writer for the corpus (not instrumented; fuzz/make_corpus.sh runs it).
 add_executable(make_seed_h5 make_seed_h5.cpp)

@@ -1,4 +1,7 @@
-// libFuzzer target: byte flips into a valid checkpoint, through packsim's read_checkpoint.
+// Byte flips into a valid checkpoint, through packsim's read_checkpoint: a libFuzzer entry
+// point, and (built without FINEPACK_LIBFUZZER, as the main build does: the engine compiles
+// with GCC only) a random driver of its own: fuzz_checkpoint_reader [--runs N] [--seed S]
+// [--seconds T] feeds random flip lists and prints what became of them.
 //
 // At start-up the target runs a small scene 300 steps and writes its checkpoint (a checkpoint
 // is tied to the build that wrote it, so the seed cannot be a file from elsewhere). Each input
@@ -107,3 +110,35 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) != 0) finding("an HDF5 identifier was left open");
   return 0;
 }
+
+#ifndef FINEPACK_LIBFUZZER
+#include <chrono>
+#include <random>
+
+int main(int argc, char** argv) {
+  long long runs = 1000, seconds = 0;
+  std::uint64_t seed = 1;
+  for (int k = 1; k + 1 < argc; k += 2) {
+    const std::string flag = argv[k];
+    const long long v = std::atoll(argv[k + 1]);
+    if (flag == "--runs") runs = v;
+    else if (flag == "--seed") seed = static_cast<std::uint64_t>(v);
+    else if (flag == "--seconds") seconds = v;
+    else finding("usage: fuzz_checkpoint_reader [--runs N] [--seed S] [--seconds T]");
+  }
+  LLVMFuzzerInitialize(&argc, &argv);
+  std::mt19937_64 rng(seed);
+  const auto t0 = std::chrono::steady_clock::now();
+  long long done = 0;
+  for (; seconds > 0 ? std::chrono::steady_clock::now() - t0 < std::chrono::seconds(seconds) : done < runs; ++done) {
+    // 1 to 8 flips; every 16th input repeats its first flip (the pair cancels).
+    std::vector<std::uint8_t> in(5 * (1 + rng() % 8));
+    for (auto& b : in) b = static_cast<std::uint8_t>(rng());
+    if (done % 16 == 0) in.insert(in.end(), in.begin(), in.begin() + 5);
+    LLVMFuzzerTestOneInput(in.data(), in.size());
+  }
+  std::printf("fuzz_checkpoint_reader: %lld flip lists, seed %llu: every changed file refused, the unchanged "
+              "ones resumed to the state written\n", done, static_cast<unsigned long long>(seed));
+  return 0;
+}
+#endif

@@ -8,8 +8,7 @@ root=$(dirname "$here")
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 r=$here/corpus/fuzz_packing_reader
 s=$here/corpus/fuzz_scene_parser
-c=$here/corpus/fuzz_checkpoint_reader
-mkdir -p "$r" "$s" "$c"
+mkdir -p "$r" "$s"
 
 # Packing reader: the text fixture, small text packings good and bad, HDF5 seeds, truncations.
 cp "$root/tests/analysis/data/fcc_4x4x8.txt" "$r/text_fcc_4x4x8.txt"
@@ -23,6 +22,10 @@ printf 'box 4 4\n1 2 three 0.5\n' > "$r/text_nonnumeric.txt"
 printf 'box 4 4\nbox 4 4\n' > "$r/text_two_boxes.txt"
 "$build/make_seed_h5" "$r"
 for k in 8 100 512 1024 2048; do head -c "$k" "$r/tiny.h5" > "$r/tiny_truncated_$k.h5"; done
+# A sealed packing as packsim writes it (engine/file_integrity.hpp: the checksum header first).
+"${PACKSIM:-$root/build/engine/packsim}" run "$root/scenes/paper.yaml" -o "$r/sealed_packsim_16.h5" --quiet \
+  --set particles.count=16 --set box.width_diameters=4 --set end.max_time_s=0.002 >/dev/null
+rm -f "$r/sealed_packsim_16.vtp"
 
 # Scene parser: the paper's scene, its variants, and bad ones.
 cp "$root/scenes/paper.yaml" "$s/paper.yaml"
@@ -41,11 +44,3 @@ printf 'a: [unclosed\n' > "$s/bad_yaml.yaml"
 printf 'run:\n  seed: 1\n\0run.seed=7\nparticles.diameter_m=1e-5\nbox.width_diameters=auto\n' > "$s/with_overrides.bin"
 printf '{}\0output.snapshot_times_s=[0.1, 0.2]\nend.window_s=auto\n' > "$s/overrides_only.bin"
 echo "corpus written under $here/corpus"
-
-# Checkpoint reader: lists of flips (32-bit offset, XOR mask) into the target's own checkpoint:
-# none, one in the integrity header, one in the HDF5 part, two that cancel, three.
-printf '' > "$c/no_flips"
-printf '\x03\x00\x00\x00\x01' > "$c/flip_header"
-printf '\x00\x10\x00\x00\x80' > "$c/flip_hdf5"
-printf '\x00\x10\x00\x00\x80\x00\x10\x00\x00\x80' > "$c/flips_cancel"
-printf '\xff\xff\x00\x00\x04\x00\x70\x00\x00\x02\x11\x22\x00\x00\x08' > "$c/three_flips"

@@ -16,6 +16,16 @@ if [[ ${1:-} == --build-only ]]; then build_only=1; shift; fi
 if [[ ${1:-} =~ ^[0-9]+$ ]]; then seconds=$1; shift; fi
 targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=(fuzz_packing_reader fuzz_scene_parser fuzz_checkpoint_reader)
+# fuzz_checkpoint_reader needs the engine, which compiles with GCC only: it is the main build's
+# random driver (build/tests/fuzz/fuzz_checkpoint_reader, FUZZ_MAIN_BUILD_DIR to change),
+# run for the same time below; the others are libFuzzer targets.
+checkpoint_driver=${FUZZ_MAIN_BUILD_DIR:-$root/build}/tests/fuzz/fuzz_checkpoint_reader
+libfuzzer_targets=()
+run_checkpoint=0
+for t in "${targets[@]}"; do
+  if [[ $t == fuzz_checkpoint_reader ]]; then run_checkpoint=1; else libfuzzer_targets+=("$t"); fi
+done
+targets=("${libfuzzer_targets[@]}")
 
 if [[ ! -f $build/build.ninja ]]; then
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_C_COMPILER="${CC:-clang}" \
@@ -83,5 +93,13 @@ for t in "${targets[@]}"; do
   done
   [[ $status -eq 0 ]] && echo "   $t: nothing found in our code"
 done
+if [[ $run_checkpoint -eq 1 ]]; then
+  echo "== fuzz_checkpoint_reader: ${seconds} s of random flip lists ($checkpoint_driver)"
+  if [[ ! -x $checkpoint_driver ]]; then
+    echo "!! fuzz_checkpoint_reader: not built (ninja -C build fuzz_checkpoint_reader)"; status=1
+  elif ! nice "$checkpoint_driver" --seconds "$seconds" --seed "$RANDOM"; then
+    echo "!! fuzz_checkpoint_reader: a finding (above)"; status=1
+  fi
+fi
 [[ $status -ne 0 ]] && echo "FAIL: see the reproducers above (replay one: $build/TARGET FILE)"
 exit $status
