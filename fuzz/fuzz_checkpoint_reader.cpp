@@ -48,6 +48,7 @@ struct Valid {
 };
 
 Valid* g_valid = nullptr;
+long long g_refused = 0, g_resumed = 0;  // for the random driver's summary
 
 // 64 spheres of 1 mm, every law on, a snapshot and time series samples taken.
 Valid make_valid() {
@@ -102,9 +103,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (sim.state_hash() != v.hash) finding("the unchanged checkpoint resumed to another state");
     packsim::check_restored_state(sim, v.scene);
     for (int k = 0; k < 20; ++k) sim.step();
+    ++g_resumed;
   } catch (const packsim::SceneError& e) {
     if (!changed) finding(std::string("refused the unchanged checkpoint: ") + e.what());
     if (std::string(e.what()).rfind(path + ": ", 0) != 0) finding(std::string("a refusal not naming the file: ") + e.what());
+    ++g_refused;
   }
   std::remove(path.c_str());
   if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) != 0) finding("an HDF5 identifier was left open");
@@ -137,8 +140,9 @@ int main(int argc, char** argv) {
     if (done % 16 == 0) in.insert(in.end(), in.begin(), in.begin() + 5);
     LLVMFuzzerTestOneInput(in.data(), in.size());
   }
-  std::printf("fuzz_checkpoint_reader: %lld flip lists, seed %llu: every changed file refused, the unchanged "
-              "ones resumed to the state written\n", done, static_cast<unsigned long long>(seed));
+  std::printf("fuzz_checkpoint_reader: %lld flip lists, seed %llu: %lld changed files refused, %lld unchanged "
+              "(flips that cancel) resumed to the state written\n",
+              done, static_cast<unsigned long long>(seed), g_refused, g_resumed);
   return 0;
 }
 #endif

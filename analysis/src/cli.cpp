@@ -30,7 +30,9 @@ usage:
   packstat --help | --version
 
 analysis options (lengths in mean diameters d):
-  -o, --output OUTDIR          folder for the tables (written whole or not at all)
+  -o, --output OUTDIR          folder for the tables (written whole or not at all; not the
+                               input nor a folder holding it; an existing one is replaced
+                               only if it holds nothing but packstat's tables)
   --sample slab|sphere         central sample (default slab)
   --floor-margin-d X           sample starts X d above the floor (default 2)
   --surface-margin-d X         sample ends X d below the free surface (default 2)
@@ -50,7 +52,8 @@ generate options:
   --seed S                     lattice, ballistic (default 1)
 
 Outputs and every definition: analysis/README.md; file layout: docs/interfaces.md.
-Exit status: 0 done, 2 bad input (the message names it), 1 other failure.
+Exit status: 0 done, 2 bad input (the message names it: also a damaged file, a box narrower
+than a sphere, overlapping spheres, a packing too sparse for its size), 1 other failure.
 )";
 
 double parse_number(const std::string& opt, const std::string& s) {
