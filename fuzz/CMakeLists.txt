@@ -31,8 +31,9 @@ add_compile_options(-Wall -Wextra)
 add_executable(fuzz_packing_reader fuzz_packing_reader.cpp
   ${ROOT}/analysis/src/packing.cpp
   ${ROOT}/analysis/src/io_text.cpp
-  ${ROOT}/analysis/src/io_hdf5.cpp)
-target_include_directories(fuzz_packing_reader PRIVATE ${ROOT}/analysis/include ${HDF5_INCLUDE_DIRS})
+  ${ROOT}/analysis/src/io_hdf5.cpp
+  ${ROOT}/engine/file_integrity.cpp)
+target_include_directories(fuzz_packing_reader PRIVATE ${ROOT}/analysis/include ${ROOT}/engine ${HDF5_INCLUDE_DIRS})
 target_compile_options(fuzz_packing_reader PRIVATE ${FUZZ_FLAGS})
 target_link_options(fuzz_packing_reader PRIVATE ${FUZZ_FLAGS})
 target_link_libraries(fuzz_packing_reader PRIVATE Eigen3::Eigen ${HDF5_C_LIBRARIES})
@@ -46,6 +47,10 @@ target_include_directories(fuzz_scene_parser PRIVATE ${ROOT}/engine)
 target_compile_options(fuzz_scene_parser PRIVATE ${FUZZ_FLAGS})
 target_link_options(fuzz_scene_parser PRIVATE ${FUZZ_FLAGS})
 target_link_libraries(fuzz_scene_parser PRIVATE Eigen3::Eigen yaml-cpp)
+
+# The checkpoint reader's flip driver (fuzz_checkpoint_reader.cpp) needs the whole engine,
+# which compiles with GCC only (vector builtins, target_clones): the main build makes it, as
+# a random driver (tests/fuzz/CMakeLists.txt); fuzz/run.sh runs that one.
 
 # Seed writer for the corpus (not instrumented; fuzz/make_corpus.sh runs it).
 add_executable(make_seed_h5 make_seed_h5.cpp)

@@ -15,6 +15,7 @@
 #include "packstat/generate.hpp"
 #include "packstat/io.hpp"
 #include "packstat/output.hpp"
+#include "packstat/plausibility.hpp"
 
 namespace packstat {
 
@@ -29,7 +30,9 @@ usage:
   packstat --help | --version
 
 analysis options (lengths in mean diameters d):
-  -o, --output OUTDIR          folder for the tables (written whole or not at all)
+  -o, --output OUTDIR          folder for the tables (written whole or not at all; not the
+                               input nor a folder holding it; an existing one is replaced
+                               only if it holds nothing but packstat's tables)
   --sample slab|sphere         central sample (default slab)
   --floor-margin-d X           sample starts X d above the floor (default 2)
   --surface-margin-d X         sample ends X d below the free surface (default 2)
@@ -49,7 +52,8 @@ generate options:
   --seed S                     lattice, ballistic (default 1)
 
 Outputs and every definition: analysis/README.md; file layout: docs/interfaces.md.
-Exit status: 0 done, 2 bad input (the message names it), 1 other failure.
+Exit status: 0 done, 2 bad input (the message names it: also a damaged file, a box narrower
+than a sphere, overlapping spheres, a packing too sparse for its size), 1 other failure.
 )";
 
 double parse_number(const std::string& opt, const std::string& s) {
@@ -147,8 +151,15 @@ int run_analysis(const std::vector<std::string>& argv, std::ostream& out, std::o
   if (input.empty()) throw InputError("no packing file given (see packstat --help)");
   if (outdir.empty()) throw InputError("no output folder given: -o OUTDIR");
   check_options(o);  // before reading a possibly large file
+  check_output_folder(outdir, input);
   const Packing p = read_packing(input, o.forces);
+  const auto dot = input.rfind('.');
+  const std::string ext = dot == std::string::npos ? "" : input.substr(dot);
+  check_plausible(p, input, ext == ".h5" || ext == ".hdf5"
+                                ? BoxNames{"attribute /box@length_x", "attribute /box@length_y"}
+                                : BoxNames{"the box line's LX", "the box line's LY"});
   const Analysis a = analyse(p, o);
+  check_porosity(a.porosity, input);
   write_outputs(a, outdir);
   if (!p.forces && o.forces)
     err << "packstat: note: " << input
