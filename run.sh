@@ -2,8 +2,12 @@
 # One entry point for a fresh Debian machine: installs what is missing, builds, and runs.
 #   ./run.sh quick   the quick study end to end (engine -> packstat -> figures -> report -> check)
 #   ./run.sh test    the unit and end-to-end tests (ctest), the workflow lint and dry run
-#   ./run.sh full    the full reproduction (studies/table2.yaml; days in the paper's explicit scheme)
+#   ./run.sh full    the full reproduction in the recommended settings (studies/table2_recommended.yaml;
+#                    about 100 minutes on 2 cores)
+#   ./run.sh full-explicit   the same in the paper's explicit scheme (studies/table2.yaml; days)
 #   ./run.sh study studies/NAME.yaml   any study
+#   ./run.sh publish NAME              copy a finished study's report, tables and figures (no HDF5)
+#                                      from paper/generated/NAME and results/NAME to paper/published/NAME
 #   ./run.sh fuzz [SECONDS]            the fuzz targets, SECONDS each (default 30)
 #   ./run.sh setup | build
 # Each command does its own set-up. Environment: JOBS (default: nproc), BUILD_DIR (build),
@@ -87,6 +91,24 @@ run_study() {
   return "$rc"
 }
 
+# publish NAME: the report and what it quotes, as text and PNG, into a tracked folder.
+publish() {
+  local name=$1 src="paper/generated/$1" res="results/$1" dst="paper/published/$1"
+  [ -f "$src/report.md" ] || { echo "run.sh: publish: $src/report.md does not exist: run the study first" >&2; exit 2; }
+  local tmp="$dst.tmp-$$"
+  rm -rf "$tmp"; mkdir -p "$tmp"
+  cp -r "$src/." "$tmp/"
+  for part in tables fits check sensitivity tradeoff aggregate; do
+    [ -d "$res/$part" ] || continue
+    mkdir -p "$tmp/$part"
+    find "$res/$part" -maxdepth 1 -type f \( -name '*.md' -o -name '*.csv' -o -name '*.yaml' \) \
+      -exec cp {} "$tmp/$part/" \;
+  done
+  find "$tmp" -name '*.h5' -delete
+  rm -rf "$dst"; mv "$tmp" "$dst"
+  echo "run.sh: published $dst (report.md, figures, tables; no HDF5)"
+}
+
 usage() {
   # The comment block at the top of this file, up to its first blank line.
   sed -n '2,/^$/{/^#/s/^# \{0,1\}//p}' "$0" >&2
@@ -104,7 +126,12 @@ case "${1:-}" in
     PATH="/usr/bin:$PATH" "$SNAKEMAKE" -n --quiet --config study=studies/table2.yaml >/dev/null
     ;;
   quick) setup; build packsim packstat; run_study studies/quick.yaml ;;
-  full) setup; build packsim packstat; run_study studies/table2.yaml ;;
+  full) setup; build packsim packstat; run_study studies/table2_recommended.yaml ;;
+  full-explicit) setup; build packsim packstat; run_study studies/table2.yaml ;;
+  publish)
+    [ -n "${2:-}" ] || usage
+    publish "$2"
+    ;;
   study)
     [ -n "${2:-}" ] || usage
     setup; build packsim packstat; run_study "$2"

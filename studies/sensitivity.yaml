@@ -210,6 +210,8 @@ variants:
     candidate: false
     set: {box.width_diameters: 20.0, particles.count: 4096}
     seeds: [1]
+    diameters_um: [100]
+    note: four times the cost of a run; measured at 100 µm only
 
 sensitivity:
   note: which unstated choices could explain the gap in N̄ to Table II
