@@ -28,12 +28,12 @@ def bad_study(root, tmp_path):
 def test_every_bad_key_is_named_with_its_sizes(tmp_path, root, schema):
     packsim, _ = fake_tools.install(tmp_path / "tools")
     study = studylib.load_study(bad_study(root, tmp_path), schema, root=root)
-    errors = scenecheck.study_errors(str(packsim), study)
+    errors = scenecheck.study_errors(str(packsim), study, root)
     assert "--set nosuch.section: unknown key (at 1000 µm, 100 µm)" in errors
     assert "--set bogus.at_100: unknown key (at 100 µm)" in errors
     assert len(errors) == 2  # forces.no_such_key passes the fake (it knows sections only)
     assert scenecheck.study_errors(str(packsim), studylib.load_study(
-        root / "studies" / "quick.yaml", schema, root=root)) == []
+        root / "studies" / "quick.yaml", schema, root=root), root) == []
 
 
 @pytest.mark.skipif(not (ROOT / "build/engine/packsim").exists(),
@@ -41,12 +41,12 @@ def test_every_bad_key_is_named_with_its_sizes(tmp_path, root, schema):
 def test_real_packsim_names_every_bad_key_and_value(tmp_path, root, schema):
     study = studylib.load_study(bad_study(root, tmp_path), schema, root=root)
     study["overrides"]["particles.count"] = "many"
-    errors = scenecheck.study_errors(str(root / "build/engine/packsim"), study)
+    errors = scenecheck.study_errors(str(root / "build/engine/packsim"), study, root)
     text = "\n".join(errors)
     for key in ("nosuch.section", "forces.no_such_key", "bogus.at_100", "particles.count"):
         assert key in text, text
     assert scenecheck.study_errors(str(root / "build/engine/packsim"), studylib.load_study(
-        root / "studies" / "quick.yaml", schema, root=root)) == []
+        root / "studies" / "quick.yaml", schema, root=root), root) == []
 
 
 def test_snakemake_refuses_bad_keys_before_any_job(tmp_path, root):

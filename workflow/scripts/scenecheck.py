@@ -6,6 +6,7 @@ that key is taken out and the scene checked again, until it passes or the error 
 of the study: every bad key is reported at once, with the runs it affects.
 """
 import re
+from pathlib import Path
 import subprocess
 
 import studylib
@@ -50,10 +51,12 @@ def scene_errors(packsim, scene, args):
     return messages
 
 
-def study_errors(packsim, study):
-    """Messages `problem (at sizes ...)` for the whole study, each problem once."""
+def study_errors(packsim, study, root="."):
+    """Messages `problem (at sizes ...)` for the whole study, each problem once. The study's
+    scene path is relative to the repository root `root`."""
     where_by_message = {}
+    scene = str(Path(root) / study["scene"])
     for where, args in distinct_scenes(study):
-        for message in scene_errors(packsim, study["scene"], args):
+        for message in scene_errors(packsim, scene, args):
             where_by_message.setdefault(message, []).append(where)
     return [f"{message} (at {', '.join(wheres)})" for message, wheres in where_by_message.items()]
