@@ -34,12 +34,12 @@ variants:
     default: true
     set: {}
   - name: initial_porosity_0.85
-    description: initial column porosity 0.85 (0.4x as tall: slower impacts; paper 0.94)
+    description: "initial column porosity 0.85 (0.4x as tall, slower impacts; paper 0.94)"
     knob: initial porosity
     value: 0.85
     set: {initial.porosity: 0.85}
   - name: initial_porosity_0.98
-    description: initial column porosity 0.98 (3x taller: faster impacts; paper 0.94)
+    description: "initial column porosity 0.98 (3x taller, faster impacts; paper 0.94)"
     knob: initial porosity
     value: 0.98
     set: {initial.porosity: 0.98}
