@@ -28,7 +28,7 @@ rows = [("porosity_difference", "|Δε|", thr["porosity"], "reference_porosity_s
         ("coordination_difference", "|ΔN̄|", thr["coordination_mean"], "reference_coordination_std"),
         ("rdf_rms", "g(r) RMS distance", None, "reference_rdf_rms_between_seeds")]
 knobs = sorted({k for k in t["knob"].fillna("") if k})
-markers = dict(zip(knobs, "os^vDP<>hX*p"))
+markers = {k: "os^vDP<>hX*p"[i % 12] for i, k in enumerate(knobs)}  # cycled: a study may sweep more knobs
 colours = {k: f"C{i % 10}" for i, k in enumerate(knobs)}
 
 fig, axes = plt.subplots(len(rows), len(sizes), figsize=(2.6 * len(sizes) + 1.5, 6.6),

@@ -175,7 +175,7 @@ def test_statement_follows_the_check_once():
     fails, known = (s.index(h) for h in ("Failing", "Known disagreements"))
     assert fails < s.index("porosity at 100 µm") < known < s.index("coordination mean at 100 µm")
     assert "porosity at 1000 µm" not in s
-    assert checklib.statement(t.iloc[:0]).startswith("**The reference check FAILED**: no quantity")
+    assert checklib.statement(t.iloc[:0]).startswith("No quantity was checked")  # no verdict over nothing
 
 
 def test_footnotes_end_before_what_follows():

@@ -217,8 +217,8 @@ def statement(table):
                    + ", ".join(_fmt(d) for d in dict.fromkeys(no_ref["d_um"]))
                    + " µm, so nothing is checked there." if len(no_ref) else "")
     table = table[table["verdict"] != NO_REFERENCE]
-    if table.empty:
-        return head + ": no quantity was checked against the paper." + no_ref_text + "\n"
+    if table.empty:  # nothing checked: no verdict (a study of variants compares them instead)
+        return "No quantity was checked against the paper." + no_ref_text + "\n"
     verdicts = table["verdict"].astype(str)
     groups = {"pass": [], KNOWN: [], "fail": [], "other": {}}
     for (_, r), v in zip(table.iterrows(), verdicts):
