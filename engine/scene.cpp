@@ -371,16 +371,47 @@ Override parse_override(const std::string& argument) {
   return {argument.substr(0, eq), argument.substr(eq + 1)};
 }
 
+namespace {
+// Documents in a YAML text by their markers: a "---" or "..." line after content starts or
+// ends one (a leading "---" only opens the first).
+int count_documents(const std::string& text) {
+  int documents = 1;
+  bool content = false;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (marker) {
+      if (content) {
+        ++documents;
+        content = false;
+      }
+    } else if (first != std::string::npos && line[first] != '#' && line[0] != '%') {
+      content = true;
+    }
+    start = end + 1;
+  }
+  // A final "..." (or "---") with nothing after it opens no document.
+  return content ? documents : std::max(1, documents - 1);
+}
+}  // namespace
+
 Scene parse_scene(const std::string& yaml_text, const std::vector<Override>& overrides,
                   const std::string& source) {
   YAML::Node root;
   try {
-    // YAML::Load would silently take the first of several documents.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
-    if (documents.size() > 1)
-      throw SceneError(source + ": holds " + std::to_string(documents.size()) +
+    // YAML::Load would silently take the first of several documents; YAML::LoadAll loops
+    // for ever on some malformed input (yaml-cpp 0.7, found by fuzz_scene_parser), so a
+    // second document is found from its marker: "---" or "..." at the start of a line after
+    // the first document's content.
+    if (const int documents = count_documents(yaml_text); documents > 1)
+      throw SceneError(source + ": holds " + std::to_string(documents) +
                        " YAML documents (separated by ---); a scene is one document");
-    if (!documents.empty()) root = documents[0];
+    root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw SceneError(source + ": not valid YAML: " + printable(e.what()));
   }
