@@ -295,6 +295,21 @@ def packstat(argv):
     return 0
 
 
+# What a workflow test needs of the repository (no build, no results, no generated report).
+WORKFLOW_PARTS = ("Snakefile", "workflow", "figures", "paper", "scenes", "studies")
+
+
+def copy_workflow(root, dest, extra=()):
+    """The workflow's files from the repository `root` into `dest` (created), plus `extra`
+    top-level items (e.g. "profiles"); the copied paper/generated is removed."""
+    Path(dest).mkdir(parents=True, exist_ok=True)
+    for item in (*WORKFLOW_PARTS, *extra):
+        src = Path(root) / item
+        (shutil.copytree if src.is_dir() else shutil.copy2)(src, Path(dest) / item)
+    shutil.rmtree(Path(dest) / "paper" / "generated", ignore_errors=True)
+    return Path(dest)
+
+
 def install(directory):
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)

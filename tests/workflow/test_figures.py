@@ -4,7 +4,6 @@ Table II, N = 128 in a 5 d box, one seed), with a "no data" panel where a sample
 The runs come from tests/workflow/fake_tools.py (synthetic numbers in packstat's layouts; its
 contact network uses packstat's central-sphere sample, empty in the coarse run's thin bed),
 drawn by the real rules and figure scripts."""
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -27,10 +26,7 @@ def figure_names(root):
 def small(tmp_path_factory, request):
     root = Path(__file__).resolve().parents[2]
     dest = tmp_path_factory.mktemp("repo")
-    for item in ("Snakefile", "workflow", "figures", "paper", "scenes", "studies"):
-        src = root / item
-        (shutil.copytree if src.is_dir() else shutil.copy2)(src, dest / item)
-    shutil.rmtree(dest / "paper" / "generated", ignore_errors=True)
+    fake_tools.copy_workflow(root, dest)
     packsim, packstat = fake_tools.install(dest / "fake-tools")
     name = yaml.safe_load((root / STUDY).read_text())["name"]
     results = dest / "results" / name

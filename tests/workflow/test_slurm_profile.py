@@ -3,7 +3,6 @@ the tools: account and partition from SBATCH_ACCOUNT / SBATCH_PARTITION, jobs na
 and seed, a time limit per run from packsim check, and the other jobs go on after one fails."""
 import os
 import re
-import shutil
 import subprocess
 
 import yaml
@@ -15,12 +14,7 @@ SNAKEMAKE = "/usr/bin/snakemake"
 
 
 def test_slurm_profile(tmp_path, root):
-    dest = tmp_path / "repo"
-    dest.mkdir()
-    for item in ("Snakefile", "workflow", "figures", "paper", "scenes", "studies", "profiles"):
-        src = root / item
-        (shutil.copytree if src.is_dir() else shutil.copy2)(src, dest / item)
-    shutil.rmtree(dest / "paper" / "generated", ignore_errors=True)
+    dest = fake_tools.copy_workflow(root, tmp_path / "repo", extra=("profiles",))
     packsim, packstat = fake_tools.install(tmp_path / "tools")
     bin_dir, state = fake_slurm.install(tmp_path / "slurm")
     study = yaml.safe_load((dest / "studies/quick.yaml").read_text())

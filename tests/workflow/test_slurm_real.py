@@ -2,13 +2,13 @@
 here and stopped after), with the real packsim and packstat, on a study of one small run
 (N = 128 in a 5 d box at 500 µm, seconds). Skipped where SLURM or the tools are not installed."""
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
 import yaml
 
+import fake_tools
 import slurm_cluster
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -19,12 +19,7 @@ SKIP = slurm_cluster.missing() or (None if all(t.is_file() for t in TOOLS)
 
 @pytest.mark.skipif(SKIP is not None, reason=f"no SLURM test: {SKIP}")
 def test_one_small_run_on_a_real_slurm_cluster(tmp_path):
-    dest = tmp_path / "repo"
-    dest.mkdir()
-    for item in ("Snakefile", "workflow", "figures", "paper", "scenes", "studies", "profiles"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy2)(src, dest / item)
-    shutil.rmtree(dest / "paper" / "generated", ignore_errors=True)
+    dest = fake_tools.copy_workflow(ROOT, tmp_path / "repo", extra=("profiles",))
     study = {"name": "slurmsmall", "description": "one small run on SLURM",
              "scene": "scenes/paper.yaml", "grid": {"diameters_um": [500], "seeds": [1]},
              "overrides": {"particles.count": 128, "box.width_diameters": 5},

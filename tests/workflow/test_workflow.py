@@ -1,6 +1,5 @@
 """The whole workflow on a copy of the repository, with the fake tools (tests/workflow/fake_tools.py):
 lint, a run, a second run that does nothing, and a check that fails honestly on a breach."""
-import shutil
 import subprocess
 
 import h5py
@@ -19,10 +18,7 @@ def repo(tmp_path_factory, request):
     while not (root / "Snakefile").is_file():
         root = root.parent
     dest = tmp_path_factory.mktemp("repo")
-    for item in ("Snakefile", "workflow", "figures", "paper", "scenes", "studies"):
-        src = root / item
-        (shutil.copytree if src.is_dir() else shutil.copy2)(src, dest / item)
-    shutil.rmtree(dest / "paper" / "generated", ignore_errors=True)
+    fake_tools.copy_workflow(root, dest)
     packsim, packstat = fake_tools.install(dest / "fake-tools")
     return dest, [f"packsim={packsim}", f"packstat={packstat}"]
 
