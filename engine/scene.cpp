@@ -157,6 +157,26 @@ Field choice(const char* path, Get get, std::vector<std::string> options) {
           [get](const Scene& s) { return YAML::Node(get(const_cast<Scene&>(s))); }};
 }
 
+// A key whose value names one of an enum's values: one table of names for reading, the
+// message and writing.
+template <class E, class Get>
+Field enum_choice(const char* path, Get get, std::vector<std::pair<std::string, E>> names) {
+  std::vector<std::string> options;
+  for (const auto& entry : names) options.push_back(entry.first);
+  return {path,
+          [get, names, options](Scene& s, const YAML::Node& n, const std::string& p) {
+            std::string v;
+            choice("", [&v](Scene&) -> std::string& { return v; }, options).read(s, n, p);
+            for (const auto& [name, value] : names)
+              if (name == v) get(s) = value;
+          },
+          [get, names](const Scene& s) {
+            for (const auto& [name, value] : names)
+              if (value == get(const_cast<Scene&>(s))) return YAML::Node(name);
+            return YAML::Node("?");
+          }};
+}
+
 #define PACKSIM_REF(expr) [](Scene& s) -> decltype(auto) { return (s.expr); }
 
 const std::vector<Field>& fields() {
@@ -198,34 +218,14 @@ const std::vector<Field>& fields() {
                    s.dashpot_clip = (v == "clip");
                  },
                  [](const Scene& s) { return YAML::Node(s.dashpot_clip ? "clip" : "allow"); }});
-    f.push_back({"forces.tangential_law",
-                 [](Scene& s, const YAML::Node& n, const std::string& p) {
-                   std::string v;
-                   choice("", [&v](Scene&) -> std::string& { return v; }, {"partial_slip", "linear_spring"})
-                       .read(s, n, p);
-                   s.tangential_law = v == "linear_spring" ? TangentialLaw::linear_spring
-                                                           : TangentialLaw::partial_slip;
-                 },
-                 [](const Scene& s) {
-                   return YAML::Node(s.tangential_law == TangentialLaw::linear_spring ? "linear_spring"
-                                                                                      : "partial_slip");
-                 }});
-    f.push_back({"forces.friction_load",
-                 [](Scene& s, const YAML::Node& n, const std::string& p) {
-                   static const std::vector<std::pair<std::string, FrictionLoad>> names{
-                       {"eq5", FrictionLoad::eq5}, {"elastic", FrictionLoad::elastic},
-                       {"elastic_plus_vdw", FrictionLoad::elastic_plus_vdw}, {"net", FrictionLoad::net}};
-                   std::string v;
-                   choice("", [&v](Scene&) -> std::string& { return v; },
-                          {"eq5", "elastic", "elastic_plus_vdw", "net"})
-                       .read(s, n, p);
-                   for (const auto& [name, mode] : names)
-                     if (name == v) s.friction_load = mode;
-                 },
-                 [](const Scene& s) {
-                   const char* names[] = {"eq5", "elastic", "elastic_plus_vdw", "net"};
-                   return YAML::Node(names[static_cast<int>(s.friction_load)]);
-                 }});
+    f.push_back(enum_choice<TangentialLaw>("forces.tangential_law", PACKSIM_REF(tangential_law),
+                                           {{"partial_slip", TangentialLaw::partial_slip},
+                                            {"linear_spring", TangentialLaw::linear_spring}}));
+    f.push_back(enum_choice<FrictionLoad>("forces.friction_load", PACKSIM_REF(friction_load),
+                                          {{"eq5", FrictionLoad::eq5},
+                                           {"elastic", FrictionLoad::elastic},
+                                           {"elastic_plus_vdw", FrictionLoad::elastic_plus_vdw},
+                                           {"net", FrictionLoad::net}}));
     f.push_back(real_or_auto("van_der_waals.cutoff_gap_m", PACKSIM_REF(vdw_cutoff_gap_m), at_least(0.0, 1.0)));
     f.push_back(real("van_der_waals.cutoff_force_tolerance", PACKSIM_REF(vdw_cutoff_force_tolerance), positive(1.0)));
     f.push_back({"van_der_waals.far_update_interval_steps",
@@ -372,31 +372,27 @@ Override parse_override(const std::string& argument) {
 }
 
 namespace {
-// Documents in a YAML text by their markers: a "---" or "..." line after content starts or
-// ends one (a leading "---" only opens the first).
+// Documents in a YAML text that hold content, found from their markers: a line "---" or
+// "..." ends the content before it (comments, blank lines and directives are no content).
 int count_documents(const std::string& text) {
-  int documents = 1;
-  bool content = false;
-  std::size_t start = 0;
-  while (start < text.size()) {
+  int documents = 0;
+  bool in_content = false;
+  for (std::size_t start = 0; start < text.size();) {
     std::size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
     const std::string line = text.substr(start, end - start);
+    start = end + 1;
     const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
                         (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
     const std::size_t first = line.find_first_not_of(" \t\r");
     if (marker) {
-      if (content) {
-        ++documents;
-        content = false;
-      }
-    } else if (first != std::string::npos && line[first] != '#' && line[0] != '%') {
-      content = true;
+      in_content = false;
+    } else if (first != std::string::npos && line[first] != '#' && line[0] != '%' && !in_content) {
+      in_content = true;
+      ++documents;
     }
-    start = end + 1;
   }
-  // A final "..." (or "---") with nothing after it opens no document.
-  return content ? documents : std::max(1, documents - 1);
+  return documents;
 }
 }  // namespace
 

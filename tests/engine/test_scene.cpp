@@ -246,3 +246,23 @@ TEST(Executable, SmallRunWritesTheDocumentedLayout) {
 
 }  // namespace
 }  // namespace packsim
+
+namespace packsim {
+namespace {
+
+// One document with its markers is one scene; a second document with content is refused
+// (found from the markers: YAML::LoadAll can loop for ever on malformed text).
+TEST(Scene, SeveralDocumentsAreRefusedOneWithMarkersIsNot) {
+  EXPECT_NO_THROW(parse_scene("---\nparticles: {count: 8}\n...\n"));
+  EXPECT_NO_THROW(parse_scene("# a comment\n---\nparticles: {count: 8}\n---\n# only a comment\n"));
+  EXPECT_THROW(parse_scene("particles: {count: 8}\n---\nparticles: {count: 9}\n"), SceneError);
+  EXPECT_THROW(parse_scene("---\nbox: {floor: true}\n...\n---\nbox: {floor: false}\n"), SceneError);
+  // The input on which LoadAll never returned: parse_scene returns (a scene or a SceneError).
+  try {
+    parse_scene(std::string("{}!, 0.2]\nend.\xff\xff\xd3q\x85\xf3\xfd\x7f", 20));
+  } catch (const SceneError&) {
+  }
+}
+
+}  // namespace
+}  // namespace packsim
