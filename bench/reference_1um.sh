@@ -14,7 +14,7 @@
 # A packsim without a key MODE sets refuses it: pass PACKSIM=... .
 #
 # Why a script and not a study: an explicit 1 µm packing takes hours (the dashpot binds the
-# step; 2.56e8 steps of 2.5e-11 s), longer than one working session, and a checkpoint is
+# step; 2.56e8 steps of 2.5e-11 s), so a run is stopped and resumed, and a checkpoint is
 # refused by any other build of packsim (checkpoint.hpp: the executable's bytes are part of
 # its identity). The workflow rebuilds build/ at every commit, so these runs use a pinned copy
 # of the engine, $PACKSIM (default OUTDIR/bin/packsim, copied from build/engine/packsim on the
