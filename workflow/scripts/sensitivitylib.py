@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+import aggregatelib as agg
 from mdlib import fmt, table
 
 COLUMNS = ["d_um", "kind", "factor", "variant", "value", "n_seeds", "porosity",
@@ -80,7 +81,7 @@ def measurement_rows(analysis_dirs, base):
     per = {}  # (d_um, factor, value) -> list of (d_eps, d_N, eps, N)
     for adir in analysis_dirs:
         adir = Path(adir)
-        d_um = float(adir.parent.parent.name.split("~")[1])
+        d_um, _ = agg.run_of(adir)
         summary = pd.read_csv(adir / "summary.csv").iloc[0]
         eps0, n0 = float(summary["porosity"]), float(summary["coordination_mean"])
         cn = pd.read_csv(adir / "coordination.csv")
