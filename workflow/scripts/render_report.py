@@ -65,33 +65,34 @@ def figures_part():
     return "\n".join(parts) if parts else "No figures were requested by this study.\n"
 
 
-def tradeoff_part():
-    """The speed/accuracy section: only for a study with variants (inputs [md, png])."""
-    if not inp.tradeoff:
-        return ""
-    md, png = inp.tradeoff[:2]
+def section_with_figure(title, md, png, caption):
+    """A section: its heading, a generated Markdown part, and its figure copied beside the
+    report with the caption."""
     Path(out.figures).mkdir(parents=True, exist_ok=True)
     shutil.copy2(png, Path(out.figures) / Path(png).name)
     rel = os.path.relpath(Path(out.figures) / Path(png).name, Path(out.report).parent)
-    caption = ("Speed against accuracy: error of each variant against the reference variant, "
-               "against its wall time, one column per size, one curve per knob, the default "
-               "setting ringed.")
-    text = ("## Speed against accuracy\n\n" + open(md).read() + "\n"
+    return (f"## {title}\n\n" + open(md).read() + "\n"
             f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
-    return text + sensitivity_part(inp.tradeoff[2:])
 
 
-def sensitivity_part(files):
-    """The sensitivity section (inputs [md, png] of a study with `sensitivity`), or ''."""
-    if not files:
+def tradeoff_part():
+    """The speed/accuracy section, then the sensitivity section where the study has one
+    (inputs [md, png] and [md, png]); nothing for a study without variants."""
+    if not inp.tradeoff:
         return ""
-    md, png = files
-    shutil.copy2(png, Path(out.figures) / Path(png).name)
-    rel = os.path.relpath(Path(out.figures) / Path(png).name, Path(out.report).parent)
-    caption = ("Sensitivity: each factor's difference from the baseline, ± 2 standard errors, "
-               "one colour per size; dashed: the paper's value minus the baseline's.")
-    return ("\n## Sensitivity: which choices move porosity and coordination\n\n" + open(md).read()
-            + "\n" f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
+    md, png = inp.tradeoff[:2]
+    text = section_with_figure(
+        "Speed against accuracy", md, png,
+        "Speed against accuracy: error of each variant against the reference variant, "
+        "against its wall time, one column per size, one curve per knob, the default "
+        "setting ringed.")
+    if len(inp.tradeoff) > 2:
+        md, png = inp.tradeoff[2:]
+        text += "\n" + section_with_figure(
+            "Sensitivity: which choices move porosity and coordination", md, png,
+            "Sensitivity: each factor's difference from the baseline, ± 2 standard errors, "
+            "one colour per size; dashed: the paper's value minus the baseline's.")
+    return text
 
 
 def flatten(tree, prefix=""):
