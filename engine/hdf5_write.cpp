@@ -17,7 +17,7 @@ void written(herr_t status, const std::string& what) {
 }
 
 void write_dataset(hid_t parent, const char* name, hid_t type, const void* data, hsize_t rows,
-                   hsize_t cols) {
+                   hsize_t cols, const char* unit) {
   const hsize_t dims[2] = {rows, cols};
   const hid_t space = created(H5Screate_simple(cols ? 2 : 1, dims, nullptr), name);
   const hid_t set = H5Dcreate2(parent, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -26,20 +26,27 @@ void write_dataset(hid_t parent, const char* name, hid_t type, const void* data,
     created(set, name);
   }
   const herr_t st = rows > 0 ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
+  try {
+    if (unit != nullptr && st >= 0) write_attr(set, "unit", std::string(unit));
+  } catch (...) {
+    H5Dclose(set);
+    H5Sclose(space);
+    throw;
+  }
   H5Dclose(set);
   H5Sclose(space);
   written(st, name);
 }
 
-void write_dataset(hid_t parent, const char* name, const std::vector<Vec3>& v) {
+void write_dataset(hid_t parent, const char* name, const std::vector<Vec3>& v, const char* unit) {
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-  write_dataset(parent, name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 3);
+  write_dataset(parent, name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 3, unit);
 }
-void write_dataset(hid_t parent, const char* name, const std::vector<double>& v) {
-  write_dataset(parent, name, H5T_NATIVE_DOUBLE, v.data(), v.size());
+void write_dataset(hid_t parent, const char* name, const std::vector<double>& v, const char* unit) {
+  write_dataset(parent, name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 0, unit);
 }
-void write_dataset(hid_t parent, const char* name, const std::vector<std::int32_t>& v) {
-  write_dataset(parent, name, H5T_NATIVE_INT32, v.data(), v.size());
+void write_dataset(hid_t parent, const char* name, const std::vector<std::int32_t>& v, const char* unit) {
+  write_dataset(parent, name, H5T_NATIVE_INT32, v.data(), v.size(), 0, unit);
 }
 
 void write_attr(hid_t obj, const char* name, hid_t type, const void* value) {
@@ -50,8 +57,20 @@ void write_attr(hid_t obj, const char* name, hid_t type, const void* value) {
   H5Sclose(space);
   written(st, name);
 }
-void write_attr(hid_t obj, const char* name, double v) { write_attr(obj, name, H5T_NATIVE_DOUBLE, &v); }
-void write_attr(hid_t obj, const char* name, std::int64_t v) { write_attr(obj, name, H5T_NATIVE_INT64, &v); }
+namespace {
+void write_unit_attr(hid_t obj, const char* name, const char* unit) {
+  if (unit != nullptr) write_attr(obj, (std::string(name) + "_unit").c_str(), std::string(unit));
+}
+}  // namespace
+
+void write_attr(hid_t obj, const char* name, double v, const char* unit) {
+  write_attr(obj, name, H5T_NATIVE_DOUBLE, &v);
+  write_unit_attr(obj, name, unit);
+}
+void write_attr(hid_t obj, const char* name, std::int64_t v, const char* unit) {
+  write_attr(obj, name, H5T_NATIVE_INT64, &v);
+  write_unit_attr(obj, name, unit);
+}
 void write_attr(hid_t obj, const char* name, const std::string& v) {
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, H5T_VARIABLE);
@@ -81,10 +100,10 @@ void write_timeseries(hid_t parent, const std::vector<TimeseriesSample>& ts) {
   }
   const hid_t g = create_group(parent, "timeseries");
   try {
-    write_dataset(g, "time", t);
-    write_dataset(g, "kinetic_energy", ke);
-    write_dataset(g, "max_speed", vmax);
-    write_dataset(g, "contacts", H5T_NATIVE_INT64, nc.data(), nc.size());
+    write_dataset(g, "time", t, "s");
+    write_dataset(g, "kinetic_energy", ke, "J");
+    write_dataset(g, "max_speed", vmax, "m/s");
+    write_dataset(g, "contacts", H5T_NATIVE_INT64, nc.data(), nc.size(), 0, "1");
   } catch (...) {
     H5Gclose(g);
     throw;

@@ -11,6 +11,7 @@
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,9 @@ usage:
   packsim check SCENE.yaml [--set key.path=value ...]
   packsim bench SCENE.yaml [--set ...] [--threads N] [--steps N] [--from PACKING.h5 [--tile K]]
 
-run     settle the scene; write OUT.h5 (docs/interfaces.md) and OUT.vtp (ParaView), each
-        under a temporary name first. Progress on stderr every run.progress_interval_wall_s,
+run     settle the scene; write OUT.h5 (docs/interfaces.md, every number with its unit) and
+        the ParaView files beside it (OUT.pvd: the snapshots and the final OUT.vtp as a time
+        series, with OUT_box.vtp), each under a temporary name first. Progress on stderr every run.progress_interval_wall_s,
         a summary line on stdout.
 check   validate the scene, print it resolved (autos filled in) and the time-step limits.
 bench   run the scene for N steps (default: to its end) and print ns per particle-step;
@@ -55,11 +57,11 @@ exit status: 0 settled or reached end.max_time_s; 2 bad input (the message names
 file or dataset; also a damaged checkpoint, and another packsim writing the same OUT.h5);
 3 numerical instability (the message names the cause); 4 interrupted by SIGINT or SIGTERM,
 checkpoint written (resume with --resume); 1 other failure, e.g. an output that cannot be
-written (a full disk): OUT.h5, OUT.vtp and OUT.h5.ckpt are then left as they were.
+written (a full disk): OUT.h5, the ParaView files and OUT.h5.ckpt are then left as they were.
 run holds an exclusive lock on OUT.h5.lock (with its PID) for the whole run, writes
 OUT.h5.ckpt every run.checkpoint_interval_wall_s and on SIGINT/SIGTERM, and removes it once
 OUT.h5 is complete. Files are written under OUT...tmp-<pid> and renamed when whole; a run
-removes such files left by a writer that died, and a .vtp left without its .h5.
+removes such files left by a writer that died, and ParaView files left without their .h5.
 Scene keys, units and defaults: engine/README.md.
 )";
 
@@ -146,7 +148,8 @@ void check_output(const std::string& path, const std::string& scene) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw packsim::SceneError("-o " + path + ": is an existing folder; give the file, e.g. -o " + path + "/packing.h5");
-  for (const std::string& written : {path, packsim::vtp_path_for(path), packsim::checkpoint_path_for(path),
+  for (const std::string& written : {path, packsim::vtp_path_for(path), packsim::pvd_path_for(path),
+                                     packsim::box_vtp_path_for(path), packsim::checkpoint_path_for(path),
                                      packsim::lock_path_for(path)})
     if (same_file(written, scene))
       throw packsim::SceneError("-o " + path + ": the run would overwrite its scene file " + scene + " (as " +
@@ -164,9 +167,8 @@ int command_run(const Args& a, const std::string& command_line) {
   warn_about_the_step(scene, limits);
   packsim::check_resources(scene);  // before anything is allocated or written
   const std::string ckpt = packsim::checkpoint_path_for(a.output);
-  const std::string vtp = packsim::vtp_path_for(a.output);
   const packsim::OutputLock lock(a.output);  // for the whole run: one writer per output
-  for (const std::string& gone : packsim::remove_leftovers(a.output, vtp, ckpt))
+  for (const std::string& gone : packsim::remove_leftovers(a.output, ckpt))
     if (!a.quiet) std::fprintf(stderr, "packsim: removed %s, left by a writer that did not finish\n", gone.c_str());
   const bool resuming = a.resume && ::access(ckpt.c_str(), F_OK) == 0;
   if (a.resume && !resuming && !a.quiet)
@@ -197,12 +199,15 @@ int command_run(const Args& a, const std::string& command_line) {
   }
   const packsim::RunRecord record{&scene, &limits, &sim, &summary, command_line};
   {
-    // Both files whole under temporary names before either is renamed: a failure (a full disk)
-    // leaves the earlier OUT.h5 and OUT.vtp as they were. The .h5 last: its presence says the
-    // run is complete.
+    // Every file whole under a temporary name before any is renamed: a failure (a full disk)
+    // leaves the earlier OUT.h5 and ParaView files as they were. The .h5 last: its presence
+    // says the run is complete.
     packsim::PendingFile h5(a.output, packsim::packing_hdf5_bytes(record));
-    packsim::PendingFile vtp_file(vtp, packsim::particles_vtp_text(sim.particles()));
-    vtp_file.commit();
+    std::vector<std::unique_ptr<packsim::PendingFile>> paraview;
+    for (const packsim::ParaViewFile& f :
+         packsim::paraview_files(a.output, sim, scene.width_diameters * scene.diameter_m))
+      paraview.push_back(std::make_unique<packsim::PendingFile>(f.path, f.bytes));
+    for (auto& f : paraview) f->commit();
     h5.commit();
   }
   std::remove(ckpt.c_str());  // the output is complete: the checkpoint has served

@@ -24,22 +24,22 @@ void write_all(hid_t file, const RunRecord& r) {
   const Particles& p = sim.particles();
   const std::size_t n = p.size();
   write_attr(file, "format", std::string("finepack-packing"));
-  write_attr(file, "format_version", std::int64_t{1});
+  write_attr(file, "format_version", std::int64_t{1}, "1");
 
   const Diagnostics dg = sim.diagnostics();
   const double g_weight = s.gravity ? s.gravity_m_s2 : 9.81;
   std::vector<double> weight(n);
   for (std::size_t i = 0; i < n; ++i) weight[i] = p.mass[i] * g_weight;
   hid_t gp = create_group(file, "particles");
-  write_dataset(gp, "position", p.position);
-  write_dataset(gp, "velocity", p.velocity);
-  write_dataset(gp, "angular_velocity", p.angular_velocity);
-  write_dataset(gp, "radius", H5T_NATIVE_DOUBLE, p.radius.data(), n);
-  write_dataset(gp, "weight", H5T_NATIVE_DOUBLE, weight.data(), n);
-  write_dataset(gp, "vdw_force_net", H5T_NATIVE_DOUBLE, dg.vdw_net.data(), n);
-  write_dataset(gp, "vdw_force_sum", H5T_NATIVE_DOUBLE, dg.vdw_sum.data(), n);
-  write_dataset(gp, "contact_force_net", H5T_NATIVE_DOUBLE, dg.contact_net.data(), n);
-  write_dataset(gp, "contact_force_sum", H5T_NATIVE_DOUBLE, dg.contact_sum.data(), n);
+  write_dataset(gp, "position", p.position, "m");
+  write_dataset(gp, "velocity", p.velocity, "m/s");
+  write_dataset(gp, "angular_velocity", p.angular_velocity, "rad/s");
+  write_dataset(gp, "radius", H5T_NATIVE_DOUBLE, p.radius.data(), n, 0, "m");
+  write_dataset(gp, "weight", H5T_NATIVE_DOUBLE, weight.data(), n, 0, "N");
+  write_dataset(gp, "vdw_force_net", H5T_NATIVE_DOUBLE, dg.vdw_net.data(), n, 0, "N");
+  write_dataset(gp, "vdw_force_sum", H5T_NATIVE_DOUBLE, dg.vdw_sum.data(), n, 0, "N");
+  write_dataset(gp, "contact_force_net", H5T_NATIVE_DOUBLE, dg.contact_net.data(), n, 0, "N");
+  write_dataset(gp, "contact_force_sum", H5T_NATIVE_DOUBLE, dg.contact_sum.data(), n, 0, "N");
   H5Gclose(gp);
 
   const std::size_t m = dg.contacts.size();
@@ -52,20 +52,20 @@ void write_all(hid_t file, const RunRecord& r) {
     ft[k] = dg.contacts[k].tangential_force;
   }
   hid_t gc = create_group(file, "contacts");
-  write_dataset(gc, "i", H5T_NATIVE_INT64, ci.data(), m);
-  write_dataset(gc, "j", H5T_NATIVE_INT64, cj.data(), m);
-  write_dataset(gc, "normal_force", fn);
-  write_dataset(gc, "tangential_force", ft);
+  write_dataset(gc, "i", H5T_NATIVE_INT64, ci.data(), m, 0, "1");
+  write_dataset(gc, "j", H5T_NATIVE_INT64, cj.data(), m, 0, "1");
+  write_dataset(gc, "normal_force", fn, "N");
+  write_dataset(gc, "tangential_force", ft, "N");
   H5Gclose(gc);
 
   const double L = s.width_diameters * s.diameter_m;
   hid_t gb = create_group(file, "box");
-  write_attr(gb, "length_x", L);
-  write_attr(gb, "length_y", L);
-  write_attr(gb, "floor_z", 0.0);
-  write_attr(gb, "periodic_x", std::int64_t{1});
-  write_attr(gb, "periodic_y", std::int64_t{1});
-  write_attr(gb, "floor", std::int64_t{s.floor ? 1 : 0});
+  write_attr(gb, "length_x", L, "m");
+  write_attr(gb, "length_y", L, "m");
+  write_attr(gb, "floor_z", 0.0, "m");
+  write_attr(gb, "periodic_x", std::int64_t{1}, "1");
+  write_attr(gb, "periodic_y", std::int64_t{1}, "1");
+  write_attr(gb, "floor", std::int64_t{s.floor ? 1 : 0}, "1");
   H5Gclose(gb);
 
   h5::write_timeseries(file, sim.timeseries());
@@ -76,9 +76,9 @@ void write_all(hid_t file, const RunRecord& r) {
     char name[32];
     std::snprintf(name, sizeof name, "%04zu", k);
     hid_t g = create_group(gs, name);
-    write_dataset(g, "position", snap.position);
-    write_dataset(g, "radius", H5T_NATIVE_DOUBLE, snap.radius.data(), snap.radius.size());
-    write_attr(g, "time", snap.time_s);
+    write_dataset(g, "position", snap.position, "m");
+    write_dataset(g, "radius", H5T_NATIVE_DOUBLE, snap.radius.data(), snap.radius.size(), 0, "m");
+    write_attr(g, "time", snap.time_s, "s");
     H5Gclose(g);
   }
   H5Gclose(gs);
@@ -95,11 +95,11 @@ void write_all(hid_t file, const RunRecord& r) {
   write_attr(gv, "compiler", std::string(build_info::compiler));
   write_attr(gv, "cxx_flags", std::string(build_info::cxx_flags));
   write_attr(gv, "build_type", std::string(build_info::build_type));
-  write_attr(gv, "threads", std::int64_t{sim.threads()});
-  write_attr(gv, "wall_time_s", sum.wall_time_s);
-  write_attr(gv, "steps", sum.steps);
-  write_attr(gv, "simulated_time_s", sum.simulated_time_s);
-  write_attr(gv, "time_step_s", sim.time_step_s());
+  write_attr(gv, "threads", std::int64_t{sim.threads()}, "1");
+  write_attr(gv, "wall_time_s", sum.wall_time_s, "s");
+  write_attr(gv, "steps", sum.steps, "1");
+  write_attr(gv, "simulated_time_s", sum.simulated_time_s, "s");
+  write_attr(gv, "time_step_s", sim.time_step_s(), "s");
   write_attr(gv, "time_step_limits", limits_to_yaml(*r.limits));
   write_attr(gv, "integrator", std::string("velocity Verlet; contact velocity ") + s.contact_velocity +
                              (s.contact_velocity == "predicted" ? " (v* = v(t+dt/2) + dt/2 a(t))" : " (v(t+dt/2))") +
@@ -108,16 +108,16 @@ void write_all(hid_t file, const RunRecord& r) {
                                   ? "; normal dashpot as implicit (backward-Euler) impulses after the kick"
                                   : "; normal dashpot explicit"));
   write_attr(gv, "stop_reason", sum.stop_reason);
-  write_attr(gv, "particle_steps_per_s", sum.particle_steps_per_s);
+  write_attr(gv, "particle_steps_per_s", sum.particle_steps_per_s, "1/s");
   write_attr(gv, "command_line", r.command_line);
   write_attr(gv, "state_hash", hash_hex(sim.state_hash()));
-  write_attr(gv, "final_kinetic_energy_per_particle_mgd", sum.final_kinetic_energy_per_particle_mgd);
-  write_attr(gv, "last_window_displacement_d", sum.last_window_displacement_d);
-  write_attr(gv, "final_speed_ratio", sum.final_speed_ratio);
-  write_attr(gv, "list_builds", sum.list_builds);
-  write_attr(gv, "dashpot_max_sweeps", sum.dashpot_max_sweeps);
-  write_attr(gv, "dashpot_sweep_cap_hits", sum.dashpot_capped);
-  write_attr(gv, "dashpot_mean_sweeps", sum.dashpot_mean_sweeps);
+  write_attr(gv, "final_kinetic_energy_per_particle_mgd", sum.final_kinetic_energy_per_particle_mgd, "1");
+  write_attr(gv, "last_window_displacement_d", sum.last_window_displacement_d, "1");
+  write_attr(gv, "final_speed_ratio", sum.final_speed_ratio, "1");
+  write_attr(gv, "list_builds", sum.list_builds, "1");
+  write_attr(gv, "dashpot_max_sweeps", sum.dashpot_max_sweeps, "1");
+  write_attr(gv, "dashpot_sweep_cap_hits", sum.dashpot_capped, "1");
+  write_attr(gv, "dashpot_mean_sweeps", sum.dashpot_mean_sweeps, "1");
   H5Gclose(gv);
 }
 

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "output.hpp"
 #include "pending_file.hpp"
 #include "scene.hpp"
 
@@ -56,26 +57,27 @@ OutputLock::~OutputLock() {
   ::close(fd_);
 }
 
-std::vector<std::string> remove_leftovers(const std::string& output, const std::string& vtp,
-                                          const std::string& checkpoint) {
+std::vector<std::string> remove_leftovers(const std::string& output, const std::string& checkpoint) {
   namespace fs = std::filesystem;
   std::vector<std::string> removed;
   const fs::path dir = directory_of(output);
-  const auto is_temporary_of = [](const std::string& name, const std::string& base) {
-    const std::string prefix = base + ".tmp-";
-    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return false;
-    return name.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+  const std::string h5 = fs::path(output).filename().string(), ckpt = fs::path(checkpoint).filename().string();
+  const auto is_run_file = [&](const std::string& name) {
+    return name == h5 || name == ckpt || is_paraview_file_of(output, name);
   };
-  const std::string bases[] = {fs::path(output).filename().string(), fs::path(vtp).filename().string(),
-                               fs::path(checkpoint).filename().string()};
+  // NAME.tmp-<digits> of one of the run's files.
+  const auto is_temporary = [&](const std::string& name) {
+    const std::size_t at = name.rfind(".tmp-");
+    if (at == std::string::npos || at + 5 == name.size()) return false;
+    return name.find_first_not_of("0123456789", at + 5) == std::string::npos && is_run_file(name.substr(0, at));
+  };
+  const bool complete = fs::exists(output);
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    bool stale = name == bases[2] + ".tmp";
-    for (const std::string& base : bases) stale = stale || is_temporary_of(name, base);
+    const bool stale = name == ckpt + ".tmp" || is_temporary(name) || (!complete && is_paraview_file_of(output, name));
     if (stale && entry.is_regular_file(ec) && fs::remove(entry.path(), ec)) removed.push_back(entry.path().string());
   }
-  if (!fs::exists(output, ec) && fs::is_regular_file(vtp, ec) && fs::remove(vtp, ec)) removed.push_back(vtp);
   return removed;
 }
 

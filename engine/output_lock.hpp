@@ -31,10 +31,9 @@ class OutputLock {
 std::string lock_path_for(const std::string& output);
 
 // With the lock held: removes the temporary files of earlier writers of `output` (which are
-// dead, as they no longer hold the lock): OUT.h5.tmp-<pid>, OUT.vtp.tmp-<pid>,
-// OUT.h5.ckpt.tmp-<pid> (and OUT.h5.ckpt.tmp of older builds), and a .vtp without its .h5
-// (a writer killed between the two renames). Returns the paths removed.
-std::vector<std::string> remove_leftovers(const std::string& output, const std::string& vtp,
-                                          const std::string& checkpoint);
+// dead, as they no longer hold the lock): NAME.tmp-<pid> of OUT.h5, OUT.h5.ckpt and each
+// ParaView file (output.hpp), OUT.h5.ckpt.tmp of older builds, and ParaView files without
+// their OUT.h5 (a writer killed between the renames). Returns the paths removed.
+std::vector<std::string> remove_leftovers(const std::string& output, const std::string& checkpoint);
 
 }  // namespace packsim

@@ -1,8 +1,11 @@
-"""Show a packing's ParaView file (packsim's OUT.vtp) as spheres of their own radius.
+"""Show a run's ParaView files as spheres of their own radius, with the box outline.
 
-    pvpython figures/paraview_spheres.py PACKING.vtp [IMAGE.png]
+    pvpython figures/paraview_spheres.py PACKING.pvd|PACKING.vtp [IMAGE.png]
 
-With IMAGE.png it writes a picture and exits, without it it opens an interactive window.
+PACKING.pvd is the time series (the snapshots and the final state, with their simulated
+times; the time controls step through them); PACKING.vtp the final state alone. The box
+outline PACKING_box.vtp beside it is shown as a wireframe when it exists. With IMAGE.png it
+writes a picture of the last time and exits, without it it opens an interactive window.
 The same settings by hand in the ParaView GUI (Properties panel, the gear shows them all):
 Representation "Point Gaussian", Shader Preset "Sphere", Scale By Array on with array
 "radius", Use Scale Function off, Gaussian Radius 1.
@@ -13,10 +16,11 @@ to the array's range, a single value in a monosized packing (an empty view). Wit
 off a splat's radius is Gaussian Radius times the array: 1 x radius, in metres like the
 positions. Not run here: the development machine has VTK's Python, not ParaView's.
 """
+import os
 import sys
 
-from paraview.simple import (GetActiveViewOrCreate, Interact, OpenDataFile, Render, ResetCamera,
-                             SaveScreenshot, Show)
+from paraview.simple import (GetActiveViewOrCreate, GetAnimationScene, Interact, OpenDataFile, Render,
+                             ResetCamera, SaveScreenshot, Show)
 
 if len(sys.argv) not in (2, 3):
     sys.exit(__doc__)
@@ -29,6 +33,12 @@ display.ScaleByArray = 1
 display.SetScaleArray = ["POINTS", "radius"]
 display.UseScaleFunction = 0
 display.GaussianRadius = 1.0
+stem = os.path.splitext(sys.argv[1])[0]
+if os.path.exists(stem + "_box.vtp"):
+    Show(OpenDataFile(stem + "_box.vtp"), view).SetRepresentationType("Wireframe")
+scene = GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+scene.AnimationTime = scene.EndTime
 ResetCamera(view)
 Render(view)
 if len(sys.argv) == 3:

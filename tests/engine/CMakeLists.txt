@@ -46,9 +46,15 @@ add_dependencies(packsim_engine_tests packsim)
 # The settling bed takes a while: give discovered tests room (seconds).
 gtest_discover_tests(packsim_engine_tests PROPERTIES TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 
-# The ParaView-readable .vtp, opened with VTK's own reader (Debian python3-vtk9, or the same
+# The ParaView files (.pvd, .vtp), opened with VTK's own reader (Debian python3-vtk9, or the same
 # modules from python3-paraview); skipped with a message when neither is installed.
 add_test(NAME vtp_opens_in_vtk
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtp_opens.py $<TARGET_FILE:packsim>
           ${CMAKE_SOURCE_DIR}/scenes/paper.yaml ${CMAKE_CURRENT_BINARY_DIR}/vtp_opens)
 set_tests_properties(vtp_opens_in_vtk PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# Every dataset and numeric attribute of the packing file carries its unit (h5py).
+add_test(NAME packing_file_units
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/packing_units.py $<TARGET_FILE:packsim>
+          ${CMAKE_SOURCE_DIR}/scenes/paper.yaml ${CMAKE_CURRENT_BINARY_DIR}/packing_units)
+set_tests_properties(packing_file_units PROPERTIES TIMEOUT 300)

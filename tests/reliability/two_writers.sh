@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Two writers of one output: the second is refused (exit 2) naming the first one's PID while
-# the first runs; what a writer killed with SIGKILL left behind (temporary files, a .vtp
-# without its .h5) is removed by the next run.
+# the first runs; what a writer killed with SIGKILL left behind (temporary files, ParaView
+# files without their .h5) is removed by the next run.
 source "$(dirname "$0")/lib.sh"
 # Never at rest (end.speed_tolerance): it runs until stopped.
 long=(--set particles.count=64 --set end.max_time_s=50 --set end.speed_tolerance=1e-300
@@ -34,12 +34,15 @@ done
 # SIGKILL leaves temporaries; a fake set of them (PIDs of dead writers) and an orphan .vtp.
 rm -f o.*
 "$packsim" run "$scene" -o o.h5 "${small[@]}" >/dev/null
-rm o.h5  # o.vtp is now without its .h5, as after a kill between the two renames
-for f in o.h5.tmp-999999 o.vtp.tmp-999999 o.h5.ckpt.tmp-999999 o.h5.ckpt.tmp; do echo junk > "$f"; done
+rm o.h5  # the ParaView files are now without their .h5, as after a kill between the renames
+echo junk > o_0007.vtp  # a snapshot of an earlier run with more snapshots
+temporaries=(o.h5.tmp-999999 o.vtp.tmp-999999 o.pvd.tmp-999999 o_0000.vtp.tmp-999999 o_box.vtp.tmp-999999
+             o.h5.ckpt.tmp-999999 o.h5.ckpt.tmp)
+for f in "${temporaries[@]}"; do echo junk > "$f"; done
 echo keep > o.h5.tmp-notapid  # not a name packsim gives a temporary file: left alone
 "$packsim" run "$scene" -o o.h5 "${long[@]}" 2>err & pid=$!
 sleep 1
-for f in o.h5.tmp-999999 o.vtp.tmp-999999 o.h5.ckpt.tmp-999999 o.h5.ckpt.tmp o.vtp; do
+for f in "${temporaries[@]}" o.vtp o.pvd o_box.vtp o_0007.vtp; do
   why="$f still there: $(ls)"; check "leftover-$f-removed" test ! -e "$f"
 done
 check "not-ours-kept" test -e o.h5.tmp-notapid
