@@ -1,16 +1,15 @@
 """Fig. 3: contact network (centre-to-centre bonds within c = 1.005) of a central sphere, per size."""
-import re
-
 import numpy as np
 import pandas as pd
 
 from plotlib import no_data, plt, save, size_label, start
+from runpaths import run_of  # workflow/scripts (on PYTHONPATH: workflow/rules/common.smk)
 
 start(snakemake)
 dirs = list(snakemake.input.analyses)
 fig = plt.figure(figsize=(3 * len(dirs), 3.2))
 for k, adir in enumerate(dirs, 1):
-    d_um = float(re.search(r"d_um~([0-9.]+)", adir).group(1))
+    d_um, _ = run_of(adir)
     net = pd.read_csv(f"{adir}/contact_network.csv")
     if net.empty:  # no pair in the central sphere (a small bed): a plain 2-D panel
         ax = fig.add_subplot(1, len(dirs), k)

@@ -7,7 +7,7 @@ from matplotlib.legend_handler import HandlerTuple
 
 from plotlib import errorbar_or_plot, errorbar_std, fit_failure, plt, save, start
 
-import fitlib  # workflow/scripts/fitlib.py (plotlib puts it on sys.path)
+import fitlib  # workflow/scripts/fitlib.py (on PYTHONPATH: workflow/rules/common.smk)
 
 start(snakemake)
 by_size = pd.read_csv(snakemake.input.by_size)

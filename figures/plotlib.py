@@ -1,15 +1,11 @@
 """Shared plotting helpers for figures/figNN_*.py (matplotlib, no display)."""
 import sys
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-
-# The fits' model functions live in workflow/scripts/fitlib.py: one definition for fit and plot.
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "workflow" / "scripts"))
 
 plt.rcParams.update({"font.size": 9, "axes.labelsize": 10, "legend.fontsize": 8,
                      "figure.dpi": 150, "savefig.bbox": "tight"})

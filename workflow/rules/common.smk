@@ -14,7 +14,14 @@ from snakemake.common import Mode
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import Paramspace, validate
 
-sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
+# workflow/scripts is the workflow's Python library (studylib, aggregatelib, runpaths, …): on
+# the path of this process here, and through PYTHONPATH of every job's script (workflow/
+# scripts/*.py and figures/*.py, which Snakemake runs in their own processes) and of the jobs
+# a cluster runs. The one place a path is set; the scripts import their library plainly.
+WORKFLOW_LIBRARY = str(Path(workflow.basedir) / "workflow" / "scripts")
+sys.path.insert(0, WORKFLOW_LIBRARY)
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    [WORKFLOW_LIBRARY] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != WORKFLOW_LIBRARY])
 import runtimelib  # noqa: E402  (workflow/scripts/runtimelib.py)
 import scenecheck  # noqa: E402  (workflow/scripts/scenecheck.py)
 import studylib  # noqa: E402  (workflow/scripts/studylib.py)

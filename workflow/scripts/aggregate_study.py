@@ -42,7 +42,7 @@ provenance = {}
 for packing in packings:
     d_um, seed = agg.run_of(packing)
     prov, scene = agg.read_provenance(packing)
-    provenance[f"d_um~{d_um:g}/seed~{seed}"] = {"provenance": prov,
+    provenance[agg.run_subdir(d_um, seed)] = {"provenance": prov,
                                                 "scene_resolved": scene.get("resolved", "")}
 with open(snakemake.output.provenance, "w") as fh:
     yaml.safe_dump(provenance, fh, sort_keys=True, allow_unicode=True)

@@ -1,28 +1,20 @@
 """Collecting packstat outputs and packsim provenance over the runs of a study.
 
-Run folders are self-describing (.../d_um~100/seed~2/...): size and seed are read from the
-path, never from a side table. Per-size statistics are the mean and the sample standard
+Run folders are self-describing (.../d_um~100/seed~2/..., runpaths.py): size and seed are
+read from the path, never from a side table. Per-size statistics are the mean and the sample standard
 deviation (ddof = 1; empty for a single seed) over seeds.
 """
-import re
 from pathlib import Path
 
 import h5py
 import numpy as np
 import pandas as pd
 
-RUN_RE = re.compile(r"d_um~(?P<d_um>[0-9.eE+-]+)/seed~(?P<seed>[0-9]+)")
+from runpaths import run_of, run_subdir  # noqa: F401  (the one reader and builder of run paths)
 
 PROVENANCE_KEYS = ["version", "git_revision", "compiler", "threads", "wall_time_s", "steps",
                    "simulated_time_s", "time_step_s", "integrator", "stop_reason",
                    "particle_steps_per_s", "state_hash"]
-
-
-def run_of(path):
-    m = RUN_RE.search(str(path))
-    if not m:
-        raise ValueError(f"{path}: no d_um~<size>/seed~<seed> in the path")
-    return float(m["d_um"]), int(m["seed"])
 
 
 def _plain(v):

@@ -10,6 +10,8 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+from runpaths import format_size, run_subdir  # noqa: F401  (re-exported for the rules)
+
 
 class StudyError(Exception):
     """A study file that cannot be run; the message names the offending keys."""
@@ -179,11 +181,6 @@ def load_study(path, schema_path, root="."):
     return study
 
 
-def format_size(d_um):
-    """The wildcard spelling of a size in µm: 1000, 50, 2.5."""
-    return f"{float(d_um):g}"
-
-
 def yaml_value(value):
     """A Python value as the one-line YAML text packsim --set parses."""
     if isinstance(value, bool):
@@ -237,12 +234,6 @@ def variant_seeds(study, name):
     """Seeds a variant runs (its `seeds`, a subset of grid.seeds; default all of them): a
     one-factor screen runs one seed a variant against a reference with several."""
     return list(variant(study, name).get("seeds") or study["grid"]["seeds"])
-
-
-def run_subdir(d_um, seed, variant_name=None):
-    """The run folder below results/<study>/runs/ (the Paramspace spelling)."""
-    sub = f"d_um~{format_size(d_um)}/seed~{int(seed)}"
-    return sub if variant_name is None else f"variant~{variant_name}/{sub}"
 
 
 def scene_settings(study, d_um, variant_name=None):
