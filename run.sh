@@ -105,8 +105,16 @@ publish() {
       -exec cp {} "$tmp/$part/" \;
   done
   find "$tmp" -name '*.h5' -delete
+  [ ! -f "studies/$1.yaml" ] || cp "studies/$1.yaml" "$tmp/study.yaml"  # the settings, as run
   rm -rf "$dst"; mv "$tmp" "$dst"
-  echo "run.sh: published $dst (report.md, figures, tables; no HDF5)"
+  echo "run.sh: published $dst (report.md, figures, tables, study.yaml; no HDF5)"
+  # The README's headline table comes from the published reproduction (headline.py).
+  # The reproduction's report carries the sensitivity section of the published screen.
+  if [ "$1" = table2_recommended ]; then
+    [ ! -f paper/published/sensitivity/report.md ] || /usr/bin/python3 workflow/scripts/attach_section.py \
+      "$dst/report.md" paper/published/sensitivity/report.md "Sensitivity"
+    /usr/bin/python3 workflow/scripts/headline.py
+  fi
 }
 
 usage() {

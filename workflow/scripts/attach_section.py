@@ -1,0 +1,55 @@
+"""Attach one section of another published report to a published report.
+
+    /usr/bin/python3 workflow/scripts/attach_section.py REPORT.md OTHER/report.md "HEADING PREFIX"
+
+The section of OTHER/report.md whose `## ` heading starts with HEADING PREFIX (up to the next
+`## ` heading) is inserted into REPORT.md before its `## Figures` section (at the end if it
+has none), under a line naming its source; its relative links (figures/…) are rewritten to
+point into OTHER's folder. Used by `./run.sh publish table2_recommended` to carry the
+sensitivity study's section (paper/published/sensitivity) into the reproduction's report:
+the section is the other study's, generated there, and says so.
+"""
+import os
+import re
+import sys
+from pathlib import Path
+
+
+def section(text, prefix):
+    lines = text.splitlines(keepends=True)
+    start = next((k for k, l in enumerate(lines) if l.startswith("## ") and l[3:].startswith(prefix)), None)
+    if start is None:
+        return None
+    end = next((k for k in range(start + 1, len(lines)) if lines[k].startswith("## ")), len(lines))
+    return "".join(lines[start:end]).rstrip() + "\n"
+
+
+def main(argv):
+    if len(argv) != 3:
+        sys.exit(__doc__)
+    report, other, prefix = Path(argv[0]), Path(argv[1]), argv[2]
+    for p in (report, other):
+        if not p.is_file():
+            print(f"attach_section.py: {p} does not exist", file=sys.stderr)
+            return 2
+    part = section(other.read_text(), prefix)
+    if part is None:
+        print(f"attach_section.py: {other} has no section '## {prefix}…'", file=sys.stderr)
+        return 2
+    rel = os.path.relpath(other.parent, report.parent)
+    part = re.sub(r"\]\((?!https?:|/|#)([^)]+)\)", lambda m: f"]({rel}/{m[1]})", part)
+    heading, body = part.split("\n", 1)
+    part = (f"{heading}\n\nFrom the study `{other.parent.name}`, published in [{rel}/]({rel}/report.md) "
+            f"(its own runs, settings and code version).\n{body}")
+    text = report.read_text()
+    at = text.find("\n## Figures")
+    text = text.rstrip() + "\n\n" + part if at < 0 else text[:at + 1] + part + "\n" + text[at + 1:]
+    tmp = report.with_name(report.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(report)
+    print(f"attach_section.py: {report}: section '{heading[3:]}' from {other}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
