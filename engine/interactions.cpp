@@ -35,6 +35,8 @@ Laws make_laws(const Scene& s) {
   l.rolling = RollingFriction{m.rolling_friction};
   l.vdw = VanDerWaals{m.hamaker_j, m.min_separation_m, s.vdw_cutoff_gap_m.value_or(0.0)};
   l.friction_load = s.friction_load;
+  l.normal_law = s.normal_law;
+  l.linear = LinearSpringDashpot{s.linear_normal_stiffness_n_m, s.linear_normal_damping_n_s_m};
   return l;
 }
 
@@ -51,8 +53,7 @@ inline void fill_velocities(ContactGeometry& g, const Vec3& vi, const Vec3& vj, 
 
 // The laws of F for one pair whose geometry is complete (velocities filled if in contact).
 template <unsigned F, bool Floor>
-inline PairForces evaluate(const Laws& laws, const HertzDashpot& hertz, const ContactGeometry& g,
-                           Vec3& xi, double dt) {
+inline PairForces evaluate(const Laws& laws, const ContactGeometry& g, Vec3& xi, double dt) {
   PairForces r;
   r.overlap_m = g.overlap_m;
   double vdw_mag = 0.0;
@@ -62,36 +63,28 @@ inline PairForces evaluate(const Laws& laws, const HertzDashpot& hertz, const Co
   if (g.overlap_m > 0.0) {
     r.contact = true;
     if constexpr ((F & kNormal) != 0u) {
-      const HertzDashpot::Result n = hertz.force(g);
+      const NormalTerms<double> t = laws.normal_terms(g);
+      double total;
       if constexpr ((F & kImplicitDashpot) != 0u) {
         // Only the elastic part acts as a force; the dashpot comes as an impulse after the
-        // kick (dashpot_implicit.hpp). For |F_n| in Eqs. 6–7 its size is that impulse's for
-        // this contact alone: the backward-Euler dashpot force −c/(1 + λ) (v*·n̂),
-        // λ = c dt/m*, which tends to c (v·n̂) for λ → 0 and stays bounded for λ ≫ 1.
-        const double c = hertz.damping_coefficient(g.overlap_m, g.effective_radius_m);
-        const double lambda = c * dt / g.effective_mass_kg;
-        double total = n.elastic_n + n.damping_n / (1.0 + lambda);
-        if constexpr ((F & kClipTension) != 0u) total = std::max(total, 0.0);
-        r.normal = n.elastic_n * g.normal;
-        r.normal_abs = friction_load(laws.friction_load, total, n.elastic_n, vdw_mag);
-        r.dashpot_coefficient = c;
+        // kick (dashpot_implicit.hpp); |F_n| of Eqs. 6–7 from implicit_dashpot_total.
+        total = implicit_dashpot_total(t, dt, g.effective_mass_kg);
+        if constexpr ((F & kClipTension) != 0u) total = clip_tension(total);
+        r.normal = t.elastic * g.normal;
+        r.dashpot_coefficient = t.dashpot;
       } else {
-        r.normal = n.total_n * g.normal;
-        r.normal_abs = friction_load(laws.friction_load, n.total_n, n.elastic_n, vdw_mag);
+        total = t.elastic + t.damping;
+        if constexpr ((F & kClipTension) != 0u) total = clip_tension(total);
+        r.normal = total * g.normal;
       }
-      if constexpr ((F & kTangential) != 0u) r.tangential = laws.tangential.force(g, r.normal_abs, dt, xi);
+      r.normal_abs = friction_load(laws.friction_load, total, t.elastic, vdw_mag);
+      if constexpr ((F & kTangential) != 0u) r.tangential = laws.tangential.force(g, r.normal_abs, t.stiffness, dt, xi);
     }
   } else {
     xi.setZero();  // separated: the history is erased
   }
   if constexpr ((F & kVanDerWaals) != 0u) r.vdw = -vdw_mag * g.normal;
   return r;
-}
-
-template <unsigned F>
-HertzDashpot kernel_hertz(const Laws& laws) {
-  // A local copy with the clip switch a constant: the compiler folds the branch away.
-  return HertzDashpot{laws.hertz.contact_modulus_pa, laws.hertz.damping_s, (F & kClipTension) != 0u};
 }
 
 // The last pass of the sum kernel, over all particles at once: F = (pair and floor sum) + m g,
@@ -113,7 +106,7 @@ HertzDashpot kernel_hertz(const Laws& laws) {
     torque[3 * a] = minus_r * s.n_cross_fs.x();
     torque[3 * a + 1] = minus_r * s.n_cross_fs.y();
     torque[3 * a + 2] = minus_r * s.n_cross_fs.z();
-    rolling_torque[a] = mu_r * R[a] * s.rolling;
+    rolling_torque[a] = rolling_torque_magnitude(mu_r, R[a], s.rolling);  // Eq. 7 on Σ|F_n|
   }
 }
 
@@ -130,7 +123,6 @@ template <unsigned F>
   // A local copy: the stores through p and floor_history cannot alias it, so the compiler may
   // hoist the laws' per-run constants out of the particle loop.
   const Laws laws = laws_in;
-  const HertzDashpot hertz = kernel_hertz<F>(laws);
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   if (threads != 1) {
     results.sums.resize(p.size());
@@ -188,7 +180,7 @@ template <unsigned F>
         ++contacts;
         max_ov = std::max(max_ov, g.overlap_m / R[a]);
       }
-      const PairForces pf = evaluate<F, true>(laws, hertz, g, fhist[a], dt);
+      const PairForces pf = evaluate<F, true>(laws, g, fhist[a], dt);
       sums[a].force += pf.normal + pf.tangential + pf.vdw;
       sums[a].n_cross_fs += g.normal.cross(pf.tangential);
       if constexpr ((F & kRolling) != 0u) sums[a].rolling += pf.normal_abs;
@@ -223,7 +215,7 @@ constexpr std::array<SumKernel, sizeof...(I)> sum_table(std::index_sequence<I...
   return {&sum_kernel_impl<I>...};
 }
 
-using EvalFn = PairForces (*)(const Laws&, const HertzDashpot&, const ContactGeometry&, Vec3&, double);
+using EvalFn = PairForces (*)(const Laws&, const ContactGeometry&, Vec3&, double);
 template <bool Floor, std::size_t... I>
 constexpr std::array<EvalFn, sizeof...(I)> eval_table(std::index_sequence<I...>) {
   return {&evaluate<I, Floor>...};
@@ -240,8 +232,7 @@ PairForces pair_forces(unsigned flags, bool floor, const Laws& laws, const Conta
                        Vec3& history, double dt) {
   static constexpr auto pairs = eval_table<false>(std::make_index_sequence<kAllLaws>{});
   static constexpr auto floors = eval_table<true>(std::make_index_sequence<kAllLaws>{});
-  const HertzDashpot hertz{laws.hertz.contact_modulus_pa, laws.hertz.damping_s, (flags & kClipTension) != 0u};
-  return (floor ? floors : pairs).at(flags)(laws, hertz, g, history, dt);
+  return (floor ? floors : pairs).at(flags)(laws, g, history, dt);
 }
 
 ContactGeometry pair_geometry(const Particles& p, const Vec3* v, const Vec3* w, std::int32_t a,

@@ -18,6 +18,7 @@
 #include "forces/contact_geometry.hpp"
 #include "forces/friction_load.hpp"
 #include "forces/hertz_normal.hpp"
+#include "forces/linear_normal.hpp"
 #include "forces/rolling_friction.hpp"
 #include "forces/tangential_partial_slip.hpp"
 #include "forces/van_der_waals.hpp"
@@ -42,11 +43,21 @@ unsigned law_flags(const ForceSwitches& on, bool clip_tension, bool present = tr
 
 // The coefficients of every law (the flags decide which are used).
 struct Laws {
-  HertzDashpot hertz;
+  NormalLaw normal_law = NormalLaw::hertz;  // forces.normal_law
+  HertzDashpot hertz;                       // Eq. 5 (hertz)
+  LinearSpringDashpot linear;               // linear
   PartialSlipTangential tangential;
   RollingFriction rolling;
   VanDerWaals vdw;
   FrictionLoad friction_load = FrictionLoad::eq5;  // the |F_n| of Eqs. 6–7
+
+  // The normal law's terms for a contact (g.overlap_m > 0).
+  NormalTerms<double> normal_terms(const ContactGeometry& g) const {
+    return normal_law == NormalLaw::linear
+               ? linear.terms(g.overlap_m, g.normal_velocity)
+               : hertz_dashpot_terms(hertz.contact_modulus_pa, hertz.damping_s, g.effective_radius_m, g.overlap_m,
+                                     g.normal_velocity);
+  }
 };
 Laws make_laws(const Scene& scene);
 

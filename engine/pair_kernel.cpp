@@ -13,8 +13,10 @@
 // The gather and the close pairs' range test go four pairs at a time where the processor has
 // AVX2 (one load per quarter of a PairState, the lanes transposed).
 //
-// Same bits: each lane performs the IEEE operations of the scalar laws (forces/*.hpp as
-// composed by evaluate() in interactions.cpp) in the same order, and -ffp-contract=off keeps
+// Same bits: each lane calls the laws' one body (forces/*.hpp: hertz_dashpot_terms or
+// linear_spring_dashpot_terms,
+// implicit_dashpot_total, tangential_step, friction_load, VanDerWaals::pair_over), which the
+// scalar path (evaluate() in interactions.cpp) calls too, and -ffp-contract=off keeps
 // multiply-adds unfused, so the results do not depend on the vector width (target_clones) and
 // equal those of pair_forces(), the scalar form the tests and diagnostics use.
 #include <algorithm>
@@ -59,14 +61,13 @@ struct PairBlock {
 struct LawConstants {
   double contact_modulus_pa;  // E
   double damping_s;           // γ_n
-  double sliding_friction;    // μ
-  double slip_factor;         // ξ_s,max / ξ_n = μ (2 − σ) / (2 (1 − σ))
+  bool linear_normal;         // forces.normal_law: linear (linear_normal.hpp) instead of Eq. 5
+  double linear_stiffness_n_m, linear_damping_n_s_m;  // its k_n, c_n
+  TangentialConstants tangential;
   double dt_s;                // the ξ_s increment's dt (and the implicit dashpot's)
   VanDerWaals vdw;
   double cutoff_gap_m;        // van der Waals cut-off, 0 without van der Waals
   FrictionLoad friction_load; // the |F_n| of Eqs. 6–7 (forces/friction_load.hpp)
-  bool linear_spring;         // forces.tangential_law: linear_spring (PartialSlipTangential)
-  double tangential_stiffness_factor;  // k_t / (E √(R̄ξ_n)), linear_spring only
 };
 
 // The contacts and the largest overlap fraction of a block, over its first `valid` lanes.
@@ -118,79 +119,43 @@ template <unsigned F>
     double v = 0.0;
     if constexpr (kVdw) v = c.vdw.pair_over(ra, rb, dist - rsum, touch ? 1.0 : dist);
 
-    // Eq. 5 (HertzDashpot::force), the implicit dashpot's |F_n| estimate (evaluate()).
+    // The normal law (Eq. 5, hertz_normal.hpp, or linear_normal.hpp), with the implicit
+    // dashpot's |F_n| estimate.
     double fnx = 0.0, fny = 0.0, fnz = 0.0, fn_abs = 0.0, dashpot_c = 0.0, k = 0.0;
     if constexpr (kNorm) {
       const double rbar = ra * rb / rsum;
-      k = c.contact_modulus_pa * std::sqrt(rbar * overlap);
-      const double elastic = (2.0 / 3.0) * k * overlap;
-      const double damping = -c.damping_s * k * vn;
+      const NormalTerms<double> n =
+          c.linear_normal ? linear_spring_dashpot_terms(c.linear_stiffness_n_m, c.linear_damping_n_s_m, overlap, vn)
+                          : hertz_dashpot_terms(c.contact_modulus_pa, c.damping_s, rbar, overlap, vn);
+      k = n.stiffness;
       double total;
       if constexpr (kImp) {
-        const double cd = c.damping_s * k;  // HertzDashpot::damping_coefficient
         const double mstar = blk.ma[t] * blk.mb[t] / (blk.ma[t] + blk.mb[t]);
-        const double lambda = cd * c.dt_s / mstar;
-        total = elastic + damping / (1.0 + lambda);
-        if constexpr (kClip) total = total < 0.0 ? 0.0 : total;
-        fnx = elastic * nx;
-        fny = elastic * ny;
-        fnz = elastic * nz;
-        dashpot_c = cd;
+        total = implicit_dashpot_total(n, c.dt_s, mstar);
+        if constexpr (kClip) total = clip_tension(total);
+        fnx = n.elastic * nx;
+        fny = n.elastic * ny;
+        fnz = n.elastic * nz;
+        dashpot_c = n.dashpot;
       } else {
-        total = elastic + damping;
-        if constexpr (kClip) total = total < 0.0 ? 0.0 : total;
+        total = n.elastic + n.damping;
+        if constexpr (kClip) total = clip_tension(total);
         fnx = total * nx;
         fny = total * ny;
         fnz = total * nz;
       }
-      fn_abs = friction_load(c.friction_load, total, elastic, v);  // (touching lanes read it)
+      fn_abs = friction_load(c.friction_load, total, n.elastic, v);  // (touching lanes read it)
     }
 
-    // Eq. 6 (PartialSlipTangential::force).
+    // Eq. 6 (tangential_partial_slip.hpp).
     double hx = blk.hx[t], hy = blk.hy[t], hz = blk.hz[t];
     double fsx = 0.0, fsy = 0.0, fsz = 0.0;
     if constexpr (kTan) {
-      const double before2 = (hx * hx + hy * hy) + hz * hz;
-      const double along = (hx * nx + hy * ny) + hz * nz;
-      const double px = hx - along * nx, py = hy - along * ny, pz = hz - along * nz;
-      const double after2 = (px * px + py * py) + pz * pz;
-      const double rescale = std::sqrt(before2 / after2);
-      const bool rotate = before2 > 0.0, keep_length = after2 > 0.0;
-      hx = rotate ? (keep_length ? px * rescale : px) : hx;
-      hy = rotate ? (keep_length ? py * rescale : py) : hy;
-      hz = rotate ? (keep_length ? pz * rescale : pz) : hz;
-      hx += tvx * c.dt_s;
-      hy += tvy * c.dt_s;
-      hz += tvz * c.dt_s;
-      const double s2 = (hx * hx + hy * hy) + hz * hz;
-      const double s = std::sqrt(s2);
-      const double s_max = c.slip_factor * overlap;
-      const double limit = c.sliding_friction * fn_abs;
-      const double inv_s = 1.0 / s;
-      const double dx = hx * inv_s, dy = hy * inv_s, dz = hz * inv_s;
-      const bool moving = s2 != 0.0;
-      const bool sliding = moving && s >= s_max;
-      const double u = 1.0 - s / s_max;
-      const double stick = -limit * (1.0 - u * std::sqrt(u));
-      const double slide = -limit;
-      if (!c.linear_spring) {
-        fsx = moving ? (sliding ? slide * dx : stick * dx) : 0.0;
-        fsy = moving ? (sliding ? slide * dy : stick * dy) : 0.0;
-        fsz = moving ? (sliding ? slide * dz : stick * dz) : 0.0;
-        hx = sliding ? dx * s_max : hx;  // held at its saturation length
-        hy = sliding ? dy * s_max : hy;
-        hz = sliding ? dz * s_max : hz;
-      } else {  // PartialSlipTangential::linear_spring
-        const double kt = c.tangential_stiffness_factor * k;
-        const bool slides = moving && kt * s >= limit;
-        const double held = limit / kt;
-        fsx = moving ? (slides ? slide * dx : -kt * hx) : 0.0;
-        fsy = moving ? (slides ? slide * dy : -kt * hy) : 0.0;
-        fsz = moving ? (slides ? slide * dz : -kt * hz) : 0.0;
-        hx = slides ? dx * held : hx;
-        hy = slides ? dy * held : hy;
-        hz = slides ? dz * held : hz;
-      }
+      const TangentialForce<double> fs =
+          tangential_step(c.tangential, nx, ny, nz, tvx, tvy, tvz, overlap, k, fn_abs, c.dt_s, hx, hy, hz);
+      fsx = fs.x;
+      fsy = fs.y;
+      fsz = fs.z;
     }
 
     // Sum as evaluate() composes it: normal + tangential (+ van der Waals).
@@ -630,14 +595,14 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
   const PartialSlipTangential& tan = laws.tangential;
   const LawConstants c{laws.hertz.contact_modulus_pa,
                        laws.hertz.damping_s,
-                       tan.sliding_friction,
-                       tan.sliding_friction * (2.0 - tan.poisson_ratio) / (2.0 * (1.0 - tan.poisson_ratio)),
+                       laws.normal_law == NormalLaw::linear,
+                       laws.linear.stiffness_n_m,
+                       laws.linear.damping_n_s_m,
+                       tan.constants(),
                        in.dt_history,
                        laws.vdw,
                        (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0,
-                       laws.friction_load,
-                       tan.linear_spring,
-                       tan.stiffness_factor()};
+                       laws.friction_load};
   const std::int64_t n = static_cast<std::int64_t>(in.particles->size());
   // With the range test first, only the close pairs (ClosePairs), in blocks of kBlock of them.
   ClosePairs& close = results.close;

@@ -41,6 +41,9 @@ TimeStepLimits resolve_scene(Scene& s) {
   if (s.scheme == "implicit_dashpot" && s.dashpot_solver == "conjugate_gradient" && s.dashpot_clip)
     throw SceneError("scene: integrator.dashpot_solver: conjugate_gradient cannot keep F_n >= 0 "
                      "(forces.dashpot_tension: clip); use gauss_seidel with clip");
+  if (s.scheme == "implicit_dashpot" && s.normal_law == NormalLaw::linear)
+    throw SceneError("scene: forces.normal_law: linear works with integrator.scheme: explicit only "
+                     "(the implicit dashpot's bounds and floor coefficient are derived for Eq. 5)");
   const double reach = neighbour_reach_m(s), L = s.width_diameters * d;
   if (L <= 2.0 * reach)
     throw SceneError("scene: box.width_diameters: the box (" + format_double(s.width_diameters) +

@@ -221,6 +221,10 @@ const std::vector<Field>& fields() {
     f.push_back(enum_choice<TangentialLaw>("forces.tangential_law", PACKSIM_REF(tangential_law),
                                            {{"partial_slip", TangentialLaw::partial_slip},
                                             {"linear_spring", TangentialLaw::linear_spring}}));
+    f.push_back(enum_choice<NormalLaw>("forces.normal_law", PACKSIM_REF(normal_law),
+                                       {{"hertz", NormalLaw::hertz}, {"linear", NormalLaw::linear}}));
+    f.push_back(real("forces.linear_normal.stiffness_n_m", PACKSIM_REF(linear_normal_stiffness_n_m), positive(1e15)));
+    f.push_back(real("forces.linear_normal.damping_n_s_m", PACKSIM_REF(linear_normal_damping_n_s_m), at_least(0.0, 1e6)));
     f.push_back(enum_choice<FrictionLoad>("forces.friction_load", PACKSIM_REF(friction_load),
                                           {{"eq5", FrictionLoad::eq5},
                                            {"elastic", FrictionLoad::elastic},

@@ -34,6 +34,9 @@ struct ForceSwitches {
 // forces.tangential_law: Eq. 6 (partial slip) or a linear spring capped at μ|F_n|.
 enum class TangentialLaw { partial_slip, linear_spring };
 
+// forces.normal_law: Eq. 5 (Hertz + dashpot) or a linear spring-dashpot (linear_normal.hpp).
+enum class NormalLaw { hertz, linear };
+
 struct Scene {
   Material material;                   // material.* (Table I)
   double diameter_m = 1.0e-3;          // particles.diameter_m, d
@@ -50,6 +53,9 @@ struct Scene {
   bool dashpot_clip = false;           // forces.dashpot_tension: allow (false) | clip (true)
   FrictionLoad friction_load = FrictionLoad::eq5;  // forces.friction_load: the |F_n| of Eqs. 6–7
   TangentialLaw tangential_law = TangentialLaw::partial_slip;  // forces.tangential_law
+  NormalLaw normal_law = NormalLaw::hertz;                     // forces.normal_law
+  double linear_normal_stiffness_n_m = 1.0e3;   // forces.linear_normal.stiffness_n_m, k_n (linear only)
+  double linear_normal_damping_n_s_m = 0.0;     // forces.linear_normal.damping_n_s_m, c_n (linear only)
   std::optional<double> vdw_cutoff_gap_m;     // van_der_waals.cutoff_gap_m (auto: empty)
   double vdw_cutoff_force_tolerance = 1.0e-3; // van_der_waals.cutoff_force_tolerance
   std::int64_t vdw_far_interval_steps = 1;    // van_der_waals.far_update_interval_steps: far

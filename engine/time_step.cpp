@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "forces/hertz_normal.hpp"
+#include "forces/linear_normal.hpp"
+#include "forces/tangential_partial_slip.hpp"
 #include "forces/van_der_waals.hpp"
 #include "initial_state.hpp"
 
@@ -35,14 +37,18 @@ TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floo
   double v2 = vg2 + 2.0 * well_j / mstar;
   if (v2 <= 0.0) v2 = s.gravity_m_s2 * s.diameter_m;  // no driving force: a nominal √(g d)
   l.impact_speed_m_s = std::sqrt(v2);
-  // Hertz impact: ½ m* v² = ∫ (2/3) E √R̄ ξ^{3/2} dξ = (4/15) E √R̄ ξ^{5/2}.
-  l.impact_overlap_m = std::pow(15.0 * mstar * v2 / (8.0 * E * std::sqrt(Rbar)), 0.4);
+  const bool linear = s.normal_law == NormalLaw::linear;
+  const LinearSpringDashpot lin{s.linear_normal_stiffness_n_m, s.linear_normal_damping_n_s_m};
+  // Hertz impact: ½ m* v² = ∫ (2/3) E √R̄ ξ^{3/2} dξ = (4/15) E √R̄ ξ^{5/2}; linear: ½ k_n ξ².
+  l.impact_overlap_m = linear ? std::sqrt(mstar * v2 / lin.stiffness_n_m)
+                              : std::pow(15.0 * mstar * v2 / (8.0 * E * std::sqrt(Rbar)), 0.4);
   const double fv0 = vdw_on ? fv(mat.min_separation_m) : 0.0;
-  l.vdw_overlap_m = fv0 > 0.0 ? hertz.overlap_under_load(fv0, Rbar) : 0.0;
+  l.vdw_overlap_m = fv0 > 0.0 ? (linear ? lin.overlap_under_load(fv0) : hertz.overlap_under_load(fv0, Rbar)) : 0.0;
   l.design_overlap_m = std::max(l.impact_overlap_m, l.vdw_overlap_m);
 
-  const double kn = hertz.stiffness(l.design_overlap_m, Rbar);
-  const double c = hertz.damping_coefficient(l.design_overlap_m, Rbar);
+  const NormalTerms<double> design = linear ? lin.terms(l.design_overlap_m, 0.0)
+                                            : hertz_dashpot_terms(E, mat.normal_damping_s, Rbar, l.design_overlap_m, 0.0);
+  const double kn = design.stiffness, c = design.dashpot;
   // Dashpot: m* dv/dt = −c v. With the predicted contact velocity v* = v + dt a the scheme
   // is stable for c dt/m* < 1 (half_step velocity v + dt/2 a: < 2; integrator.hpp). A
   // particle with n_c contacts: Gershgorin bounds the largest eigenvalue of M⁻¹C by n_c c/m*.
@@ -51,7 +57,7 @@ TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floo
   l.normal_elastic_s = on.normal ? std::sqrt(mstar / kn) : inf;
   // Tangential spring: initial stiffness 2(1−σ)/(2−σ) k_n (tangential_partial_slip.hpp),
   // acting on the contact-point mass: 1/m_t = 1/m* + R²/I_i (+ R²/I_j) = 7/(2 m*).
-  const double kt = 2.0 * (1.0 - mat.poisson_ratio) / (2.0 - mat.poisson_ratio) * kn;
+  const double kt = tangential_stiffness_factor(mat.poisson_ratio) * kn;
   l.tangential_elastic_s = (on.normal && on.tangential && mat.sliding_friction > 0.0)
                                ? std::sqrt((2.0 / 7.0) * mstar / kt) : inf;
   if (vdw_on) {

@@ -10,12 +10,19 @@
 
 namespace packsim {
 
+// |T_r| = μ_r R_i |F_n|, N m: the one formula. Linear in |F_n|, so the engine applies it
+// once to a particle's summed |F_n| over its contacts (finish_sums in interactions.cpp).
+template <class T>
+[[gnu::always_inline]] inline T rolling_torque_magnitude(double rolling_friction, T radius_i_m, T normal_force_abs) {
+  return rolling_friction * radius_i_m * normal_force_abs;
+}
+
 struct RollingFriction {
   double rolling_friction = 0.0;  // μ_r, dimensionless
 
   // |T_r| for one contact, N m.
   double torque_magnitude(double radius_i_m, double normal_force_abs) const {
-    return rolling_friction * radius_i_m * normal_force_abs;
+    return rolling_torque_magnitude(rolling_friction, radius_i_m, normal_force_abs);
   }
 };
 

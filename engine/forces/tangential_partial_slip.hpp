@@ -7,7 +7,7 @@
 //
 // Choices written down (SPEC §2, §7):
 // - |F_n| is the normal contact force of Eq. 5 (Hertz + dashpot), not including van der
-//   Waals cohesion, as the paper's Eq. 6 reads. A tensile F_n (dashpot pulling) gives |F_n|.
+//   Waals cohesion, as the paper's Eq. 6 reads (forces.friction_load, friction_load.hpp). A tensile F_n (dashpot pulling) gives |F_n|.
 // - ξ_s is the time integral of the relative surface velocity at the contact point
 //   (rotations included). Each step it is first rotated into the current tangent plane
 //   (magnitude kept), then advanced by v_t dt.
@@ -22,6 +22,86 @@
 
 namespace packsim {
 
+// What one step of the law needs besides the contact: per-run constants, by value.
+struct TangentialConstants {
+  double sliding_friction;  // μ
+  double slip_factor;       // ξ_s,max / ξ_n = μ (2 − σ) / (2 (1 − σ))
+  bool linear_spring;       // forces.tangential_law: linear_spring
+  double stiffness_factor;  // k_t / (E √(R̄ξ_n)) = 2(1−σ)/(2−σ), linear_spring only
+};
+
+// k_t / (E √(R̄ξ_n)) = 2(1−σ)/(2−σ): Mindlin's no-slip stiffness over the normal one (also
+// the time-step limit's tangential spring, time_step.cpp).
+inline double tangential_stiffness_factor(double poisson_ratio) {
+  return 2.0 * (1.0 - poisson_ratio) / (2.0 - poisson_ratio);
+}
+
+// One step of Eq. 6 (or the linear spring) on components: the one body, for
+// PartialSlipTangential::force and the pair kernel's vector lanes. Branch-free: each case is
+// computed and the right one selected, so that the kernel's loop vectorises; the cases a
+// contact does not take may compute NaN (0/0 of a fresh spring, √ of a negative u while
+// sliding), never read (no traps: -fno-trapping-math). n: the unit normal; v: the tangential
+// velocity at the contact point, m/s; overlap ξ_n, m; stiffness E √(R̄ξ_n), N/m;
+// normal_force_abs |F_n|, N. The history h (m) is advanced in place; returns F_s on i, N.
+template <class T>
+struct TangentialForce {
+  T x, y, z;
+};
+template <class T>
+[[gnu::always_inline]] inline TangentialForce<T> tangential_step(const TangentialConstants& c, T nx, T ny, T nz,
+                                                                 T vx, T vy, T vz, T overlap_m, T stiffness,
+                                                                 T normal_force_abs, double dt_s, T& hx, T& hy,
+                                                                 T& hz) {
+  // Keep the spring in the tangent plane as the contact rotates, magnitude preserved
+  // (squared norms: one square root and one division; a fresh spring, ξ_s = 0, is kept).
+  const T before2 = (hx * hx + hy * hy) + hz * hz;
+  const T along = (hx * nx + hy * ny) + hz * nz;
+  const T px = hx - along * nx, py = hy - along * ny, pz = hz - along * nz;
+  const T after2 = (px * px + py * py) + pz * pz;
+  const T rescale = std::sqrt(before2 / after2);
+  const bool rotate = before2 > 0.0, keep_length = after2 > 0.0;
+  hx = rotate ? (keep_length ? px * rescale : px) : hx;
+  hy = rotate ? (keep_length ? py * rescale : py) : hy;
+  hz = rotate ? (keep_length ? pz * rescale : pz) : hz;
+  hx += vx * dt_s;
+  hy += vy * dt_s;
+  hz += vz * dt_s;
+
+  const T s2 = (hx * hx + hy * hy) + hz * hz;
+  const T s = std::sqrt(s2);
+  const T s_max = c.slip_factor * overlap_m;
+  const T limit = c.sliding_friction * normal_force_abs;
+  const T inv_s = 1.0 / s;
+  const T dx = hx * inv_s, dy = hy * inv_s, dz = hz * inv_s;
+  const bool moving = s2 != 0.0;
+  const T slide = -limit;
+  TangentialForce<T> f;
+  if (!c.linear_spring) {
+    // Beyond ξ_s,max: gross sliding, the spring detached and held at its saturation length
+    // (zero when ξ_n → 0), the force Coulomb's along the accumulated slip.
+    const bool sliding = moving && s >= s_max;
+    const T u = 1.0 - s / s_max;
+    const T stick = -limit * (1.0 - u * std::sqrt(u));
+    f.x = moving ? (sliding ? slide * dx : stick * dx) : T{};
+    f.y = moving ? (sliding ? slide * dy : stick * dy) : T{};
+    f.z = moving ? (sliding ? slide * dz : stick * dz) : T{};
+    hx = sliding ? dx * s_max : hx;
+    hy = sliding ? dy * s_max : hy;
+    hz = sliding ? dz * s_max : hz;
+  } else {
+    const T kt = c.stiffness_factor * stiffness;
+    const bool slides = moving && kt * s >= limit;
+    const T held = limit / kt;
+    f.x = moving ? (slides ? slide * dx : -kt * hx) : T{};
+    f.y = moving ? (slides ? slide * dy : -kt * hy) : T{};
+    f.z = moving ? (slides ? slide * dz : -kt * hz) : T{};
+    hx = slides ? dx * held : hx;
+    hy = slides ? dy * held : hy;
+    hz = slides ? dz * held : hz;
+  }
+  return f;
+}
+
 struct PartialSlipTangential {
   double sliding_friction = 0.0;  // μ
   double poisson_ratio = 0.0;     // σ
@@ -33,50 +113,27 @@ struct PartialSlipTangential {
   bool linear_spring = false;
   double contact_modulus_pa = 0.0;  // E (linear_spring only)
 
-  // k_t / (E √(R̄ξ_n)) = 2(1−σ)/(2−σ).
-  double stiffness_factor() const { return 2.0 * (1.0 - poisson_ratio) / (2.0 - poisson_ratio); }
+  double stiffness_factor() const { return tangential_stiffness_factor(poisson_ratio); }
+  double slip_factor() const { return sliding_friction * (2.0 - poisson_ratio) / (2.0 * (1.0 - poisson_ratio)); }
+  TangentialConstants constants() const { return {sliding_friction, slip_factor(), linear_spring, stiffness_factor()}; }
 
   // ξ_s,max for an overlap ξ_n, m.
-  double slip_displacement(double overlap_m) const {
-    return sliding_friction * (2.0 - poisson_ratio) / (2.0 * (1.0 - poisson_ratio)) * overlap_m;
-  }
+  double slip_displacement(double overlap_m) const { return slip_factor() * overlap_m; }
 
   // Advances the history `xi_s` (m) over dt (s) and returns the force on i (N).
-  // `normal_force_abs` is |F_n| of Eq. 5 at this step.
+  // `normal_force_abs` is |F_n| at this step; the normal stiffness (linear_spring's scale) is
+  // Eq. 5's, E √(R̄ξ_n).
   Vec3 force(const ContactGeometry& g, double normal_force_abs, double dt_s, Vec3& xi_s) const {
-    // Keep the spring in the tangent plane as the contact rotates, magnitude preserved.
-    // (Squared norms: one square root and one division for the rescaling; a fresh
-    // contact, ξ_s = 0, skips it.)
-    const double before2 = xi_s.squaredNorm();
-    if (before2 > 0.0) {
-      xi_s -= xi_s.dot(g.normal) * g.normal;
-      const double after2 = xi_s.squaredNorm();
-      if (after2 > 0.0) xi_s *= std::sqrt(before2 / after2);
-    }
-    xi_s += g.tangential_velocity * dt_s;
-
-    const double s2 = xi_s.squaredNorm();
-    if (s2 == 0.0) return Vec3::Zero();
-    const double s = std::sqrt(s2);
-    const double s_max = slip_displacement(g.overlap_m);
-    const double limit = sliding_friction * normal_force_abs;
-    const Vec3 direction = xi_s * (1.0 / s);
-    if (linear_spring) {
-      const double kt = stiffness_factor() * (contact_modulus_pa * std::sqrt(g.effective_radius_m * g.overlap_m));
-      if (kt * s >= limit) {
-        xi_s = direction * (limit / kt);
-        return -limit * direction;
-      }
-      return -kt * xi_s;
-    }
-    if (s >= s_max) {
-      // Gross sliding: the spring is detached and held at its saturation length
-      // (zero when ξ_n → 0), the force is Coulomb's along the accumulated slip.
-      xi_s = direction * s_max;
-      return -limit * direction;
-    }
-    const double u = 1.0 - s / s_max;
-    return -limit * (1.0 - u * std::sqrt(u)) * direction;
+    return force(g, normal_force_abs, contact_modulus_pa * std::sqrt(g.effective_radius_m * g.overlap_m), dt_s, xi_s);
+  }
+  // The same with the normal law's stiffness given (NormalTerms::stiffness), N/m.
+  Vec3 force(const ContactGeometry& g, double normal_force_abs, double stiffness, double dt_s, Vec3& xi_s) const {
+    const Vec3& n = g.normal;
+    const Vec3& v = g.tangential_velocity;
+    const TangentialForce<double> f = tangential_step(constants(), n.x(), n.y(), n.z(), v.x(), v.y(), v.z(),
+                                                      g.overlap_m, stiffness, normal_force_abs, dt_s,
+                                                      xi_s.x(), xi_s.y(), xi_s.z());
+    return {f.x, f.y, f.z};
   }
 };
 

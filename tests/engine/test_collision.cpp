@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "test_support.hpp"
 
@@ -82,6 +83,43 @@ TEST(Collision, DampedRestitutionMatchesDirectIntegration) {
     // dt = 2e-8 s against contacts of 3e-5 … 1.3e-4 s (> 1500 steps): the predicted-velocity
     // dashpot is first-order accurate, error ≈ c dt/m* ≈ 1e-4 … 1e-3 of the damping; 0.5 %.
     EXPECT_NEAR(c.v_rel_after / v / e_ref, 1.0, 5e-3) << "v = " << v << " e_ref = " << e_ref;
+  }
+}
+
+// forces.normal_law: linear through the engine: a damped oscillator, ω₀ = √(k_n/m*),
+// ζ = c_n/(2√(m* k_n)), contact time π/(ω₀√(1 − ζ²)) at any impact speed, restitution
+// exp(−πζ/√(1 − ζ²)) (engine/forces/linear_normal.hpp).
+TEST(Collision, LinearSpringDashpotContactTimeAndRestitutionMatchTheClosedForm) {
+  const double d = 1e-3, k = 1e3, zeta = 0.2;
+  for (const double v : {0.01, 0.1}) {
+    Scene probe = testing::resolved_scene(testing::isolated_yaml(d));
+    const double mstar = 0.5 * testing::sphere_mass(probe), c = 2.0 * zeta * std::sqrt(mstar * k);
+    Scene s = testing::resolved_scene(testing::isolated_yaml(d),
+                                      {{"forces.particle.normal", "true"}, {"forces.normal_law", "linear"},
+                                       {"forces.linear_normal.stiffness_n_m", std::to_string(k)},
+                                       {"forces.linear_normal.damping_n_s_m", format_double(c)},
+                                       {"time_step.value_s", "1e-8"}});
+    ASSERT_EQ(s.normal_law, NormalLaw::linear);
+    const double w0 = std::sqrt(k / mstar), wd = w0 * std::sqrt(1.0 - zeta * zeta), tc = M_PI / wd;
+    const double e = std::exp(-M_PI * zeta / std::sqrt(1.0 - zeta * zeta));
+    const Collision col = collide(s, v);
+    // dt = 1e-8 s against t_c = 8.4e-5 s (8400 steps): interpolated ends O((dt/t_c)²), the
+    // predicted-velocity dashpot first order in c dt/m* = 1.6e-4.
+    EXPECT_NEAR(col.duration_s / tc, 1.0, 1e-4) << "v = " << v;
+    EXPECT_NEAR(col.v_rel_after / v / e, 1.0, 1e-3) << "v = " << v;
+    // The peak of (v/ω_d) e^{−ζω₀t} sin(ω_d t), at tan(ω_d t) = ω_d/(ζω₀).
+    const double tp = std::atan(wd / (zeta * w0)) / wd;
+    EXPECT_NEAR(col.max_overlap_m / (v / wd * std::exp(-zeta * w0 * tp) * std::sin(wd * tp)), 1.0, 1e-4);
+  }
+}
+
+TEST(Collision, LinearNormalLawRefusesTheImplicitDashpot) {
+  try {
+    testing::resolved_scene(testing::isolated_yaml(1e-3), {{"forces.normal_law", "linear"},
+                                                           {"integrator.scheme", "implicit_dashpot"}});
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("forces.normal_law: linear"), std::string::npos) << e.what();
   }
 }
 

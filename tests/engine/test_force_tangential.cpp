@@ -256,7 +256,9 @@ TEST(ForceTangential, LinearSpringLoadsLinearlyThenSlidesAtCoulomb) {
     const double expect = k <= kSteps ? double(kt * s) : limit;
     ASSERT_NEAR(f.norm(), expect, 1e-12 * limit) << "step " << k;
     ASSERT_LT(f.dot(t_dir), 0.0);  // opposes the displacement
-    if (k > kSteps) ASSERT_NEAR(xi.norm(), double(s_slide), 1e-12 * double(s_slide));
+    if (k > kSteps) {
+      ASSERT_NEAR(xi.norm(), double(s_slide), 1e-12 * double(s_slide));
+    }
   }
 }
 

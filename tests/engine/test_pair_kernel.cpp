@@ -105,6 +105,20 @@ TEST(PairKernel, EqualsTheScalarLawsWithTheLinearTangentialSpring) {
   expect_scalar_laws(make_laws(s));
 }
 
+// The linear normal law (forces.normal_law: linear), with each tangential law, the same in
+// both paths.
+TEST(PairKernel, EqualsTheScalarLawsWithTheLinearNormalLaw) {
+  for (const char* tangential : {"partial_slip", "linear_spring"}) {
+    SCOPED_TRACE(tangential);
+    const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6),
+                                            {{"forces.normal_law", "linear"}, {"forces.tangential_law", tangential},
+                                             {"forces.linear_normal.stiffness_n_m", "10"},
+                                             {"forces.linear_normal.damping_n_s_m", "1e-7"}});
+    ASSERT_EQ(s.normal_law, NormalLaw::linear);
+    expect_scalar_laws(make_laws(s));
+  }
+}
+
 // Each reading of |F_n| in Eqs. 6–7 (forces.friction_load) the same in both paths.
 TEST(PairKernel, EqualsTheScalarLawsForEveryFrictionLoad) {
   for (const char* mode : {"elastic", "elastic_plus_vdw", "net"}) {

@@ -23,6 +23,7 @@ box:
 
 initial:
   porosity: 0.94               # of the random loose column, height = N (pi/6) d^3 / ((1-eps) L^2)
+  random_speed_m_s: 0.0        # each particle starts at this speed in a random direction (0: at rest)
 
 forces:                        # a force switched off is not in the hot loop at all
   gravity: true                # m g along -z, g = 9.81 m/s^2
@@ -38,6 +39,12 @@ forces:                        # a force switched off is not in the hot loop at 
     rolling: true
     van_der_waals: true
   dashpot_tension: allow       # allow (Eq. 5 as printed: the dashpot may pull) | clip (F_n >= 0)
+  tangential_law: partial_slip # partial_slip (Eq. 6) | linear_spring (k_t of Eq. 6's start, capped at mu |F_n|)
+  normal_law: hertz            # hertz (Eq. 5) | linear (k_n xi_n - c_n v_n; explicit scheme only)
+  linear_normal:               # normal_law: linear only
+    stiffness_n_m: 1000.0      # k_n
+    damping_n_s_m: 0.0         # c_n
+  friction_load: eq5           # the |F_n| of Eqs. 6-7: eq5 (as printed) | elastic | elastic_plus_vdw | net
 
 van_der_waals:
   cutoff_gap_m: auto           # gap beyond which F_v is dropped; auto = where |F_v| = tol * m g
@@ -48,13 +55,17 @@ van_der_waals:
 time_step:
   value_s: auto                # auto = safety_factor * (smallest limit), or a number of seconds
   safety_factor: 0.05
+  max_overlap_fraction: 0.3    # guard: a run stops (exit 3) if an overlap exceeds this x R
 
 integrator:
   scheme: explicit             # explicit: the paper's (velocity Verlet, synchronised velocities)
+                               # | implicit_dashpot (the dashpot as backward-Euler impulses)
+  contact_velocity: predicted  # the dashpot's velocity: predicted (v + dt a) | half_step
   dashpot_tolerance: 1.0e-6    # implicit_dashpot only: Gauss-Seidel sweeps until the largest
                                # velocity correction < this x the first sweep's (max 50 sweeps)
   dashpot_solver: gauss_seidel # implicit_dashpot only: gauss_seidel | conjugate_gradient
-  dashpot_warm_start: true
+  dashpot_warm_start: true     # conjugate_gradient only: start each solve from the last
+                               # impulses (same stopping rule; false: from zero)
 
 neighbour:
   skin_diameters: 0.1          # Verlet skin; list reach = d + vdW cut-off + skin
