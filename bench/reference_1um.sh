@@ -15,8 +15,9 @@
 #
 # Why a script and not a study: an explicit 1 µm packing takes hours (the dashpot binds the
 # step; 2.56e8 steps of 2.5e-11 s), so a run is stopped and resumed, and a checkpoint is
-# refused by any other build of packsim (checkpoint.hpp: the executable's bytes are part of
-# its identity). The workflow rebuilds build/ at every commit, so these runs use a pinned copy
+# refused by any other build of packsim (checkpoint.hpp: another commit of the engine's
+# sources, or other build options). The workflow rebuilds build/ at every commit, so these
+# runs use a pinned copy
 # of the engine, $PACKSIM (default OUTDIR/bin/packsim, copied from build/engine/packsim on the
 # first call), and `--resume`: kill one with a single SIGTERM (exit 4, checkpoint written; or
 # lose at most run.checkpoint_interval_wall_s), call again with the same arguments, and it

@@ -478,25 +478,34 @@ struct CheckpointAccess {
 
 std::string checkpoint_path_for(const std::string& output_path) { return output_path + ".ckpt"; }
 
+std::string build_identity(const std::string& version, const std::string& revision, const std::string& compiler,
+                           const std::string& build_type, const std::string& cxx_flags,
+                           const std::string& executable) {
+  std::string s = "packsim " + version + " " + revision + "; " + compiler + "; " + build_type + "; " + cxx_flags;
+  const bool a_commit = !revision.empty() && revision != "unknown" &&
+                        (revision.size() < 6 || revision.compare(revision.size() - 6, 6, "-dirty") != 0);
+  if (a_commit) return s;
+  // Uncommitted sources: the revision does not say what was compiled; the executable's own
+  // bytes do (a rebuild with any change is another build).
+  std::ifstream exe(executable, std::ios::binary);
+  std::uint64_t h = 14695981039346656037ull;
+  std::vector<char> buf(1 << 16);
+  bool any = false;
+  while (exe) {
+    exe.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const std::streamsize got = exe.gcount();
+    if (got <= 0) break;
+    h = fnv1a(buf.data(), static_cast<std::size_t>(got), h);
+    any = true;
+  }
+  if (any) s += "; executable fnv1a " + hash_hex(h);
+  return s;
+}
+
 std::string build_identity() {
-  static const std::string id = [] {
-    std::string s = std::string("packsim ") + build_info::version + " " + build_info::git_revision + "; " +
-                    build_info::compiler + "; " + build_info::build_type + "; " + build_info::cxx_flags;
-    // The executable's own bytes: a rebuild with any change is another build.
-    std::ifstream exe("/proc/self/exe", std::ios::binary);
-    std::uint64_t h = 14695981039346656037ull;
-    std::vector<char> buf(1 << 16);
-    bool any = false;
-    while (exe) {
-      exe.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-      const std::streamsize got = exe.gcount();
-      if (got <= 0) break;
-      h = fnv1a(buf.data(), static_cast<std::size_t>(got), h);
-      any = true;
-    }
-    if (any) s += "; executable fnv1a " + hash_hex(h);
-    return s;
-  }();
+  static const std::string id =
+      build_identity(build_info::version, build_info::git_revision, build_info::compiler, build_info::build_type,
+                     build_info::cxx_flags, "/proc/self/exe");
   return id;
 }
 

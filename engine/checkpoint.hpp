@@ -12,8 +12,9 @@
 //               (window start positions, last window displacement, next snapshot, wall time)
 //   records     time series and snapshots so far
 //   identity    the resolved scene (run-only keys normalised: threads, progress and
-//               checkpoint intervals, allow_huge) and the build (version, revision, compiler,
-//               flags, build type and an FNV-1a hash of the executable's bytes)
+//               checkpoint intervals, allow_huge) and the build (version, source revision,
+//               compiler, flags, build type; and, only where the sources are not a commit
+//               (revision "-dirty" or unknown), an FNV-1a hash of the executable's bytes)
 // There is no random state to save: the generator is used only for the initial column.
 //
 // Atomic: sealed (file_integrity.hpp), written to PATH.tmp-<pid>, fsync'ed, renamed over PATH,
@@ -35,8 +36,15 @@ namespace packsim {
 // "OUT.h5" → "OUT.h5.ckpt".
 std::string checkpoint_path_for(const std::string& output_path);
 
-// Identity of this build (see above); a checkpoint from another build is refused.
+// Identity of this build (see above); a checkpoint from another build is refused. Two builds
+// of one commit with the same compiler, type and flags are the same build: a checkpoint
+// moves between build folders and machines with the same toolchain.
 std::string build_identity();
+// The same from given parts (tests): `executable` is hashed only if `revision` does not name
+// a commit of the compiled sources.
+std::string build_identity(const std::string& version, const std::string& revision, const std::string& compiler,
+                           const std::string& build_type, const std::string& cxx_flags,
+                           const std::string& executable);
 
 // The resolved scene as YAML with the keys that cannot change the bits normalised.
 std::string scene_identity(const Scene& resolved_scene);

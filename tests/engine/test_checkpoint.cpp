@@ -250,6 +250,24 @@ TEST(Checkpoint, AnotherBuildIsRefused) {
   EXPECT_NE(m.find(path + ": written by another build of packsim"), std::string::npos) << m;
 }
 
+// A commit's sources, compiler, type and flags name the build: another build folder or a copy
+// of the executable resumes the checkpoint. Uncommitted sources add the executable's hash.
+TEST(Checkpoint, BuildIdentityIsTheCommitAndOptionsUnlessTheSourcesAreDirty) {
+  const std::string exe = ::testing::TempDir() + "fake-packsim";
+  { std::ofstream(exe) << "one build"; }
+  const auto id = [&exe](const std::string& revision) {
+    return build_identity("0.1", revision, "gcc 12", "Release", "-O3", exe);
+  };
+  EXPECT_EQ(id("abc1234"), "packsim 0.1 abc1234; gcc 12; Release; -O3");
+  const std::string dirty = id("abc1234-dirty");
+  EXPECT_NE(dirty.find("; executable fnv1a "), std::string::npos) << dirty;
+  EXPECT_NE(id("unknown").find("; executable fnv1a "), std::string::npos);
+  { std::ofstream(exe) << "another build"; }
+  EXPECT_NE(id("abc1234-dirty"), dirty) << "dirty sources: another executable is another build";
+  EXPECT_EQ(id("abc1234"), "packsim 0.1 abc1234; gcc 12; Release; -O3") << "a commit: the bytes do not matter";
+  EXPECT_NE(id("abc1234"), build_identity("0.1", "abc1234", "gcc 12", "Release", "-O2", exe)) << "flags do";
+}
+
 TEST(Checkpoint, DamagedFilesAreRefusedNamingTheFileAndDataset) {
   const std::string path = small_checkpoint("damaged.ckpt");
   const Scene s = dense_scene(1);
