@@ -21,27 +21,19 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# Provenance baked into the binaries: version, git revision, compiler, flags.
-# The revision is the last commit that changed what is compiled into the tools, and "-dirty"
-# means uncommitted changes there: a commit or an edit elsewhere (docs and READMEs, studies,
-# the SLURM profile) leaves the build identity as it is, so it neither rebuilds the tools nor
-# makes their checkpoints "written by another build of packsim".
-set(FINEPACK_BUILD_PATHS engine analysis cmake CMakeLists.txt ":(exclude,glob)**/*.md")
-execute_process(COMMAND git log -1 --format=%h --abbrev=12 -- ${FINEPACK_BUILD_PATHS}
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FINEPACK_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no -- ${FINEPACK_BUILD_PATHS}
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FINEPACK_GIT_DIRTY
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FINEPACK_GIT_REVISION)
-  set(FINEPACK_GIT_REVISION "unknown")
-elseif(FINEPACK_GIT_DIRTY)
-  set(FINEPACK_GIT_REVISION "${FINEPACK_GIT_REVISION}-dirty")
-endif()
+# Provenance baked into the binaries: version, git revision, compiler, flags; the revision
+# read at every build (cmake/build_info.cmake), so an edit after configuring is seen.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(FINEPACK_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
-configure_file(${CMAKE_SOURCE_DIR}/cmake/build_info.hpp.in
-  ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
+set(_build_info_args -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
+  -DPROJECT_VERSION=${PROJECT_VERSION} -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID}
+  -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION} "-DFINEPACK_CXX_FLAGS=${FINEPACK_CXX_FLAGS}"
+  -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE})
+execute_process(COMMAND ${CMAKE_COMMAND} ${_build_info_args} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake)
+add_custom_target(build_info ALL
+  COMMAND ${CMAKE_COMMAND} ${_build_info_args} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_info.hpp
+  COMMENT "build_info.hpp: the sources' revision")
 
 # Parts can be built alone while another is being worked on: -DFINEPACK_PARTS=engine
 set(FINEPACK_PARTS "engine;analysis" CACHE STRING "Which parts to build")

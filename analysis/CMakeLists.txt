@@ -33,3 +33,6 @@ endif()
 
 add_executable(packstat main.cpp)
 target_link_libraries(packstat PRIVATE packstat_core)
+# generated/build_info.hpp is rewritten at build time (cmake/build_info.cmake).
+add_dependencies(packstat_core build_info)
+add_dependencies(packstat build_info)

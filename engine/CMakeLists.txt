@@ -40,3 +40,6 @@ target_link_libraries(packsim PRIVATE packsim_core)
 # PUBLIC: code in headers compiled elsewhere (bench_state.hpp, in main.cpp) follows the same
 # rules; with CXXFLAGS=-mfma the tiled bench state had differed in its last bits.
 target_compile_options(packsim_core PUBLIC -fno-math-errno -fno-trapping-math -ffp-contract=off)
+# generated/build_info.hpp is rewritten at build time (cmake/build_info.cmake).
+add_dependencies(packsim_core build_info)
+add_dependencies(packsim build_info)
