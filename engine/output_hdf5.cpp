@@ -101,10 +101,11 @@ void write_all(hid_t file, const RunRecord& r) {
   write_attr(gv, "simulated_time_s", sum.simulated_time_s, "s");
   write_attr(gv, "time_step_s", sim.time_step_s(), "s");
   write_attr(gv, "time_step_limits", limits_to_yaml(*r.limits));
-  write_attr(gv, "integrator", std::string("velocity Verlet; contact velocity ") + s.contact_velocity +
-                             (s.contact_velocity == "predicted" ? " (v* = v(t+dt/2) + dt/2 a(t))" : " (v(t+dt/2))") +
+  write_attr(gv, "integrator", std::string("velocity Verlet; contact velocity ") +
+                             (s.contact_velocity == ContactVelocity::predicted ? "predicted (v* = v(t+dt/2) + dt/2 a(t))"
+                                                                               : "half_step (v(t+dt/2))") +
                              "; rolling friction as a non-reversing brake" +
-                             (s.scheme == "implicit_dashpot"
+                             (s.scheme == IntegratorScheme::implicit_dashpot
                                   ? "; normal dashpot as implicit (backward-Euler) impulses after the kick"
                                   : "; normal dashpot explicit"));
   write_attr(gv, "stop_reason", sum.stop_reason);

@@ -38,10 +38,10 @@ TimeStepLimits resolve_scene(Scene& s) {
     s.vdw_cutoff_gap_m = s.material.hamaker_j > 0.0
         ? vdw.gap_where_pair_force_is(R, s.vdw_cutoff_force_tolerance * weight) : 0.0;
   }
-  if (s.scheme == "implicit_dashpot" && s.dashpot_solver == "conjugate_gradient" && s.dashpot_clip)
+  if (s.scheme == IntegratorScheme::implicit_dashpot && s.dashpot_solver == DashpotSolver::conjugate_gradient && s.dashpot_clip)
     throw SceneError("scene: integrator.dashpot_solver: conjugate_gradient cannot keep F_n >= 0 "
                      "(forces.dashpot_tension: clip); use gauss_seidel with clip");
-  if (s.scheme == "implicit_dashpot" && s.normal_law == NormalLaw::linear)
+  if (s.scheme == IntegratorScheme::implicit_dashpot && s.normal_law == NormalLaw::linear)
     throw SceneError("scene: forces.normal_law: linear works with integrator.scheme: explicit only "
                      "(the implicit dashpot's bounds and floor coefficient are derived for Eq. 5)");
   const double reach = neighbour_reach_m(s), L = s.width_diameters * d;

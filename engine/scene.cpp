@@ -240,10 +240,16 @@ const std::vector<Field>& fields() {
     f.push_back(real_or_auto("time_step.value_s", PACKSIM_REF(time_step_s), positive(1.0)));
     f.push_back(real("time_step.safety_factor", PACKSIM_REF(safety_factor), positive(1.0)));
     f.push_back(real("time_step.max_overlap_fraction", PACKSIM_REF(max_overlap_fraction), positive(1.0)));
-    f.push_back(choice("integrator.scheme", PACKSIM_REF(scheme), {"explicit", "implicit_dashpot"}));
-    f.push_back(choice("integrator.contact_velocity", PACKSIM_REF(contact_velocity), {"predicted", "half_step"}));
+    f.push_back(enum_choice<IntegratorScheme>("integrator.scheme", PACKSIM_REF(scheme),
+                                              {{"explicit", IntegratorScheme::explicit_dashpot},
+                                               {"implicit_dashpot", IntegratorScheme::implicit_dashpot}}));
+    f.push_back(enum_choice<ContactVelocity>("integrator.contact_velocity", PACKSIM_REF(contact_velocity),
+                                             {{"predicted", ContactVelocity::predicted},
+                                              {"half_step", ContactVelocity::half_step}}));
     f.push_back(real("integrator.dashpot_tolerance", PACKSIM_REF(dashpot_tolerance), positive(1.0)));
-    f.push_back(choice("integrator.dashpot_solver", PACKSIM_REF(dashpot_solver), {"gauss_seidel", "conjugate_gradient"}));
+    f.push_back(enum_choice<DashpotSolver>("integrator.dashpot_solver", PACKSIM_REF(dashpot_solver),
+                                           {{"gauss_seidel", DashpotSolver::gauss_seidel},
+                                            {"conjugate_gradient", DashpotSolver::conjugate_gradient}}));
     f.push_back(boolean("integrator.dashpot_warm_start", PACKSIM_REF(dashpot_warm_start)));
     f.push_back(real("neighbour.skin_diameters", PACKSIM_REF(skin_diameters), {0.0, 2.0, false, true}));
     f.push_back(real_or_auto("end.window_s", PACKSIM_REF(window_s), positive(1e6)));

@@ -37,6 +37,13 @@ enum class TangentialLaw { partial_slip, linear_spring };
 // forces.normal_law: Eq. 5 (Hertz + dashpot) or a linear spring-dashpot (linear_normal.hpp).
 enum class NormalLaw { hertz, linear };
 
+// integrator.scheme: explicit (the paper's) | implicit_dashpot (dashpot_implicit.hpp).
+enum class IntegratorScheme { explicit_dashpot, implicit_dashpot };
+// integrator.contact_velocity: the velocity the dashpot sees (integrator.hpp).
+enum class ContactVelocity { predicted, half_step };
+// integrator.dashpot_solver (implicit_dashpot only).
+enum class DashpotSolver { gauss_seidel, conjugate_gradient };
+
 struct Scene {
   Material material;                   // material.* (Table I)
   double diameter_m = 1.0e-3;          // particles.diameter_m, d
@@ -64,9 +71,9 @@ struct Scene {
   std::optional<double> time_step_s;          // time_step.value_s (auto: empty)
   double safety_factor = 0.05;                // time_step.safety_factor
   double max_overlap_fraction = 0.3;          // time_step.max_overlap_fraction (guard)
-  std::string scheme = "explicit";            // integrator.scheme: explicit | implicit_dashpot
-  std::string contact_velocity = "predicted"; // integrator.contact_velocity: predicted | half_step
-  std::string dashpot_solver = "gauss_seidel";  // integrator.dashpot_solver: gauss_seidel | conjugate_gradient
+  IntegratorScheme scheme = IntegratorScheme::explicit_dashpot;  // integrator.scheme
+  ContactVelocity contact_velocity = ContactVelocity::predicted;  // integrator.contact_velocity
+  DashpotSolver dashpot_solver = DashpotSolver::gauss_seidel;     // integrator.dashpot_solver
   double dashpot_tolerance = 1e-6;            // integrator.dashpot_tolerance: implicit dashpot
                                               // sweeps stop below this × the first correction
   bool dashpot_warm_start = true;             // integrator.dashpot_warm_start: conjugate

@@ -52,17 +52,17 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
   box_ = scene_.width_diameters * scene_.diameter_m;
   reach_ = neighbour_reach_m(scene_);
   skin_ = scene_.skin_diameters * scene_.diameter_m;
-  prediction_ = scene_.contact_velocity == "half_step" ? 0.0 : 1.0;
+  prediction_ = scene_.contact_velocity == ContactVelocity::half_step ? 0.0 : 1.0;
   threads_ = scene_.threads;
   gravity_ = scene_.gravity ? Vec3(0.0, 0.0, -scene_.gravity_m_s2) : Vec3::Zero();
   laws_ = make_laws(scene_);
-  implicit_dashpot_ = scene_.scheme == "implicit_dashpot";
+  implicit_dashpot_ = scene_.scheme == IntegratorScheme::implicit_dashpot;
   pair_flags_ = law_flags(scene_.particle, scene_.dashpot_clip, true, implicit_dashpot_);
   floor_flags_ = law_flags(scene_.floor_forces, scene_.dashpot_clip, scene_.floor, implicit_dashpot_);
   dashpot_ = ImplicitDashpot{laws_.hertz, scene_.particle.normal, scene_.floor && scene_.floor_forces.normal};
   dashpot_.tolerance = scene_.dashpot_tolerance;
   dashpot_.warm_start = scene_.dashpot_warm_start;
-  dashpot_.solver = scene_.dashpot_solver == "conjugate_gradient" ? ImplicitDashpot::Solver::kConjugateGradient
+  dashpot_.solver = scene_.dashpot_solver == DashpotSolver::conjugate_gradient ? ImplicitDashpot::Solver::kConjugateGradient
                                                                    : ImplicitDashpot::Solver::kGaussSeidel;
   pair_kernel_ = pair_kernel(pair_flags_);
   sum_kernel_ = sum_kernel(floor_flags_);

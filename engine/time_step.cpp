@@ -52,7 +52,7 @@ TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floo
   // Dashpot: m* dv/dt = −c v. With the predicted contact velocity v* = v + dt a the scheme
   // is stable for c dt/m* < 1 (half_step velocity v + dt/2 a: < 2; integrator.hpp). A
   // particle with n_c contacts: Gershgorin bounds the largest eigenvalue of M⁻¹C by n_c c/m*.
-  const double kappa = s.contact_velocity == "half_step" ? 2.0 : 1.0;
+  const double kappa = s.contact_velocity == ContactVelocity::half_step ? 2.0 : 1.0;
   l.dashpot_s = (on.normal && c > 0.0) ? kappa * mstar / (l.contacts_per_particle * c) : inf;
   l.normal_elastic_s = on.normal ? std::sqrt(mstar / kn) : inf;
   // Tangential spring: initial stiffness 2(1−σ)/(2−σ) k_n (tangential_partial_slip.hpp),
@@ -93,7 +93,7 @@ TimeStepLimits time_step_limits(const Scene& s) {
   const double by_elastic = s.safety_factor * elastic;
   // The implicit dashpot (dashpot_implicit.hpp) is stable at any step: its limit is still
   // reported, for comparison, but does not bind.
-  l.dashpot_binds = s.scheme != "implicit_dashpot";
+  l.dashpot_binds = s.scheme != IntegratorScheme::implicit_dashpot;
   if (by_elastic <= l.dashpot_s || !l.dashpot_binds) {
     l.automatic_s = by_elastic;
     l.binding = elastic == l.normal_elastic_s ? "normal_elastic"

@@ -96,7 +96,7 @@ TEST(ImplicitDashpot, OverdampedContactFollowsExactSolution) {
   }
   // The same step in the explicit scheme is unstable and must be refused, not run.
   Scene e = s;
-  e.scheme = "explicit";
+  e.scheme = IntegratorScheme::explicit_dashpot;
   Simulation ex(e, head_on(e, 0.0, 1.0 - xi0 / d));
   EXPECT_THROW(
       {
