@@ -20,8 +20,8 @@ from snakemake.utils import Paramspace, validate
 # a cluster runs. The one place a path is set; the scripts import their library plainly.
 WORKFLOW_LIBRARY = str(Path(workflow.basedir) / "workflow" / "scripts")
 sys.path.insert(0, WORKFLOW_LIBRARY)
-os.environ["PYTHONPATH"] = os.pathsep.join(
-    [WORKFLOW_LIBRARY] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != WORKFLOW_LIBRARY])
+os.environ.update(PYTHONPATH=os.pathsep.join(
+    [WORKFLOW_LIBRARY] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != WORKFLOW_LIBRARY]))
 import runtimelib  # noqa: E402  (workflow/scripts/runtimelib.py)
 import scenecheck  # noqa: E402  (workflow/scripts/scenecheck.py)
 import studylib  # noqa: E402  (workflow/scripts/studylib.py)
