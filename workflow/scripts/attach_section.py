@@ -14,6 +14,8 @@ import re
 import sys
 from pathlib import Path
 
+from mdlib import write_atomically
+
 
 def section(text, prefix):
     lines = text.splitlines(keepends=True)
@@ -44,9 +46,7 @@ def main(argv):
     text = report.read_text()
     at = text.find("\n## Figures")
     text = text.rstrip() + "\n\n" + part if at < 0 else text[:at + 1] + part + "\n" + text[at + 1:]
-    tmp = report.with_name(report.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(report)
+    write_atomically(report, text)
     print(f"attach_section.py: {report}: section '{heading[3:]}' from {other}")
     return 0
 

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from mdlib import write_atomically
+
 BEGIN, END = "<!-- headline:", "<!-- /headline -->"
 
 
@@ -73,9 +75,7 @@ def main(argv):
                   f"/usr/bin/python3 workflow/scripts/headline.py", file=sys.stderr)
             return 1
         return 0
-    tmp = readme.with_name(readme.name + ".tmp")
-    tmp.write_text(new)
-    tmp.replace(readme)
+    write_atomically(readme, new)
     print(f"headline.py: {readme}: headline table from {published}")
     return 0
 
