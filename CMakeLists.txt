@@ -29,6 +29,7 @@ set(_build_info_args -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINAR
   -DPROJECT_VERSION=${PROJECT_VERSION} -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID}
   -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION} "-DFINEPACK_CXX_FLAGS=${FINEPACK_CXX_FLAGS}"
   -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE})
+# Once now, so that the header exists for every target (tests include it too), then at every build.
 execute_process(COMMAND ${CMAKE_COMMAND} ${_build_info_args} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake)
 add_custom_target(build_info ALL
   COMMAND ${CMAKE_COMMAND} ${_build_info_args} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake

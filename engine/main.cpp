@@ -40,8 +40,8 @@ usage:
 
 run     settle the scene; write OUT.h5 (docs/interfaces.md, every number with its unit) and
         the ParaView files beside it (OUT.pvd: the snapshots and the final OUT.vtp as a time
-        series, with OUT_box.vtp), each under a temporary name first. Progress on stderr every run.progress_interval_wall_s,
-        a summary line on stdout.
+        series, with OUT_box.vtp), each under a temporary name first. Progress on stderr
+        every run.progress_interval_wall_s, a summary line on stdout.
 check   validate the scene, print it resolved (autos filled in) and the time-step limits.
 bench   run the scene for N steps (default: to its end) and print ns per particle-step;
         --from starts from the particles of a packing file (e.g. a settled bed), scaled to

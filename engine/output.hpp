@@ -25,8 +25,6 @@ void write_packing_hdf5(const std::string& path, const RunRecord& record);
 // ParaView files (VTK XML, raw appended binary). The particles: points with `id` (the index
 // in the packing file), `radius`, and in the final state `velocity`, `angular_velocity`.
 std::string particles_vtp_text(const Particles& particles);
-// The same written to PATH.tmp-<pid> and renamed. Throws std::runtime_error.
-void write_particles_vtp(const std::string& path, const Particles& particles);
 // A snapshot: `id`, `radius`, positions.
 std::string snapshot_vtp_text(const Snapshot& snapshot);
 // The periodic cell's outline, floor at z = 0: 8 points, 12 line cells.

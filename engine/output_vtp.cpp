@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "output.hpp"
-#include "pending_file.hpp"
 
 namespace packsim {
 namespace {
@@ -95,10 +95,7 @@ std::string stem_of(const std::string& h5) {
   return h5;
 }
 
-std::string file_name_of(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
+std::string file_name_of(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 }  // namespace
 
@@ -183,11 +180,6 @@ std::vector<ParaViewFile> paraview_files(const std::string& h5, const Simulation
   files.push_back({box_vtp_path_for(h5), box_vtp_text(box_length_m, height)});
   files.push_back({pvd_path_for(h5), pvd.str()});
   return files;
-}
-
-void write_particles_vtp(const std::string& path, const Particles& p) {
-  PendingFile file(path, particles_vtp_text(p));
-  file.commit();
 }
 
 }  // namespace packsim

@@ -14,9 +14,8 @@
 // AVX2 (one load per quarter of a PairState, the lanes transposed).
 //
 // Same bits: each lane calls the laws' one body (forces/*.hpp: hertz_dashpot_terms or
-// linear_spring_dashpot_terms,
-// implicit_dashpot_total, tangential_step, friction_load, VanDerWaals::pair_over), which the
-// scalar path (evaluate() in interactions.cpp) calls too, and -ffp-contract=off keeps
+// linear_spring_dashpot_terms, implicit_dashpot_total, tangential_step, friction_load,
+// VanDerWaals::pair_over), which the scalar path (evaluate() in interactions.cpp) calls too, and -ffp-contract=off keeps
 // multiply-adds unfused, so the results do not depend on the vector width (target_clones) and
 // equal those of pair_forces(), the scalar form the tests and diagnostics use.
 #include <algorithm>
@@ -62,7 +61,7 @@ struct LawConstants {
   double contact_modulus_pa;  // E
   double damping_s;           // γ_n
   bool linear_normal;         // forces.normal_law: linear (linear_normal.hpp) instead of Eq. 5
-  double linear_stiffness_n_m, linear_damping_n_s_m;  // its k_n, c_n
+  LinearSpringDashpot linear; // its k_n, c_n
   TangentialConstants tangential;
   double dt_s;                // the ξ_s increment's dt (and the implicit dashpot's)
   VanDerWaals vdw;
@@ -125,7 +124,7 @@ template <unsigned F>
     if constexpr (kNorm) {
       const double rbar = ra * rb / rsum;
       const NormalTerms<double> n =
-          c.linear_normal ? linear_spring_dashpot_terms(c.linear_stiffness_n_m, c.linear_damping_n_s_m, overlap, vn)
+          c.linear_normal ? linear_spring_dashpot_terms(c.linear.stiffness_n_m, c.linear.damping_n_s_m, overlap, vn)
                           : hertz_dashpot_terms(c.contact_modulus_pa, c.damping_s, rbar, overlap, vn);
       k = n.stiffness;
       double total;
@@ -596,8 +595,7 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
   const LawConstants c{laws.hertz.contact_modulus_pa,
                        laws.hertz.damping_s,
                        laws.normal_law == NormalLaw::linear,
-                       laws.linear.stiffness_n_m,
-                       laws.linear.damping_n_s_m,
+                       laws.linear,
                        tan.constants(),
                        in.dt_history,
                        laws.vdw,

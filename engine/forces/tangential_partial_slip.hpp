@@ -7,7 +7,8 @@
 //
 // Choices written down (SPEC §2, §7):
 // - |F_n| is the normal contact force of Eq. 5 (Hertz + dashpot), not including van der
-//   Waals cohesion, as the paper's Eq. 6 reads (forces.friction_load, friction_load.hpp). A tensile F_n (dashpot pulling) gives |F_n|.
+//   Waals cohesion, as the paper's Eq. 6 reads (other readings: forces.friction_load,
+//   friction_load.hpp). A tensile F_n (dashpot pulling) gives |F_n|.
 // - ξ_s is the time integral of the relative surface velocity at the contact point
 //   (rotations included). Each step it is first rotated into the current tangent plane
 //   (magnitude kept), then advanced by v_t dt.
@@ -19,6 +20,7 @@
 #include <cmath>
 
 #include "contact_geometry.hpp"
+#include "hertz_normal.hpp"
 
 namespace packsim {
 
@@ -124,7 +126,9 @@ struct PartialSlipTangential {
   // `normal_force_abs` is |F_n| at this step; the normal stiffness (linear_spring's scale) is
   // Eq. 5's, E √(R̄ξ_n).
   Vec3 force(const ContactGeometry& g, double normal_force_abs, double dt_s, Vec3& xi_s) const {
-    return force(g, normal_force_abs, contact_modulus_pa * std::sqrt(g.effective_radius_m * g.overlap_m), dt_s, xi_s);
+    const double stiffness =
+        hertz_dashpot_terms(contact_modulus_pa, 0.0, g.effective_radius_m, g.overlap_m, 0.0).stiffness;
+    return force(g, normal_force_abs, stiffness, dt_s, xi_s);
   }
   // The same with the normal law's stiffness given (NormalTerms::stiffness), N/m.
   Vec3 force(const ContactGeometry& g, double normal_force_abs, double stiffness, double dt_s, Vec3& xi_s) const {

@@ -1,8 +1,8 @@
 """Collecting packstat outputs and packsim provenance over the runs of a study.
 
 Run folders are self-describing (.../d_um~100/seed~2/..., runpaths.py): size and seed are
-read from the path, never from a side table. Per-size statistics are the mean and the sample standard
-deviation (ddof = 1; empty for a single seed) over seeds.
+read from the path, never from a side table. Per-size statistics are the mean and the sample
+standard deviation (ddof = 1; empty for a single seed) over seeds.
 """
 from pathlib import Path
 
