@@ -1,8 +1,14 @@
 // Sealed HDF5 files (see file_integrity.hpp).
 //
-// The checksum is FNV-1a over 64-bit little-endian words (then the trailing bytes one at a
-// time): each step h = (h ^ w) * p is a bijection of h for a given w (p is odd), so any one
-// changed word or byte changes the result, and it runs at several GB/s.
+// Version 2's checksum takes the file as 64-bit little-endian words w (the last one padded
+// with zeros, then the byte count as one more word) and steps h = mix(h ^ w), mix being
+// SplitMix64's finaliser: a bijection with full avalanche. Each step is a bijection of h for a
+// given w and of w for a given h, so any one changed word changes the result, and changes in
+// several words cancel with probability 2^-64 whatever their bits. Version 1 (FNV-1a over the
+// same words, h = (h ^ w) * p) is read still, for the files it sealed: a multiply carries a
+// change only towards the high bits, so a change confined to a word's top bits stays there
+// and a second one can cancel it (two flips of bit 63 always do; the checkpoint fuzz driver
+// found such a pair).
 #include "file_integrity.hpp"
 
 #include <algorithm>
@@ -16,10 +22,33 @@
 namespace finepack {
 namespace {
 
-constexpr char kMagic[] = "finepack-integrity 1\n";
+constexpr char kMagic[] = "finepack-integrity 2\n";
+constexpr char kMagicV1[] = "finepack-integrity 1\n";
 constexpr std::size_t kMaxHeader = std::size_t{1} << 20;
 
+std::uint64_t mix(std::uint64_t x) {
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
 std::uint64_t checksum(const char* data, std::size_t n) {
+  std::uint64_t h = 0x6a09e667f3bcc908ull;  // any fixed start
+  std::size_t k = 0;
+  for (; k + 8 <= n; k += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, data + k, 8);
+    h = mix(h ^ w);
+  }
+  if (k < n) {
+    std::uint64_t w = 0;
+    std::memcpy(&w, data + k, n - k);
+    h = mix(h ^ w);
+  }
+  return mix(h ^ static_cast<std::uint64_t>(n));
+}
+
+std::uint64_t checksum_v1(const char* data, std::size_t n) {
   std::uint64_t h = 14695981039346656037ull;
   const std::uint64_t p = 1099511628211ull;
   std::size_t k = 0;
@@ -138,18 +167,20 @@ std::vector<char> sealed_hdf5(const std::function<void(hid_t)>& fill) {
 Seal verify_sealed(const std::string& path) {
   const std::vector<char> f = read_all(path);
   const std::size_t magic = sizeof kMagic - 1;
-  // Ours if the first line is the magic, or nearly (a flip in it is damage, not another
-  // format); anything else (plain HDF5, text, junk) is left to the caller's own checks.
+  // Ours if the first line is the magic of a version, or nearly (a flip in it is damage, not
+  // another format); anything else (plain HDF5, text, junk) is left to the caller's own checks.
+  const bool v1 = f.size() >= magic && std::memcmp(f.data(), kMagicV1, magic) == 0;
   std::size_t same = 0;
   for (std::size_t k = 0; k < std::min(magic, f.size()); ++k) same += f[k] == kMagic[k];
   if (same < magic - 4) return Seal::unsealed;
-  if (same != magic) throw IntegrityError("the integrity header's first line");
+  if (same != magic && !v1) throw IntegrityError("the integrity header's first line");
+  const auto sum_of = v1 ? checksum_v1 : checksum;
   // The header is the text up to the first NUL; its last line checks the lines before it.
   const std::size_t end = std::find(f.begin(), f.end(), '\0') - f.begin();
   const std::string text(f.data(), end);
   const std::size_t last = text.rfind("header ", text.size() >= 2 ? text.size() - 2 : 0);
   if (last == std::string::npos || text.back() != '\n' ||
-      text.compare(last, std::string::npos, "header " + hex(checksum(text.data(), last)) + "\n") != 0)
+      text.compare(last, std::string::npos, "header " + hex(sum_of(text.data(), last)) + "\n") != 0)
     damaged("the integrity header");
   std::istringstream in(text.substr(magic, last - magic));
   std::string word;
@@ -163,14 +194,14 @@ Seal verify_sealed(const std::string& path) {
   if (f.size() != userblock + image_bytes)
     throw IntegrityError("truncated or extended: " + std::to_string(f.size()) + " bytes, " +
                          std::to_string(userblock + image_bytes) + " written");
-  if (hex(checksum(f.data() + userblock, image_bytes)) == image_sum) return Seal::sealed;
+  if (hex(sum_of(f.data() + userblock, image_bytes)) == image_sum) return Seal::sealed;
   // Which dataset? The damaged data is named; else it is in HDF5's own structures.
   std::string bad;
   std::uint64_t offset = 0, bytes = 0;
   std::string sum, name;
   while (in >> word >> offset >> bytes >> sum && std::getline(in >> std::ws, name)) {
     if (word != "dataset" || offset < userblock || offset > f.size() || bytes > f.size() - offset) break;
-    if (hex(checksum(f.data() + offset, bytes)) != sum) bad += (bad.empty() ? "" : ", ") + name;
+    if (hex(sum_of(f.data() + offset, bytes)) != sum) bad += (bad.empty() ? "" : ", ") + name;
   }
   damaged(bad.empty() ? "the HDF5 metadata or attributes, outside every dataset's data"
                       : "the data of dataset " + bad);

@@ -3,10 +3,11 @@
 // packsim writes its packing files and checkpoints as [integrity header][HDF5 file]: the
 // header is an HDF5 user block (512·2^k bytes, so any HDF5 reader opens the file as usual)
 // holding ASCII lines
-//   finepack-integrity 1
-//   image <bytes> <fnv1a64>          the HDF5 part (everything after the header)
-//   dataset <offset> <bytes> <fnv1a64> <name>   the raw data of each non-empty dataset
-//   header <fnv1a64>                 the lines above
+//   finepack-integrity 2             (1: an older checksum, still read; file_integrity.cpp)
+//   userblock <bytes>
+//   image <bytes> <checksum>         the HDF5 part (everything after the header)
+//   dataset <offset> <bytes> <checksum> <name>   the raw data of each non-empty dataset
+//   header <checksum>                the lines above
 // and NUL padding. A damaged byte anywhere (header, padding, HDF5 metadata, attributes, data)
 // or a truncated or extended file fails the check; the dataset lines name the dataset whose
 // data is damaged. HDF5's own parser is never given a damaged file: it can crash or hang

@@ -25,7 +25,7 @@ for k in 8 100 512 1024 2048; do head -c "$k" "$r/tiny.h5" > "$r/tiny_truncated_
 # A sealed packing as packsim writes it (engine/file_integrity.hpp: the checksum header first).
 "${PACKSIM:-$root/build/engine/packsim}" run "$root/scenes/paper.yaml" -o "$r/sealed_packsim_16.h5" --quiet \
   --set particles.count=16 --set box.width_diameters=4 --set end.max_time_s=0.002 >/dev/null
-rm -f "$r/sealed_packsim_16.vtp"
+rm -f "$r"/sealed_packsim_16*.vtp "$r/sealed_packsim_16.pvd"  # its ParaView files
 
 # Scene parser: the paper's scene, its variants, and bad ones.
 cp "$root/scenes/paper.yaml" "$s/paper.yaml"

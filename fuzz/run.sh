@@ -97,8 +97,9 @@ if [[ $run_checkpoint -eq 1 ]]; then
   echo "== fuzz_checkpoint_reader: ${seconds} s of random flip lists ($checkpoint_driver)"
   if [[ ! -x $checkpoint_driver ]]; then
     echo "!! fuzz_checkpoint_reader: not built (ninja -C build fuzz_checkpoint_reader)"; status=1
-  elif ! nice "$checkpoint_driver" --seconds "$seconds" --seed "$RANDOM"; then
-    echo "!! fuzz_checkpoint_reader: a finding (above)"; status=1
+  elif seed=$RANDOM && ! nice "$checkpoint_driver" --seconds "$seconds" --seed "$seed"; then
+    echo "!! fuzz_checkpoint_reader: a finding (above); replay: $checkpoint_driver --seconds $seconds --seed $seed"
+    status=1
   fi
 fi
 [[ $status -ne 0 ]] && echo "FAIL: see the reproducers above (replay one: $build/TARGET FILE)"

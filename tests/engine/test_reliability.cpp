@@ -117,6 +117,39 @@ TEST(DamagedCheckpoint, EveryByteFlipIsRefused) {
   EXPECT_NE(refusal(work).find("truncated or extended"), std::string::npos) << refusal(work);
 }
 
+// Changes confined to the top bits of two 64-bit words: version 1's checksum (FNV-1a on
+// words) let every pair of bit-63 flips through, and pairs in the top byte often; every such
+// pair must be refused now.
+TEST(DamagedCheckpoint, TopBitFlipsInTwoWordsAreRefused) {
+  const Valid c = make_valid("topbits.ckpt");
+  const std::size_t userblock = std::stoul(std::string(c.bytes.data()).substr(std::string(c.bytes.data()).find("userblock ") + 10));
+  const std::string work = ::testing::TempDir() + "/topbits-flipped.ckpt";
+  std::mt19937_64 rng(63);
+  const std::size_t words = (c.bytes.size() - userblock) / 8;
+  for (int k = 0; k < 40; ++k) {
+    std::vector<char> b = c.bytes;
+    const std::size_t w1 = rng() % words, w2 = (w1 + 1 + rng() % (words - 1)) % words;
+    const char mask = static_cast<char>(k < 20 ? 0x80 : 0x40 + 0x80 * (k % 2));
+    b[userblock + 8 * w1 + 7] ^= mask;
+    b[userblock + 8 * w2 + 7] ^= mask;
+    write_bytes(work, b);
+    EXPECT_EQ(refusal(work).rfind(work + ": damaged checkpoint: ", 0), 0u) << "words " << w1 << ", " << w2;
+  }
+}
+
+// A packing sealed by version 1 (fuzz/make_corpus.sh, 2026-12) still verifies, and a flip
+// in it is still found.
+TEST(SealedFile, VersionOneFilesStillVerify) {
+  const std::string v1 = std::string(PACKSIM_SOURCE_DIR) + "/tests/engine/data/sealed_v1_packsim_16.h5";
+  std::vector<char> b = read_bytes(v1);
+  ASSERT_EQ(std::string(b.data(), 21), "finepack-integrity 1\n");
+  EXPECT_EQ(finepack::verify_sealed(v1), finepack::Seal::sealed);
+  b[b.size() - 100] ^= 0x01;
+  const std::string work = ::testing::TempDir() + "/v1-flipped.h5";
+  write_bytes(work, b);
+  EXPECT_THROW(finepack::verify_sealed(work), finepack::IntegrityError);
+}
+
 TEST(DamagedCheckpoint, AFlipInADatasetsDataNamesIt) {
   const Valid c = make_valid("named.ckpt");
   for (const char* dataset : {"/particles/mass", "/particles/angular_velocity", "/pairs/history"}) {
