@@ -26,13 +26,10 @@
 
 namespace packsim {
 
-double ImplicitDashpot::solve_conjugate_gradient(const PairList& list, Particles& p) const {
-  const std::size_t m = contacts_.size(), n = p.size();
-  Vec3* v = p.velocity.data();
-  const double* im = p.inv_mass.data();
-
-  // The contacts as arrays; a floor contact gets the phantom particle n (zero velocity,
-  // zero inverse mass), so that every row reads n̂·(w_a − w_b) without a branch.
+// The contacts as arrays; a floor contact gets the phantom particle n (zero velocity, zero
+// inverse mass), so that every row reads n̂·(w_a − w_b) without a branch.
+void ImplicitDashpot::build_cg_index(const double* particle_inv_mass, std::size_t n) const {
+  const std::size_t m = contacts_.size();
   CgScratch& s = cg_;
   s.a.resize(m);
   s.b.resize(m);
@@ -40,7 +37,7 @@ double ImplicitDashpot::solve_conjugate_gradient(const PairList& list, Particles
     x->resize(m);
   s.w.assign(3 * (n + 1), 0.0);
   s.im.assign(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i) s.im[i] = im[i];
+  for (std::size_t i = 0; i < n; ++i) s.im[i] = particle_inv_mass[i];
   for (std::size_t k = 0; k < m; ++k) {
     const Contact& q = contacts_[k];
     s.a[k] = q.a;
@@ -79,6 +76,14 @@ double ImplicitDashpot::solve_conjugate_gradient(const PairList& list, Particles
     add_entry(s.a[k], k, 1.0);
     if (s.b[k] < static_cast<std::int32_t>(n)) add_entry(s.b[k], k, -1.0);
   }
+}
+
+double ImplicitDashpot::solve_conjugate_gradient(const PairList& list, Particles& p, bool reuse) const {
+  const std::size_t m = contacts_.size(), n = p.size();
+  Vec3* v = p.velocity.data();
+  const double* im = p.inv_mass.data();
+  CgScratch& s = cg_;
+  if (!reuse) build_cg_index(im, n);
 
   double* __restrict w = s.w.data();  // w[3n..3n+2], the floor's phantom, stays 0
   const double* pim = s.im.data();
@@ -169,12 +174,23 @@ double ImplicitDashpot::solve_conjugate_gradient(const PairList& list, Particles
     for (std::size_t k = 0; k < m; ++k) s.d[k] = s.z[k] + beta * s.d[k];
   }
 
-  if (warm_start) {  // the next application's J0
-    warm_pair_.assign(list.size(), 0.0);
-    warm_floor_.assign(n, 0.0);
-    for (std::size_t k = 0; k < m; ++k) {
-      const Contact& c = contacts_[k];
-      (c.k >= 0 ? warm_pair_[static_cast<std::size_t>(c.k)] : warm_floor_[static_cast<std::size_t>(c.a)]) = s.j[k];
+  if (warm_start) {  // the next application's J0: these impulses, every other entry 0
+    const auto entry = [&](const Contact& c) -> double& {
+      return c.k >= 0 ? warm_pair_[static_cast<std::size_t>(c.k)] : warm_floor_[static_cast<std::size_t>(c.a)];
+    };
+    if (warm_written_known_ && warm_builds_ == list.builds && warm_pair_.size() == list.size() &&
+        warm_floor_.size() == n) {
+      for (const std::int32_t e : warm_written_)  // the only nonzero entries
+        (e >= 0 ? warm_pair_[static_cast<std::size_t>(e)] : warm_floor_[static_cast<std::size_t>(-1 - e)]) = 0.0;
+    } else {
+      warm_pair_.assign(list.size(), 0.0);
+      warm_floor_.assign(n, 0.0);
+      warm_written_known_ = true;
+    }
+    for (std::size_t k = 0; k < m; ++k) entry(contacts_[k]) = s.j[k];
+    if (!reuse) {  // a reuse writes the same entries
+      warm_written_.resize(m);
+      for (std::size_t k = 0; k < m; ++k) warm_written_[k] = contacts_[k].k >= 0 ? contacts_[k].k : -1 - contacts_[k].a;
     }
     warm_builds_ = list.builds;
   }

@@ -7,8 +7,14 @@
 
 namespace packsim {
 
-double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) const {
-  Vec3* v = p.velocity.data();
+double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt, std::int64_t forces) const {
+  const bool reuse = forces >= 0 && forces == built_for_forces_ && dt == built_for_dt_;
+  built_for_forces_ = forces;
+  built_for_dt_ = dt;
+  if (reuse) {
+    for (Contact& q : contacts_) q.impulse = 0.0;
+    return solver == Solver::kConjugateGradient ? solve_conjugate_gradient(list, p, true) : gauss_seidel(p);
+  }
   const double* m = p.mass.data();
   const double* im = p.inv_mass.data();
   const double* R = p.radius.data();
@@ -54,8 +60,12 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt) con
     }
   }
 
-  if (solver == Solver::kConjugateGradient) return solve_conjugate_gradient(list, p);
+  return solver == Solver::kConjugateGradient ? solve_conjugate_gradient(list, p, false) : gauss_seidel(p);
+}
 
+double ImplicitDashpot::gauss_seidel(Particles& p) const {
+  Vec3* v = p.velocity.data();
+  const double* im = p.inv_mass.data();
   double removed = 0.0, first = 0.0;
   last_sweeps = 0;
   last_converged = false;

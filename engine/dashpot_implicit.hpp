@@ -73,7 +73,13 @@ struct ImplicitDashpot {
   // Applies the dashpot impulses of one step of length dt to p.velocity. Pair coefficients
   // and normals come from the pair kernel (list.dashpot_coefficient, list.contact_normal);
   // floor contacts are found from the positions. Returns the energy removed, J.
-  double apply(const PairList& list, Particles& p, double dt) const;
+  // `forces` numbers the force evaluation that set those coefficients (Simulation counts
+  // them). Two applications with the same number and dt and no drift between them (after the
+  // second half kick of a step and after the first of the next) have the same contacts, so
+  // the second reuses the system the first built (contacts, per-contact constants, the
+  // solver's index): the same numbers, in the same order, hence the same bits. −1 (tests,
+  // or positions changed between): build it always.
+  double apply(const PairList& list, Particles& p, double dt, std::int64_t forces = -1) const;
 
   // Scratch of apply(), kept to avoid an allocation per step: touching pairs (index) and
   // floor contacts (particle), with λ, c dt, m*, the accumulated impulse of each and its
@@ -89,7 +95,15 @@ struct ImplicitDashpot {
   };
   mutable std::vector<Contact> contacts_{};
 
-  double solve_conjugate_gradient(const PairList& list, Particles& p) const;  // on contacts_; returns the energy removed
+  // On contacts_; returns the energy removed. `reuse`: contacts_ and the scratch's index are
+  // those of the last call.
+  double solve_conjugate_gradient(const PairList& list, Particles& p, bool reuse) const;
+  void build_cg_index(const double* particle_inv_mass, std::size_t n) const;  // cg_ from contacts_
+  double gauss_seidel(Particles& p) const;  // on contacts_ (impulses 0); returns the energy removed
+
+  // The force evaluation and dt contacts_ was built for (apply's reuse); -1: none.
+  mutable std::int64_t built_for_forces_ = -1;
+  mutable double built_for_dt_ = 0.0;
 
   // The last conjugate-gradient application's impulses (warm_start), N s: by pair index of
   // the list build numbered `warm_builds_` (PairList::builds) and by particle for the floor.
@@ -97,6 +111,11 @@ struct ImplicitDashpot {
   mutable std::vector<double> warm_pair_{};
   mutable std::vector<double> warm_floor_{};
   mutable std::int64_t warm_builds_ = -1;
+  // The entries of warm_pair_/warm_floor_ the last application wrote (contact order), so the
+  // next one clears only those; false until an application has cleared the whole arrays
+  // (e.g. after a checkpoint restored them).
+  mutable bool warm_written_known_ = false;
+  mutable std::vector<std::int32_t> warm_written_{};  // pair index, or −1 − particle for the floor
   // Scratch of the conjugate-gradient solver: the contacts as arrays (a floor contact's b is
   // a phantom particle n), per-particle work space, the CG vectors, and each particle's
   // contacts (CSR: first[i] .. first[i + 1] into entry_*, the normal signed for that particle).

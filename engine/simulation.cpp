@@ -109,6 +109,7 @@ bool Simulation::pair_listed(std::int32_t i, std::int32_t j) const {
 }
 
 void Simulation::evaluate_forces(double dt_history) {
+  ++force_evaluations_;
   const bool at_start = dt_history == 0.0;
   ForceInputs in{&p_, at_start ? p_.velocity.data() : v_pred_.data(),
                  at_start ? p_.angular_velocity.data() : w_pred_.data(), gravity_, dt_history,
@@ -138,7 +139,7 @@ void Simulation::step() {
   FirstHalfResult drift;
   if (implicit_dashpot_) {
     kick_half(p_, dt_, threads_);
-    dashpot_.apply(list_, p_, 0.5 * dt_);
+    dashpot_.apply(list_, p_, 0.5 * dt_, force_evaluations_);
     note_dashpot_sweeps();
     drift = drift_and_predict(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(),
                               w_pred_.data(), threads_);
@@ -153,7 +154,7 @@ void Simulation::step() {
   evaluate_forces(dt_);
   second_half(p_, dt_, threads_);
   if (implicit_dashpot_) {
-    dashpot_.apply(list_, p_, 0.5 * dt_);
+    dashpot_.apply(list_, p_, 0.5 * dt_, force_evaluations_);
     note_dashpot_sweeps();
   }
   if (stats_.max_overlap_fraction > scene_.max_overlap_fraction)

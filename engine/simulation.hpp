@@ -135,6 +135,7 @@ class Simulation {
   Laws laws_;
   bool implicit_dashpot_ = false;  // integrator.scheme: implicit_dashpot
   ImplicitDashpot dashpot_;
+  std::int64_t force_evaluations_ = 0;  // numbers evaluate_forces' results for dashpot_.apply's reuse
   unsigned pair_flags_ = 0, floor_flags_ = 0;
   PairKernel pair_kernel_ = nullptr;
   SumKernel sum_kernel_ = nullptr;

@@ -236,6 +236,36 @@ TEST(DashpotWarmStart, AfterAListBuildTheSolveIsColdToTheBit) {
     for (int c = 0; c < 3; ++c) ASSERT_EQ(qw.velocity[a][c], qc.velocity[a][c]) << "particle " << a;
 }
 
+// apply()'s reuse of the system it built: a second application with the same force
+// evaluation number and dt (the next half kick, no drift between) skips the build and must
+// give, bit for bit, what a build from scratch gives, with both solvers and with a warm
+// start; a new number builds it again (here with changed coefficients).
+TEST(DashpotReuse, TheSameForcesGiveTheBitsOfAFreshBuild) {
+  for (const auto solver : {Solver::kGaussSeidel, Solver::kConjugateGradient}) {
+    Network t = disordered();
+    ImplicitDashpot reused{t.hertz, true, true}, fresh{t.hertz, true, true};
+    reused.solver = fresh.solver = solver;
+    reused.warm_start = fresh.warm_start = solver == Solver::kConjugateGradient;
+    Particles qr = t.p, qf = t.p;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> kick(-0.01, 0.01);
+    for (int round = 0; round < 6; ++round) {
+      if (round == 3)  // a new force evaluation: other coefficients
+        for (double& c : t.list.dashpot_coefficient) c *= 1.5;
+      const std::int64_t forces = round < 3 ? 1 : 2;
+      reused.apply(t.list, qr, t.dt, forces);
+      fresh.apply(t.list, qf, t.dt);
+      EXPECT_EQ(reused.last_sweeps, fresh.last_sweeps) << "round " << round;
+      for (std::size_t a = 0; a < qr.size(); ++a) {
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(qr.velocity[a][c], qf.velocity[a][c]) << "round " << round << ", particle " << a;
+        const Vec3 dv(kick(rng), kick(rng), kick(rng));  // the half kick between applications
+        qr.velocity[a] += dv;
+        qf.velocity[a] += dv;
+      }
+    }
+  }
+}
+
 // A settling 1 µm column in the implicit CG mode (contacts form within a few hundred steps:
 // van der Waals pulls at ~1e5 g): a checkpoint carries the warm start's impulses, so the
 // resumed run gives the unbroken one's bits; and the warm start changes the run (else this
