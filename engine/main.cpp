@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -154,6 +155,12 @@ void check_output(const std::string& path, const std::string& scene) {
     if (same_file(written, scene))
       throw packsim::SceneError("-o " + path + ": the run would overwrite its scene file " + scene + " (as " +
                                 written + ")");
+  // The snapshots' OUT_NNNN.vtp too, whatever their count: any ParaView name of OUT.h5.
+  const std::string scene_name = std::filesystem::path(scene).filename().string();
+  if (same_file(packsim::directory_of(scene), packsim::directory_of(path)) &&
+      packsim::is_paraview_file_of(path, scene_name))
+    throw packsim::SceneError("-o " + path + ": the run would overwrite its scene file " + scene +
+                              " (as one of its ParaView files)");
   const std::string dir = packsim::directory_of(path);
   if (::access(dir.c_str(), W_OK) != 0)
     throw packsim::SceneError("-o " + path + ": directory '" + dir + "' does not exist or is not writable");

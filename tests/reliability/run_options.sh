@@ -20,6 +20,9 @@ check "output-is-the-scene-scene-kept" cmp -s scene.yaml scene.before
 cp scene.yaml x.vtp
 expect "vtp-is-the-scene" 2 "overwrite its scene file" "$packsim" run x.vtp -o x.h5 "${small[@]}"
 check "vtp-is-the-scene-scene-kept" cmp -s x.vtp scene.before
+cp scene.before x_0003.vtp  # a snapshot's name: the scene has snapshot times
+expect "snapshot-vtp-is-the-scene" 2 "overwrite its scene file" "$packsim" run x_0003.vtp -o x.h5 "${small[@]}"
+check "snapshot-vtp-is-the-scene-scene-kept" cmp -s x_0003.vtp scene.before
 
 { cat scene.before; printf -- '---\nparticles: {count: 5}\n'; } > two_docs.yaml
 expect "two-yaml-documents" 2 "2 YAML documents" "$packsim" check two_docs.yaml
