@@ -37,6 +37,7 @@ usage:
   packsim --help
   packsim run SCENE.yaml -o OUT.h5 [--set key.path=value ...] [--threads N] [--quiet] [--resume]
   packsim check SCENE.yaml [--set key.path=value ...]
+  packsim keys
   packsim bench SCENE.yaml [--set ...] [--threads N] [--steps N] [--from PACKING.h5 [--tile K]]
 
 run     settle the scene; write OUT.h5 (docs/interfaces.md, every number with its unit) and
@@ -44,6 +45,8 @@ run     settle the scene; write OUT.h5 (docs/interfaces.md, every number with it
         series, with OUT_box.vtp), each under a temporary name first. Progress on stderr
         every run.progress_interval_wall_s, a summary line on stdout.
 check   validate the scene, print it resolved (autos filled in) and the time-step limits.
+keys    print every scene key with its unit, default, values and meaning (a Markdown table;
+        engine/README.md's is this output).
 bench   run the scene for N steps (default: to its end) and print ns per particle-step;
         --from starts from the particles of a packing file (e.g. a settled bed), scaled to
         the scene's diameter if it differs; --tile K stacks K copies of it (bench/README.md).
@@ -63,7 +66,7 @@ run holds an exclusive lock on OUT.h5.lock (with its PID) for the whole run, wri
 OUT.h5.ckpt every run.checkpoint_interval_wall_s and on SIGINT/SIGTERM, and removes it once
 OUT.h5 is complete. Files are written under OUT...tmp-<pid> and renamed when whole; a run
 removes such files left by a writer that died, and ParaView files left without their .h5.
-Scene keys, units and defaults: engine/README.md.
+Scene keys, units, defaults and meanings: packsim keys (the table of engine/README.md).
 )";
 
 struct Args {
@@ -226,6 +229,20 @@ int command_run(const Args& a, const std::string& command_line) {
   return 0;
 }
 
+// The key table as Markdown; '|' inside a cell is escaped.
+int command_keys() {
+  const auto cell = [](const std::string& text) {
+    std::string out;
+    for (const char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out.empty() ? std::string("–") : out;
+  };
+  std::cout << "| key | unit | default | values | meaning |\n|---|---|---|---|---|\n";
+  for (const packsim::SceneKey& k : packsim::scene_keys())
+    std::cout << "| `" << k.path << "` | " << cell(k.unit) << " | " << cell(k.default_value) << " | "
+              << cell(k.values) << " | " << cell(k.doc) << " |\n";
+  return 0;
+}
+
 int command_check(const Args& a) {
   packsim::Scene scene = packsim::load_scene(a.scene, a.sets);
   if (a.threads > 0) scene.threads = a.threads;
@@ -286,6 +303,7 @@ int main(int argc, char** argv) {
       std::cout << "packsim " << build_info::version << " (" << build_info::git_revision << ")\n";
       return 0;
     }
+    if (argc == 2 && std::strcmp(argv[1], "keys") == 0) return command_keys();
     const Args a = parse_args(argc, argv);
     if (a.command == "run") return command_run(a, command_line);
     if (a.command == "check") return command_check(a);

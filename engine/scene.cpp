@@ -21,11 +21,25 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Shortest %g text that reads back as the same double (for messages).
 std::string short_text(double v) {
   char buf[64];
+  if (v == std::floor(v) && std::fabs(v) < 1e4) {  // 10, not 1e+01
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   for (int precision = 1; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, v);
     if (std::strtod(buf, nullptr) == v) break;
   }
-  return buf;
+  // 1e+05 -> 1e5, 1e-06 -> 1e-6
+  std::string t = buf;
+  const std::size_t e = t.find('e');
+  if (e != std::string::npos) {
+    std::string exponent = t.substr(e + 1);
+    const bool negative = exponent[0] == '-';
+    if (exponent[0] == '+' || negative) exponent.erase(0, 1);
+    exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+    t = t.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+  }
+  return t;
 }
 
 // A closed or open interval; messages read "must be in [0, 0.5)" or "must be > 0".
@@ -94,12 +108,29 @@ std::string printable(std::string s) {
 
 bool is_auto(const YAML::Node& node) { return node.IsScalar() && node.Scalar() == "auto"; }
 
-// One leaf key: how to read it into a Scene and how to write it back as a YAML node.
+// One leaf key: how to read it into a Scene and how to write it back as a YAML node, and
+// what it is (the values it takes, its unit, one line of meaning: `packsim keys` prints them,
+// and engine/README.md's key table is that output).
 struct Field {
   std::string path;
   std::function<void(Scene&, const YAML::Node&, const std::string&)> read;
   std::function<YAML::Node(const Scene&)> write;
+  std::string values{}, unit{}, doc{};
 };
+
+// A field with its unit ("" for none) and meaning; `values` for the fields written out by
+// hand (the helpers below fill it from their range or choices).
+Field doc(Field f, const char* unit, const char* meaning, const char* values = nullptr) {
+  f.unit = unit;
+  f.doc = meaning;
+  if (values) f.values = values;
+  return f;
+}
+
+// "[0, 0.5)", "> 0": a Range as the key table writes it.
+std::string values_text(const std::string& range_text) {
+  return range_text.rfind("in ", 0) == 0 ? range_text.substr(3) : range_text;
+}
 
 YAML::Node real_node(double v) { return YAML::Node(format_double(v)); }
 
@@ -109,7 +140,8 @@ Field real(const char* path, Get get, Range range) {
           [get, range](Scene& s, const YAML::Node& n, const std::string& p) {
             get(s) = read_real(n, p, range);
           },
-          [get](const Scene& s) { return real_node(get(const_cast<Scene&>(s))); }};
+          [get](const Scene& s) { return real_node(get(const_cast<Scene&>(s))); },
+          values_text(range.text())};
 }
 
 template <class Get>
@@ -130,22 +162,40 @@ Field real_or_auto(const char* path, Get get, Range range) {
           [get](const Scene& s) {
             const auto& v = get(const_cast<Scene&>(s));
             return v ? real_node(*v) : YAML::Node("auto");
-          }};
+          },
+          "auto or " + values_text(range.text())};
+}
+
+template <class Get>
+Field integer(const char* path, Get get, double lo, double hi) {
+  return {path,
+          [get, lo, hi](Scene& s, const YAML::Node& n, const std::string& p) {
+            using T = std::remove_reference_t<decltype(get(s))>;
+            get(s) = static_cast<T>(read_integer(n, p, lo, hi));
+          },
+          [get](const Scene& s) { return YAML::Node(std::to_string(get(const_cast<Scene&>(s)))); },
+          "[" + short_text(lo) + ", " + short_text(hi) + "], integer"};
 }
 
 template <class Get>
 Field boolean(const char* path, Get get) {
   return {path,
           [get](Scene& s, const YAML::Node& n, const std::string& p) { get(s) = read_bool(n, p); },
-          [get](const Scene& s) { return YAML::Node(get(const_cast<Scene&>(s)) ? "true" : "false"); }};
+          [get](const Scene& s) { return YAML::Node(get(const_cast<Scene&>(s)) ? "true" : "false"); },
+          "true | false"};
+}
+
+std::string join_options(const std::vector<std::string>& options) {
+  std::string all;
+  for (const auto& o : options) all += (all.empty() ? "" : " | ") + o;
+  return all;
 }
 
 template <class Get>
 Field choice(const char* path, Get get, std::vector<std::string> options) {
   return {path,
           [get, options](Scene& s, const YAML::Node& n, const std::string& p) {
-            std::string all;
-            for (const auto& o : options) all += (all.empty() ? "" : " | ") + o;
+            const std::string all = join_options(options);
             if (!n.IsScalar()) fail(p, "expected one of " + all + ", got " + scalar_text(n));
             for (const auto& o : options)
               if (n.Scalar() == o) {
@@ -154,7 +204,8 @@ Field choice(const char* path, Get get, std::vector<std::string> options) {
               }
             fail(p, "expected one of " + all + ", got '" + n.Scalar() + "'");
           },
-          [get](const Scene& s) { return YAML::Node(get(const_cast<Scene&>(s))); }};
+          [get](const Scene& s) { return YAML::Node(get(const_cast<Scene&>(s))); },
+          join_options(options)};
 }
 
 // A key whose value names one of an enum's values: one table of names for reading, the
@@ -174,7 +225,8 @@ Field enum_choice(const char* path, Get get, std::vector<std::pair<std::string, 
             for (const auto& [name, value] : names)
               if (value == get(const_cast<Scene&>(s))) return YAML::Node(name);
             return YAML::Node("?");
-          }};
+          },
+          join_options(options)};
 }
 
 #define PACKSIM_REF(expr) [](Scene& s) -> decltype(auto) { return (s.expr); }
@@ -182,81 +234,123 @@ Field enum_choice(const char* path, Get get, std::vector<std::pair<std::string, 
 const std::vector<Field>& fields() {
   static const std::vector<Field> table = [] {
     std::vector<Field> f;
-    f.push_back(real("material.density_kg_m3", PACKSIM_REF(material.density_kg_m3), positive(1e5)));
-    f.push_back(real("material.youngs_modulus_pa", PACKSIM_REF(material.youngs_modulus_pa), positive(1e13)));
-    f.push_back(real("material.poisson_ratio", PACKSIM_REF(material.poisson_ratio), {0.0, 0.5, true, false}));
-    f.push_back(real("material.sliding_friction", PACKSIM_REF(material.sliding_friction), at_least(0.0, 10.0)));
-    f.push_back(real("material.rolling_friction", PACKSIM_REF(material.rolling_friction), at_least(0.0, 1.0)));
-    f.push_back(real("material.normal_damping_s", PACKSIM_REF(material.normal_damping_s), at_least(0.0, 1.0)));
-    f.push_back(real("material.hamaker_j", PACKSIM_REF(material.hamaker_j), at_least(0.0, 1e-15)));
-    f.push_back(real("material.min_separation_m", PACKSIM_REF(material.min_separation_m), positive(1e-6)));
-    f.push_back(real("particles.diameter_m", PACKSIM_REF(diameter_m), {1e-9, 1.0, true, true}));
-    f.push_back({"particles.count",
-                 [](Scene& s, const YAML::Node& n, const std::string& p) {
-                   s.count = read_integer(n, p, 1, 1e7);
-                 },
-                 [](const Scene& s) { return YAML::Node(std::to_string(s.count)); }});
-    f.push_back(real("box.width_diameters", PACKSIM_REF(width_diameters), {0.0, 1e4, false, true}));
-    f.push_back(boolean("box.floor", PACKSIM_REF(floor)));
-    f.push_back(real("initial.porosity", PACKSIM_REF(initial_porosity), {0.5, 1.0, true, false}));
-    f.push_back(real("initial.random_speed_m_s", PACKSIM_REF(initial_random_speed_m_s), at_least(0.0, 100.0)));
-    f.push_back(boolean("forces.gravity", PACKSIM_REF(gravity)));
-    f.push_back(real("forces.gravity_m_s2", PACKSIM_REF(gravity_m_s2), positive(1e4)));
-    f.push_back(boolean("forces.particle.normal", PACKSIM_REF(particle.normal)));
-    f.push_back(boolean("forces.particle.tangential", PACKSIM_REF(particle.tangential)));
-    f.push_back(boolean("forces.particle.rolling", PACKSIM_REF(particle.rolling)));
-    f.push_back(boolean("forces.particle.van_der_waals", PACKSIM_REF(particle.van_der_waals)));
-    f.push_back(boolean("forces.floor.normal", PACKSIM_REF(floor_forces.normal)));
-    f.push_back(boolean("forces.floor.tangential", PACKSIM_REF(floor_forces.tangential)));
-    f.push_back(boolean("forces.floor.rolling", PACKSIM_REF(floor_forces.rolling)));
-    f.push_back(boolean("forces.floor.van_der_waals", PACKSIM_REF(floor_forces.van_der_waals)));
-    f.push_back({"forces.dashpot_tension",
-                 [](Scene& s, const YAML::Node& n, const std::string& p) {
-                   std::string v;
-                   choice("", [&v](Scene&) -> std::string& { return v; }, {"allow", "clip"})
-                       .read(s, n, p);
-                   s.dashpot_clip = (v == "clip");
-                 },
-                 [](const Scene& s) { return YAML::Node(s.dashpot_clip ? "clip" : "allow"); }});
-    f.push_back(enum_choice<TangentialLaw>("forces.tangential_law", PACKSIM_REF(tangential_law),
+    f.push_back(doc(real("material.density_kg_m3", PACKSIM_REF(material.density_kg_m3), positive(1e5)),
+                    "kg m⁻³", "ρ"));
+    f.push_back(doc(real("material.youngs_modulus_pa", PACKSIM_REF(material.youngs_modulus_pa), positive(1e13)),
+                    "Pa", "Y; E = Y/(1 − σ²) in Eq. 5"));
+    f.push_back(doc(real("material.poisson_ratio", PACKSIM_REF(material.poisson_ratio), {0.0, 0.5, true, false}),
+                    "", "σ"));
+    f.push_back(doc(real("material.sliding_friction", PACKSIM_REF(material.sliding_friction), at_least(0.0, 10.0)),
+                    "", "μ (Eq. 6)"));
+    f.push_back(doc(real("material.rolling_friction", PACKSIM_REF(material.rolling_friction), at_least(0.0, 1.0)),
+                    "", "μ_r; torque arm μ_r R_i (Eq. 7)"));
+    f.push_back(doc(real("material.normal_damping_s", PACKSIM_REF(material.normal_damping_s), at_least(0.0, 1.0)),
+                    "s", "γ_n (Eq. 5)"));
+    f.push_back(doc(real("material.hamaker_j", PACKSIM_REF(material.hamaker_j), at_least(0.0, 1e-15)),
+                    "J", "H_a (Eq. 8)"));
+    f.push_back(doc(real("material.min_separation_m", PACKSIM_REF(material.min_separation_m), positive(1e-6)),
+                    "m", "h_min: F_v is held at its h_min value below it"));
+    f.push_back(doc(real("particles.diameter_m", PACKSIM_REF(diameter_m), {1e-9, 1.0, true, true}),
+                    "m", "d"));
+    f.push_back(doc(integer("particles.count", PACKSIM_REF(count), 1, 1e7),
+                    "", "N"));
+    f.push_back(doc(real("box.width_diameters", PACKSIM_REF(width_diameters), {0.0, 1e4, false, true}),
+                    "d", "L = width × d, periodic in x and y; must exceed twice the neighbour reach"));
+    f.push_back(doc(boolean("box.floor", PACKSIM_REF(floor)),
+                    "", "flat floor at z = 0 with the particles' material"));
+    f.push_back(doc(real("initial.porosity", PACKSIM_REF(initial_porosity), {0.5, 1.0, true, false}),
+                    "", "random loose column, height N(π/6)d³/((1 − ε)L²)"));
+    f.push_back(doc(real("initial.random_speed_m_s", PACKSIM_REF(initial_random_speed_m_s), at_least(0.0, 100.0)),
+                    "m/s", "*added*: each particle starts at this speed in a random direction (its own random "
+                    "stream: the positions of a seed do not change); the paper starts at rest"));
+    f.push_back(doc(boolean("forces.gravity", PACKSIM_REF(gravity)),
+                    "", "m g along −z"));
+    f.push_back(doc(real("forces.gravity_m_s2", PACKSIM_REF(gravity_m_s2), positive(1e4)),
+                    "m s⁻²", "g; also the scale of the end criterion and of the weight when gravity is off"));
+    f.push_back(doc(boolean("forces.particle.normal", PACKSIM_REF(particle.normal)),
+                    "", "Eq. 5 between particles"));
+    f.push_back(doc(boolean("forces.particle.tangential", PACKSIM_REF(particle.tangential)),
+                    "", "Eq. 6 between particles (needs normal)"));
+    f.push_back(doc(boolean("forces.particle.rolling", PACKSIM_REF(particle.rolling)),
+                    "", "Eq. 7 between particles (needs normal)"));
+    f.push_back(doc(boolean("forces.particle.van_der_waals", PACKSIM_REF(particle.van_der_waals)),
+                    "", "Eq. 8 between particles"));
+    f.push_back(doc(boolean("forces.floor.normal", PACKSIM_REF(floor_forces.normal)),
+                    "", "Eq. 5 between a particle and the floor"));
+    f.push_back(doc(boolean("forces.floor.tangential", PACKSIM_REF(floor_forces.tangential)),
+                    "", "Eq. 6 between a particle and the floor (needs normal)"));
+    f.push_back(doc(boolean("forces.floor.rolling", PACKSIM_REF(floor_forces.rolling)),
+                    "", "Eq. 7 between a particle and the floor (needs normal)"));
+    f.push_back(doc(boolean("forces.floor.van_der_waals", PACKSIM_REF(floor_forces.van_der_waals)),
+                    "", "Eq. 8 between a particle and the floor"));
+    f.push_back(doc(enum_choice<bool>("forces.dashpot_tension", PACKSIM_REF(dashpot_clip), {{"allow", false}, {"clip", true}}),
+                    "", "allow: Eq. 5 as printed (the dashpot may pull); clip: F_n ≥ 0"));
+    f.push_back(doc(enum_choice<TangentialLaw>("forces.tangential_law", PACKSIM_REF(tangential_law),
                                            {{"partial_slip", TangentialLaw::partial_slip},
-                                            {"linear_spring", TangentialLaw::linear_spring}}));
-    f.push_back(enum_choice<NormalLaw>("forces.normal_law", PACKSIM_REF(normal_law),
-                                       {{"hertz", NormalLaw::hertz}, {"linear", NormalLaw::linear}}));
-    f.push_back(real("forces.linear_normal.stiffness_n_m", PACKSIM_REF(linear_normal_stiffness_n_m), positive(1e15)));
-    f.push_back(real("forces.linear_normal.damping_n_s_m", PACKSIM_REF(linear_normal_damping_n_s_m), at_least(0.0, 1e6)));
-    f.push_back(enum_choice<FrictionLoad>("forces.friction_load", PACKSIM_REF(friction_load),
+                                            {"linear_spring", TangentialLaw::linear_spring}}),
+                    "", "*added*: Eq. 6, or a linear spring of Eq. 6's initial stiffness 2(1−σ)/(2−σ) "
+                    "E√(R̄ξ_n) capped at μ|F_n| (the common DEM history spring)"));
+    f.push_back(doc(enum_choice<NormalLaw>("forces.normal_law", PACKSIM_REF(normal_law),
+                                       {{"hertz", NormalLaw::hertz}, {"linear", NormalLaw::linear}}),
+                    "", "*added*: Eq. 5, or the linear spring–dashpot F_n = k_n ξ_n − c_n (v·n̂) of DEM "
+                    "codes (`forces/linear_normal.hpp`; explicit scheme only)"));
+    f.push_back(doc(real("forces.linear_normal.stiffness_n_m", PACKSIM_REF(linear_normal_stiffness_n_m), positive(1e15)),
+                    "N/m", "*added*: k_n of `normal_law: linear` (the time step follows it: √(m*/k_n))"));
+    f.push_back(doc(real("forces.linear_normal.damping_n_s_m", PACKSIM_REF(linear_normal_damping_n_s_m), at_least(0.0, 1e6)),
+                    "N s/m", "*added*: c_n of `normal_law: linear`; restitution exp(−πζ/√(1−ζ²)), ζ = c_n/(2√(m* "
+                    "k_n))"));
+    f.push_back(doc(enum_choice<FrictionLoad>("forces.friction_load", PACKSIM_REF(friction_load),
                                           {{"eq5", FrictionLoad::eq5},
                                            {"elastic", FrictionLoad::elastic},
                                            {"elastic_plus_vdw", FrictionLoad::elastic_plus_vdw},
-                                           {"net", FrictionLoad::net}}));
-    f.push_back(real_or_auto("van_der_waals.cutoff_gap_m", PACKSIM_REF(vdw_cutoff_gap_m), at_least(0.0, 1.0)));
-    f.push_back(real("van_der_waals.cutoff_force_tolerance", PACKSIM_REF(vdw_cutoff_force_tolerance), positive(1.0)));
-    f.push_back({"van_der_waals.far_update_interval_steps",
-                 [](Scene& s, const YAML::Node& n, const std::string& p) {
-                   s.vdw_far_interval_steps = read_integer(n, p, 1, 1e6);
-                 },
-                 [](const Scene& s) { return YAML::Node(std::to_string(s.vdw_far_interval_steps)); }});
-    f.push_back(real_or_auto("time_step.value_s", PACKSIM_REF(time_step_s), positive(1.0)));
-    f.push_back(real("time_step.safety_factor", PACKSIM_REF(safety_factor), positive(1.0)));
-    f.push_back(real("time_step.max_overlap_fraction", PACKSIM_REF(max_overlap_fraction), positive(1.0)));
-    f.push_back(enum_choice<IntegratorScheme>("integrator.scheme", PACKSIM_REF(scheme),
+                                           {"net", FrictionLoad::net}}),
+                    "", "*added*: the |F_n| of Eqs. 6–7: the Eq. 5 total as printed, its elastic part, "
+                    "elastic + |F_v| (adhesive contact models), or the net normal force with van der "
+                    "Waals (`forces/friction_load.hpp`)"));
+    f.push_back(doc(real_or_auto("van_der_waals.cutoff_gap_m", PACKSIM_REF(vdw_cutoff_gap_m), at_least(0.0, 1.0)),
+                    "m", "gap beyond which F_v = 0 (pairs and floor)"));
+    f.push_back(doc(real("van_der_waals.cutoff_force_tolerance", PACKSIM_REF(vdw_cutoff_force_tolerance), positive(1.0)),
+                    "", "auto cut-off: the gap where the equal-sphere Eq. 8 falls to tol × m g"));
+    f.push_back(doc(integer("van_der_waals.far_update_interval_steps", PACKSIM_REF(vdw_far_interval_steps), 1, 1e6),
+                    "steps", "*added*: far pairs' Eq. 8 re-evaluated every this many steps and held between; 1 = "
+                    "every step (exact). Changes the physics (\"Far pairs held for K steps\")"));
+    f.push_back(doc(real_or_auto("time_step.value_s", PACKSIM_REF(time_step_s), positive(1.0)),
+                    "s", "auto: see \"Time step\""));
+    f.push_back(doc(real("time_step.safety_factor", PACKSIM_REF(safety_factor), positive(1.0)),
+                    "", "multiplies the elastic limits"));
+    f.push_back(doc(real("time_step.max_overlap_fraction", PACKSIM_REF(max_overlap_fraction), positive(1.0)),
+                    "R", "*added*: instability guard (\"Guards\")"));
+    f.push_back(doc(enum_choice<IntegratorScheme>("integrator.scheme", PACKSIM_REF(scheme),
                                               {{"explicit", IntegratorScheme::explicit_dashpot},
-                                               {"implicit_dashpot", IntegratorScheme::implicit_dashpot}}));
-    f.push_back(enum_choice<ContactVelocity>("integrator.contact_velocity", PACKSIM_REF(contact_velocity),
+                                               {"implicit_dashpot", IntegratorScheme::implicit_dashpot}}),
+                    "", "explicit: the paper's velocity Verlet; implicit_dashpot: the normal dashpot as "
+                    "backward-Euler impulses, stable at any step"));
+    f.push_back(doc(enum_choice<ContactVelocity>("integrator.contact_velocity", PACKSIM_REF(contact_velocity),
                                              {{"predicted", ContactVelocity::predicted},
-                                              {"half_step", ContactVelocity::half_step}}));
-    f.push_back(real("integrator.dashpot_tolerance", PACKSIM_REF(dashpot_tolerance), positive(1.0)));
-    f.push_back(enum_choice<DashpotSolver>("integrator.dashpot_solver", PACKSIM_REF(dashpot_solver),
+                                              {"half_step", ContactVelocity::half_step}}),
+                    "", "*added*: the velocity the contacts see (\"Integrator\")"));
+    f.push_back(doc(real("integrator.dashpot_tolerance", PACKSIM_REF(dashpot_tolerance), positive(1.0)),
+                    "", "*added*, implicit_dashpot only: the solve stops when a pass's largest velocity "
+                    "correction is below this times the first pass's (at most 50 passes)"));
+    f.push_back(doc(enum_choice<DashpotSolver>("integrator.dashpot_solver", PACKSIM_REF(dashpot_solver),
                                            {{"gauss_seidel", DashpotSolver::gauss_seidel},
-                                            {"conjugate_gradient", DashpotSolver::conjugate_gradient}}));
-    f.push_back(boolean("integrator.dashpot_warm_start", PACKSIM_REF(dashpot_warm_start)));
-    f.push_back(real("neighbour.skin_diameters", PACKSIM_REF(skin_diameters), {0.0, 2.0, false, true}));
-    f.push_back(real_or_auto("end.window_s", PACKSIM_REF(window_s), positive(1e6)));
-    f.push_back(real("end.displacement_tolerance_diameters", PACKSIM_REF(displacement_tolerance_diameters), positive(1e3)));
-    f.push_back(real("end.speed_tolerance", PACKSIM_REF(speed_tolerance), positive(1e3)));
-    f.push_back(real("end.max_time_s", PACKSIM_REF(max_time_s), positive(1e6)));
-    f.push_back({"output.snapshot_times_s",
+                                            {"conjugate_gradient", DashpotSolver::conjugate_gradient}}),
+                    "", "*added*, implicit_dashpot only; conjugate_gradient is refused with "
+                    "`forces.dashpot_tension: clip`"));
+    f.push_back(doc(boolean("integrator.dashpot_warm_start", PACKSIM_REF(dashpot_warm_start)),
+                    "", "*added*, conjugate_gradient only: each solve starts from the previous impulses "
+                    "(false: from zero)"));
+    f.push_back(doc(real("neighbour.skin_diameters", PACKSIM_REF(skin_diameters), {0.0, 2.0, false, true}),
+                    "d", "Verlet skin"));
+    f.push_back(doc(real_or_auto("end.window_s", PACKSIM_REF(window_s), positive(1e6)),
+                    "s", "auto = 5 √(d/g)"));
+    f.push_back(doc(real("end.displacement_tolerance_diameters", PACKSIM_REF(displacement_tolerance_diameters), positive(1e3)),
+                    "d", "max displacement of any particle over a window"));
+    f.push_back(doc(real("end.speed_tolerance", PACKSIM_REF(speed_tolerance), positive(1e3)),
+                    "√(g d)", "max speed at the window's end"));
+    f.push_back(doc(real("end.max_time_s", PACKSIM_REF(max_time_s), positive(1e6)),
+                    "s", "cap on simulated time"));
+    f.push_back(doc({"output.snapshot_times_s",
                  [](Scene& s, const YAML::Node& n, const std::string& p) {
                    if (!n.IsSequence()) fail(p, "expected a list of times, got " + scalar_text(n));
                    s.snapshot_times_s.clear();
@@ -272,21 +366,22 @@ const std::vector<Field>& fields() {
                    for (double t : s.snapshot_times_s) list.push_back(real_node(t));
                    list.SetStyle(YAML::EmitterStyle::Flow);
                    return list;
-                 }});
-    f.push_back(real_or_auto("output.timeseries_interval_s", PACKSIM_REF(timeseries_interval_s), positive(1e6)));
-    f.push_back({"run.seed",
-                 [](Scene& s, const YAML::Node& n, const std::string& p) {
-                   s.seed = static_cast<std::uint64_t>(read_integer(n, p, 0, 9.0e18));
-                 },
-                 [](const Scene& s) { return YAML::Node(std::to_string(s.seed)); }});
-    f.push_back({"run.threads",
-                 [](Scene& s, const YAML::Node& n, const std::string& p) {
-                   s.threads = static_cast<int>(read_integer(n, p, 1, 1024));
-                 },
-                 [](const Scene& s) { return YAML::Node(std::to_string(s.threads)); }});
-    f.push_back(real("run.progress_interval_wall_s", PACKSIM_REF(progress_interval_wall_s), positive(1e6)));
-    f.push_back(real("run.checkpoint_interval_wall_s", PACKSIM_REF(checkpoint_interval_wall_s), at_least(0.0, 1e6)));
-    f.push_back(boolean("run.allow_huge", PACKSIM_REF(allow_huge)));
+                 }},
+                    "s", "positions and radii stored at these times",
+                    "each ≥ 0, increasing"));
+    f.push_back(doc(real_or_auto("output.timeseries_interval_s", PACKSIM_REF(timeseries_interval_s), positive(1e6)),
+                    "s", "auto = window/20"));
+    f.push_back(doc(integer("run.seed", PACKSIM_REF(seed), 0, 9.0e18),
+                    "", "std::mt19937_64 seed of the initial column"));
+    f.push_back(doc(integer("run.threads", PACKSIM_REF(threads), 1, 1024),
+                    "", "OpenMP threads (`--threads` overrides)"));
+    f.push_back(doc(real("run.progress_interval_wall_s", PACKSIM_REF(progress_interval_wall_s), positive(1e6)),
+                    "s", "progress line interval"));
+    f.push_back(doc(real("run.checkpoint_interval_wall_s", PACKSIM_REF(checkpoint_interval_wall_s), at_least(0.0, 1e6)),
+                    "s", "wall time between checkpoints (`OUT.h5.ckpt`); 0 = none periodic (a signal still "
+                    "writes one)"));
+    f.push_back(doc(boolean("run.allow_huge", PACKSIM_REF(allow_huge)),
+                    "", "skip the resource guard"));
     return f;
   }();
   return table;
@@ -372,6 +467,21 @@ std::string format_double(double value) {
   // Keep it a YAML float (and visibly a real): 1024 -> 1024.0, 1e-05 stays.
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
+}
+
+std::vector<SceneKey> scene_keys() {
+  const Scene defaults;
+  std::vector<SceneKey> keys;
+  for (const Field& f : fields()) {
+    YAML::Emitter out;
+    out << YAML::Flow << f.write(defaults);
+    std::string shown = out.c_str();  // YAML's 1e+07 as 1e7, as the values column writes it
+    char* end = nullptr;
+    const double x = std::strtod(shown.c_str(), &end);
+    if (shown.find('e') != std::string::npos && end != shown.c_str() && *end == '\0') shown = short_text(x);
+    keys.push_back({f.path, f.unit, shown, f.values, f.doc});
+  }
+  return keys;
 }
 
 Override parse_override(const std::string& argument) {

@@ -112,4 +112,12 @@ std::string scene_to_yaml(const Scene& scene);
 // Shortest decimal text that reads back as the same double.
 std::string format_double(double value);
 
+// One key of the scene as `packsim keys` and engine/README.md's key table show it, from the
+// table the parser reads with: its path, unit ("" for none), default (as YAML), the values
+// it takes, and its meaning.
+struct SceneKey {
+  std::string path, unit, default_value, values, doc;
+};
+std::vector<SceneKey> scene_keys();
+
 }  // namespace packsim

@@ -59,3 +59,8 @@ add_test(NAME packing_file_units
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/packing_units.py $<TARGET_FILE:packsim>
           ${CMAKE_SOURCE_DIR}/scenes/paper.yaml ${CMAKE_CURRENT_BINARY_DIR}/packing_units)
 set_tests_properties(packing_file_units PROPERTIES TIMEOUT 300)
+
+# engine/README.md's key table is `packsim keys`' output (one source: scene.cpp's key table).
+add_test(NAME engine_readme_key_table
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/key_table.py $<TARGET_FILE:packsim>
+          ${CMAKE_SOURCE_DIR}/engine/README.md)

@@ -63,10 +63,10 @@ TEST(Scene, OutOfRangeNamesTheRange) {
   EXPECT_EQ(message_of("material:\n  poisson_ratio: 0.7\n"),
             "scene: material.poisson_ratio: must be in [0, 0.5), got 0.7");
   EXPECT_EQ(message_of("material:\n  density_kg_m3: 0\n"),
-            "scene: material.density_kg_m3: must be in (0, 1e+05], got 0");
+            "scene: material.density_kg_m3: must be in (0, 1e5], got 0");
   EXPECT_EQ(message_of("initial:\n  porosity: 1.0\n"), "scene: initial.porosity: must be in [0.5, 1), got 1.0");
   EXPECT_EQ(message_of("particles:\n  diameter_m: -1e-3\n"),
-            "scene: particles.diameter_m: must be in [1e-09, 1], got -1e-3");
+            "scene: particles.diameter_m: must be in [1e-9, 1], got -1e-3");
   EXPECT_EQ(message_of("particles:\n  count: 0\n"), "scene: particles.count: must be in [1, 10000000], got 0");
   EXPECT_EQ(message_of("output:\n  snapshot_times_s: [0.2, 0.1]\n"),
             "scene: output.snapshot_times_s: times must be in increasing order");
