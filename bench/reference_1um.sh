@@ -3,14 +3,16 @@
 # against, and its implicit counterpart on the same scene: resumable, one run per call.
 #
 #   bench/reference_1um.sh MODE SEED [OUTDIR]
-#         MODE: explicit | implicit[-sfF][-farK][-cold]
+#         MODE: explicit | implicit[-sfF][-farK][-cold][-pwd]
 #
 # implicit: table2_recommended's setting (below); options, each changing one key of it:
 #   sfF   time-step safety factor F (e.g. implicit-sf0.05);
 #   farK  far pairs' van der Waals re-evaluated every K >= 2 steps
 #         (van_der_waals.far_update_interval_steps = K);
 #   cold  the conjugate-gradient solve started from zero (integrator.dashpot_warm_start =
-#         false): the solver before the warm start existed, bit for bit.
+#         false): the solver before the warm start existed, bit for bit;
+#   pwd   the contacts' velocity predicted with the dashpot impulses
+#         (integrator.contact_velocity = predicted_with_dashpot).
 # A packsim without a key MODE sets refuses it: pass PACKSIM=... .
 #
 # Why a script and not a study: an explicit 1 µm packing takes hours (the dashpot binds the
@@ -53,7 +55,8 @@ implicit_set() {  # the implicit setting, then MODE's options (implicit[-sfF][-f
             [[ $k =~ ^[0-9]+$ && $k -ge 2 ]] || { echo "reference_1um.sh: option farK of MODE needs an integer K >= 2, got '$opt'" >&2; exit 2; }
             mode_set+=(--set van_der_waals.far_update_interval_steps="$k") ;;
       cold) mode_set+=(--set integrator.dashpot_warm_start=false) ;;
-      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (sfF, farK, cold)" >&2; exit 2 ;;
+      pwd) mode_set+=(--set integrator.contact_velocity=predicted_with_dashpot) ;;
+      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (sfF, farK, cold, pwd)" >&2; exit 2 ;;
     esac
   done
   mode_set+=(--set time_step.safety_factor="$f")
@@ -61,7 +64,7 @@ implicit_set() {  # the implicit setting, then MODE's options (implicit[-sfF][-f
 case $mode in
   explicit) mode_set=(--set integrator.scheme=explicit --set time_step.value_s=2.5e-11) ;;
   implicit|implicit-*) implicit_set ;;
-  *) echo "reference_1um.sh: MODE must be explicit or implicit[-sfF][-farK][-cold], got '$mode'" >&2; exit 2 ;;
+  *) echo "reference_1um.sh: MODE must be explicit or implicit[-sfF][-farK][-cold][-pwd], got '$mode'" >&2; exit 2 ;;
 esac
 
 packsim=${PACKSIM:-$outdir/bin/packsim}

@@ -103,7 +103,9 @@ void write_all(hid_t file, const RunRecord& r) {
   write_attr(gv, "time_step_limits", limits_to_yaml(*r.limits));
   write_attr(gv, "integrator", std::string("velocity Verlet; contact velocity ") +
                              (s.contact_velocity == ContactVelocity::predicted ? "predicted (v* = v(t+dt/2) + dt/2 a(t))"
-                                                                               : "half_step (v(t+dt/2))") +
+                              : s.contact_velocity == ContactVelocity::half_step
+                                  ? "half_step (v(t+dt/2))"
+                                  : "predicted_with_dashpot (v* = 2 v(t+dt/2) - v(t), the dashpot impulses included)") +
                              "; rolling friction as a non-reversing brake" +
                              (s.scheme == IntegratorScheme::implicit_dashpot
                                   ? "; normal dashpot as implicit (backward-Euler) impulses after the kick"

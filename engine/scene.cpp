@@ -327,8 +327,11 @@ const std::vector<Field>& fields() {
                     "backward-Euler impulses, stable at any step"));
     f.push_back(doc(enum_choice<ContactVelocity>("integrator.contact_velocity", PACKSIM_REF(contact_velocity),
                                              {{"predicted", ContactVelocity::predicted},
-                                              {"half_step", ContactVelocity::half_step}}),
-                    "", "*added*: the velocity the contacts see (\"Integrator\")"));
+                                              {"half_step", ContactVelocity::half_step},
+                                              {"predicted_with_dashpot", ContactVelocity::predicted_with_dashpot}}),
+                    "", "*added*: the velocity the contacts see (\"Integrator\"); predicted_with_dashpot: "
+                    "the prediction includes the first half step's dashpot impulses (implicit_dashpot; "
+                    "the same as predicted in the explicit scheme)"));
     f.push_back(doc(real("integrator.dashpot_tolerance", PACKSIM_REF(dashpot_tolerance), positive(1.0)),
                     "", "*added*, implicit_dashpot only: the solve stops when a pass's largest velocity "
                     "correction is below this times the first pass's (at most 50 passes)"));

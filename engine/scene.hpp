@@ -40,7 +40,7 @@ enum class NormalLaw { hertz, linear };
 // integrator.scheme: explicit (the paper's) | implicit_dashpot (dashpot_implicit.hpp).
 enum class IntegratorScheme { explicit_dashpot, implicit_dashpot };
 // integrator.contact_velocity: the velocity the dashpot sees (integrator.hpp).
-enum class ContactVelocity { predicted, half_step };
+enum class ContactVelocity { predicted, half_step, predicted_with_dashpot };
 // integrator.dashpot_solver (implicit_dashpot only).
 enum class DashpotSolver { gauss_seidel, conjugate_gradient };
 

@@ -53,6 +53,8 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
   reach_ = neighbour_reach_m(scene_);
   skin_ = scene_.skin_diameters * scene_.diameter_m;
   prediction_ = scene_.contact_velocity == ContactVelocity::half_step ? 0.0 : 1.0;
+  predict_with_dashpot_ = scene_.contact_velocity == ContactVelocity::predicted_with_dashpot &&
+                          scene_.scheme == IntegratorScheme::implicit_dashpot;
   threads_ = scene_.threads;
   gravity_ = scene_.gravity ? Vec3(0.0, 0.0, -scene_.gravity_m_s2) : Vec3::Zero();
   laws_ = make_laws(scene_);
@@ -139,10 +141,15 @@ void Simulation::step() {
   FirstHalfResult drift;
   if (implicit_dashpot_) {
     kick_half(p_, dt_, threads_);
+    if (predict_with_dashpot_) dashpot_dv_.assign(p_.velocity.begin(), p_.velocity.end());
     dashpot_.apply(list_, p_, 0.5 * dt_, force_evaluations_);
     note_dashpot_sweeps();
     drift = drift_and_predict(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(),
                               w_pred_.data(), threads_);
+    // v* = v(t+dt/2) + (v(t+dt/2) − v(t)): the whole change of the first half step, the
+    // dashpot's impulses with the kick, as the explicit scheme's a(t) includes its dashpot.
+    if (predict_with_dashpot_)
+      for (std::size_t a = 0; a < p_.size(); ++a) v_pred_[a] += p_.velocity[a] - dashpot_dv_[a];
   } else {
     drift = first_half(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(), w_pred_.data(),
                        threads_);

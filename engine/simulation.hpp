@@ -100,6 +100,8 @@ class Simulation {
   Particles& particles() { return p_; }
   const Particles& particles() const { return p_; }
   const PairList& pairs() const { return list_; }
+  // v*, the velocity the contacts of the last force evaluation saw (integrator.hpp), m/s.
+  const std::vector<Vec3>& contact_velocity() const { return v_pred_; }
   const Vec3* pair_history(std::int32_t i, std::int32_t j) const;  // nullptr if not a near pair
   bool pair_listed(std::int32_t i, std::int32_t j) const;          // near or far
   const Vec3& floor_history(std::int32_t i) const { return floor_history_[i]; }
@@ -135,6 +137,8 @@ class Simulation {
   Laws laws_;
   bool implicit_dashpot_ = false;  // integrator.scheme: implicit_dashpot
   ImplicitDashpot dashpot_;
+  bool predict_with_dashpot_ = false;    // integrator.contact_velocity: predicted_with_dashpot
+  std::vector<Vec3> dashpot_dv_;        // its scratch: v before the first dashpot impulses
   std::int64_t force_evaluations_ = 0;  // numbers evaluate_forces' results for dashpot_.apply's reuse
   unsigned pair_flags_ = 0, floor_flags_ = 0;
   PairKernel pair_kernel_ = nullptr;

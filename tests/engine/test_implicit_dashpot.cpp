@@ -106,6 +106,36 @@ TEST(ImplicitDashpot, OverdampedContactFollowsExactSolution) {
       InstabilityError);
 }
 
+// The velocity the contacts see in a creeping contact (the one above): the contact moves at
+// the force-balance speed f/c, but a(t) without the dashpot (its impulses are not a force)
+// adds (dt/2) f/m* = (λ/2) f/c to the "predicted" v*, λ = c dt/m*: several times the creep
+// itself (8× here). With predicted_with_dashpot, v* = 2 v(t+dt/2) − v(t) (the impulses
+// included, as the explicit a(t) includes its dashpot) must match the relative velocity the
+// step then produces.
+TEST(ImplicitDashpot, ContactVelocityWithTheDashpotFollowsTheCreep) {
+  const double d = 1e-5, xi0 = 2e-8, dt = 2e-7;
+  double error[2];
+  for (const bool with_dashpot : {false, true}) {
+    const Scene s = testing::resolved_scene(
+        testing::isolated_yaml(d), {{"forces.particle.normal", "true"},
+                                    {"integrator.scheme", "implicit_dashpot"},
+                                    {"integrator.contact_velocity", with_dashpot ? "predicted_with_dashpot" : "predicted"},
+                                    {"time_step.value_s", format_double(dt)}});
+    Simulation sim(s, head_on(s, 0.0, 1.0 - xi0 / d));
+    for (int k = 0; k < 20; ++k) sim.step();  // past the release transient, into the creep
+    const auto relative = [](const std::vector<Vec3>& v) { return (v[1] - v[0]).x(); };
+    sim.step();
+    const double predicted = relative(sim.contact_velocity());  // seen at t+dt by this step's forces
+    const double actual = relative(sim.particles().velocity);   // v(t+dt) after the step
+    ASSERT_GT(actual, 0.0) << "the contact creeps apart";
+    error[with_dashpot] = std::abs(predicted / actual - 1.0);
+    std::printf("creeping contact: %s v* / v(t+dt) = %.4f\n", with_dashpot ? "predicted_with_dashpot" : "predicted",
+                predicted / actual);
+  }
+  EXPECT_GT(error[0], 1.0) << "the plain prediction overshoots by about λ/2";
+  EXPECT_LT(error[1], 0.05);
+}
+
 // An underdamped 1000 µm collision: restitution of the implicit scheme against the direct
 // integration of Eq. 5 at the automatic step, as for the explicit scheme.
 TEST(ImplicitDashpot, UnderdampedRestitutionUnchanged) {
