@@ -25,18 +25,21 @@ double ImplicitDashpot::apply(const PairList& list, Particles& p, double dt, std
   const double e = hertz.contact_modulus_pa;
   const Vec3 up = Vec3::UnitZ();
 
-  // Lower bound of the accumulated impulse: with clip_tension J ≥ −F_el dt, F_el from the
-  // overlap the kernel saw (pairs: ξ = (c/(γ E √R̄))², F_el = (2/3) E √R̄ ξ^{3/2}).
+  // Lower bound of the accumulated impulse: with clip_tension J ≥ −F_el dt, F_el by Eq. 5
+  // (hertz_dashpot_terms) from the overlap the kernel saw (pairs: recovered from the
+  // coefficient it stored, c = γ_n E √(R̄ ξ), so ξ = (c/(γ_n E))²/R̄).
   constexpr double unbounded = -std::numeric_limits<double>::infinity();
+  const auto elastic = [&](double rbar, double overlap) {
+    return hertz_dashpot_terms(e, hertz.damping_s, rbar, overlap, 0.0).elastic;
+  };
   const auto pair_bound = [&](std::int32_t a, std::int32_t b, double ck) {
     if (!hertz.clip_tension) return unbounded;
     const double rbar = R[a] * R[b] / (R[a] + R[b]);
-    const double s = ck / (hertz.damping_s * e * std::sqrt(rbar));  // √ξ
-    return -(2.0 / 3.0) * e * std::sqrt(rbar) * s * s * s * dt;
+    const double k = ck / (hertz.damping_s * e);  // √(R̄ ξ)
+    return -elastic(rbar, k * k / rbar) * dt;
   };
   const auto floor_bound = [&](std::int32_t a, double overlap) {
-    if (!hertz.clip_tension) return unbounded;
-    return -(2.0 / 3.0) * e * std::sqrt(R[a]) * overlap * std::sqrt(overlap) * dt;
+    return hertz.clip_tension ? -elastic(R[a], overlap) * dt : unbounded;
   };
 
   // The contacts of this step, in the fixed order: pairs, then the floor.
