@@ -13,7 +13,10 @@
 // Why v*: the dashpot and the tangential increment need the velocity at t+dt, where the
 // positions are. v(t+dt/2) lags half a step (SPEC §7: spurious sticking); v* = v(t) + dt a(t)
 // is its first-order prediction (c = 1, integrator.contact_velocity: predicted). With c = 0
-// (half_step) the contact sees v(t+dt/2), as LAMMPS does.
+// (half_step) the contact sees v(t+dt/2), as LAMMPS does. With the implicit dashpot, a(t)
+// lacks the dashpot (it acts as impulses between the half kick and the drift), so
+// predicted_with_dashpot adds the half step's whole change instead, v* = 2 v(t+dt/2) − v(t)
+// (Simulation::step; engine/README.md "The implicit dashpot").
 // Stability of the dashpot alone, m dv/dt = −c_d v, λ = c_d dt/m: with v* the update is the
 // 2×2 map (v, dt a) → ((1−λ/2) v + (1−λ)/2 dt a, −λ v − λ dt a), characteristic polynomial
 // z² − (1 − 3λ/2) z − λ/2; Jury's test gives |z| < 1 iff λ < 1. With v(t+dt/2) the map has

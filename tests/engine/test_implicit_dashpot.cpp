@@ -169,11 +169,12 @@ TEST(ImplicitDashpot, UnderdampedRestitutionUnchanged) {
 // at the automatic step: no NaN, the kinetic energy never exceeds what gravity and van der
 // Waals supply (the guard in Simulation throws otherwise), and the cluster comes to rest.
 RunSummary settle_cluster(double d, const std::string& scheme, double max_time_s, int k = 3,
-                          const std::string& window = "auto", double safety = 0.05) {
+                          const std::string& window = "auto", double safety = 0.05,
+                          const std::string& contact_velocity = "predicted") {
   const Scene s = testing::resolved_scene(
       "particles: {count: " + std::to_string(k * k * k) + ", diameter_m: " + format_double(d) + "}\n"
       "box: {width_diameters: 6}\n"
-      "integrator: {scheme: " + scheme + "}\n"
+      "integrator: {scheme: " + scheme + ", contact_velocity: " + contact_velocity + "}\n"
       "time_step: {safety_factor: " + format_double(safety) + "}\n"
       "end: {max_time_s: " + format_double(max_time_s) + ", window_s: " + window + "}\n");
   const double R = 0.5 * d, L = s.width_diameters * d;
@@ -213,11 +214,14 @@ TEST(ImplicitDashpot, OneMicronClusterSettlesImplicitly) {
 }
 
 TEST(ImplicitDashpot, OneMicronClusterSettlesAtFactorPointTwo) {
-  // The setting of studies/table2_recommended.yaml at 1 µm (c dt/m* ≈ 30 per contact): with a
-  // single sweep contact loops ratcheted there (engine/README.md); converged sweeps settle.
-  const RunSummary r = settle_cluster(1e-6, "implicit_dashpot", 0.01, 2, "2.0e-4", 0.2);
-  std::printf("1 µm cluster, factor 0.2: at most %lld sweeps per application, %lld capped\n",
-              static_cast<long long>(r.dashpot_max_sweeps), static_cast<long long>(r.dashpot_capped));
+  // Factor 0.2 at 1 µm (c dt/m* ≈ 30 per contact): with a single sweep contact loops ratcheted
+  // there (engine/README.md); converged sweeps settle, with either contact velocity (the
+  // setting of studies/table2_recommended.yaml at 1 µm: predicted_with_dashpot).
+  for (const char* velocity : {"predicted", "predicted_with_dashpot"}) {
+    const RunSummary r = settle_cluster(1e-6, "implicit_dashpot", 0.01, 2, "2.0e-4", 0.2, velocity);
+    std::printf("1 µm cluster, factor 0.2, %s: at most %lld sweeps per application, %lld capped\n", velocity,
+                static_cast<long long>(r.dashpot_max_sweeps), static_cast<long long>(r.dashpot_capped));
+  }
 }
 
 TEST(ImplicitDashpot, AutomaticStepIsLimitedByElasticScalesOnly) {
