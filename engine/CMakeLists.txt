@@ -14,6 +14,10 @@ add_library(packsim_core STATIC
   dashpot_cg.cpp
   simulation.cpp
   checkpoint.cpp
+  simulation_state.cpp
+  particles_state.cpp
+  neighbour_list_state.cpp
+  dashpot_state.cpp
   restored_state.cpp
   file_integrity.cpp
   pending_file.cpp

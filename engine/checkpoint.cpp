@@ -39,115 +39,16 @@
 #include "hdf5_write.hpp"
 #include "pending_file.hpp"
 #include "restored_state.hpp"
+#include "state_hdf5.hpp"
 
 namespace packsim {
 
-// ---- HDF5 helpers (errors become exceptions with our messages) ----
+// ---- helpers ----
 namespace {
 
+using state::attr_int;
+using state::attr_string;
 using h5::write_attr;
-using h5::write_dataset;
-
-// A group handle closed on scope exit.
-struct Group {
-  hid_t id;
-  Group(hid_t parent, const char* name, bool create)
-      : id(create ? H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)
-                  : H5Gopen2(parent, name, H5P_DEFAULT)) {
-    if (id < 0) throw std::runtime_error(std::string(create ? "cannot create " : "no group ") + name);
-  }
-  ~Group() { H5Gclose(id); }
-  Group(const Group&) = delete;
-  Group& operator=(const Group&) = delete;
-};
-
-// Reading: each failure names the dataset; read_checkpoint adds the file name.
-template <class T>
-std::vector<T> get(hid_t parent, const std::string& where, const char* name, hid_t type, hsize_t rows,
-                   hsize_t cols = 0) {
-  const std::string what = where + "/" + name;
-  const hid_t set = H5Dopen2(parent, name, H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error("no dataset " + what);
-  const hid_t space = H5Dget_space(set);
-  hsize_t dims[2] = {0, 0};
-  const int rank = space >= 0 && H5Sget_simple_extent_ndims(space) <= 2
-                       ? H5Sget_simple_extent_dims(space, dims, nullptr) : -1;
-  if (space >= 0) H5Sclose(space);
-  if (rank != (cols ? 2 : 1) || dims[0] != rows || (cols && dims[1] != cols)) {
-    H5Dclose(set);
-    throw std::runtime_error("dataset " + what + " has the wrong shape (expected " + std::to_string(rows) +
-                             (cols ? " x " + std::to_string(cols) : std::string()) + ")");
-  }
-  std::vector<T> v(rows * (cols ? cols : 1));
-  const herr_t st = v.empty() ? 0 : H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Dclose(set);
-  if (st < 0) throw std::runtime_error("cannot read " + what);
-  return v;
-}
-std::vector<double> get_doubles(hid_t g, const std::string& w, const char* name, hsize_t rows) {
-  return get<double>(g, w, name, H5T_NATIVE_DOUBLE, rows);
-}
-std::vector<std::int32_t> get_ints(hid_t g, const std::string& w, const char* name, hsize_t rows) {
-  return get<std::int32_t>(g, w, name, H5T_NATIVE_INT32, rows);
-}
-std::vector<Vec3> get_vec3(hid_t g, const std::string& w, const char* name, hsize_t rows) {
-  const std::vector<double> raw = get<double>(g, w, name, H5T_NATIVE_DOUBLE, rows, 3);
-  std::vector<Vec3> v(rows);
-  for (hsize_t k = 0; k < rows; ++k) v[k] = Vec3(raw[3 * k], raw[3 * k + 1], raw[3 * k + 2]);
-  return v;
-}
-// Length of a 1-D (or first dimension of a 2-D) dataset.
-hsize_t rows_of(hid_t parent, const std::string& where, const char* name) {
-  const hid_t set = H5Dopen2(parent, name, H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error("no dataset " + where + "/" + name);
-  const hid_t space = H5Dget_space(set);
-  hsize_t dims[2] = {0, 0};
-  const int rank = space >= 0 && H5Sget_simple_extent_ndims(space) <= 2
-                       ? H5Sget_simple_extent_dims(space, dims, nullptr) : -1;
-  if (space >= 0) H5Sclose(space);
-  H5Dclose(set);
-  if (rank < 1) throw std::runtime_error("dataset " + where + "/" + name + " has the wrong shape");
-  return dims[0];
-}
-
-template <class T>
-T get_attr(hid_t obj, const std::string& where, const char* name, hid_t type) {
-  const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
-  if (a < 0) throw std::runtime_error("no attribute " + where + "@" + name);
-  T v{};
-  const hid_t space = H5Aget_space(a);
-  const bool scalar = space >= 0 && H5Sget_simple_extent_npoints(space) == 1;
-  if (space >= 0) H5Sclose(space);
-  const herr_t st = scalar ? H5Aread(a, type, &v) : -1;
-  H5Aclose(a);
-  if (st < 0) throw std::runtime_error("cannot read attribute " + where + "@" + name);
-  return v;
-}
-double attr_double(hid_t o, const std::string& w, const char* n) { return get_attr<double>(o, w, n, H5T_NATIVE_DOUBLE); }
-std::int64_t attr_int(hid_t o, const std::string& w, const char* n) {
-  return get_attr<std::int64_t>(o, w, n, H5T_NATIVE_INT64);
-}
-std::string attr_string(hid_t obj, const std::string& where, const char* name) {
-  const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
-  if (a < 0) throw std::runtime_error("no attribute " + where + "@" + name);
-  const hid_t type = H5Aget_type(a);
-  const bool ok = type >= 0 && H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) > 0;
-  char* value = nullptr;
-  herr_t st = -1;
-  if (ok) {
-    const hid_t mem = H5Tcopy(H5T_C_S1);
-    H5Tset_size(mem, H5T_VARIABLE);
-    H5Tset_cset(mem, H5T_CSET_UTF8);
-    st = H5Aread(a, mem, &value);
-    H5Tclose(mem);
-  }
-  if (type >= 0) H5Tclose(type);
-  H5Aclose(a);
-  if (st < 0) throw std::runtime_error("cannot read attribute " + where + "@" + name + " as text");
-  std::string s = value ? value : "";
-  H5free_memory(value);
-  return s;
-}
 
 std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t h = 14695981039346656037ull) {
   for (std::size_t k = 0; k < n; ++k) {
@@ -199,282 +100,6 @@ extern "C" void on_interrupt(int signal) {
 
 }  // namespace
 
-// ---- the parts of Simulation a checkpoint holds ----
-struct CheckpointAccess {
-  static void save(hid_t file, const Simulation& s) {
-    const Particles& p = s.p_;
-    const std::size_t n = p.size();
-    {
-      Group g(file, "particles", true);
-      write_dataset(g.id, "position", p.position);
-      write_dataset(g.id, "velocity", p.velocity);
-      write_dataset(g.id, "angular_velocity", p.angular_velocity);
-      write_dataset(g.id, "force", p.force);
-      write_dataset(g.id, "torque", p.torque);
-      write_dataset(g.id, "rolling_torque", p.rolling_torque);
-      write_dataset(g.id, "radius", p.radius);
-      write_dataset(g.id, "mass", p.mass);
-      write_dataset(g.id, "inv_mass", p.inv_mass);
-      write_dataset(g.id, "inv_inertia", p.inv_inertia);
-      write_dataset(g.id, "image_x", p.image_x);
-      write_dataset(g.id, "image_y", p.image_y);
-    }
-    {
-      const PairList& l = s.list_;
-      Group g(file, "pairs", true);
-      write_dataset(g.id, "i", l.i);
-      write_dataset(g.id, "j", l.j);
-      write_dataset(g.id, "shift_x", l.shift_x);
-      write_dataset(g.id, "shift_y", l.shift_y);
-      write_dataset(g.id, "history", l.history);
-      write_dataset(g.id, "start", l.start);
-      write_dataset(g.id, "middle", l.middle);
-      write_dataset(g.id, "entry", l.entry);
-      write_dataset(g.id, "reference_position", l.reference_position);
-      write_dataset(g.id, "dashpot_coefficient", l.dashpot_coefficient);
-      write_dataset(g.id, "contact_normal", l.contact_normal);
-      write_dataset(g.id, "far_start", l.far_start);
-      write_dataset(g.id, "far_j", l.far_j);
-      // The far shifts as metres (the documented layout), decoded from their image codes.
-      const auto shift = l.far_shift_table();
-      std::vector<double> far_sx(l.far_j.size()), far_sy(l.far_j.size());
-      for (std::size_t q = 0; q < l.far_j.size(); ++q) {
-        far_sx[q] = shift[l.far_image[q]].x;
-        far_sy[q] = shift[l.far_image[q]].y;
-      }
-      write_dataset(g.id, "far_shift_x", far_sx);
-      write_dataset(g.id, "far_shift_y", far_sy);
-      write_attr(g.id, "reach_m", l.reach_m);
-      write_attr(g.id, "builds", l.builds);
-    }
-    write_dataset(file, "floor_history", s.floor_history_);
-    write_dataset(file, "far_force", s.far_force_);
-    {
-      Group g(file, "dashpot_warm", true);
-      write_dataset(g.id, "pair", s.dashpot_.warm_pair_);
-      write_dataset(g.id, "floor", s.dashpot_.warm_floor_);
-      write_attr(g.id, "builds", s.dashpot_.warm_builds_);
-    }
-    {
-      Group g(file, "run", true);
-      write_attr(g.id, "steps", s.steps_);
-      write_attr(g.id, "energy_bound_j", s.energy_bound_j_);
-      write_attr(g.id, "max_overlap_fraction", s.stats_.max_overlap_fraction);
-      write_attr(g.id, "contacts", s.stats_.contacts);
-      const RunLoopState& r = s.loop_;
-      write_attr(g.id, "started", std::int64_t{r.started ? 1 : 0});
-      write_attr(g.id, "first_step", r.first_step);
-      write_attr(g.id, "disp_ratio", r.disp_ratio);
-      write_attr(g.id, "last_disp", r.last_disp);
-      write_attr(g.id, "next_snap", static_cast<std::int64_t>(r.next_snap));
-      write_attr(g.id, "wall_s", r.wall_s);
-      write_attr(g.id, "dashpot_max_sweeps", r.dashpot_max_sweeps);
-      write_attr(g.id, "dashpot_capped", r.dashpot_capped);
-      write_attr(g.id, "dashpot_sweeps", r.dashpot_sweeps);
-      write_attr(g.id, "far_due", std::int64_t{s.far_due_ ? 1 : 0});
-      // Only a running loop's window counts (a finished run() leaves its last one behind,
-      // and the next run() starts a new window): what the reader expects, N rows or none.
-      write_dataset(g.id, "window_start", r.started ? r.window_start : std::vector<Vec3>{});
-    }
-    h5::write_timeseries(file, s.timeseries_);
-    {
-      Group g(file, "snapshots", true);
-      for (std::size_t k = 0; k < s.snapshots_.size(); ++k) {
-        char name[32];
-        std::snprintf(name, sizeof name, "%04zu", k);
-        Group one(g.id, name, true);
-        write_dataset(one.id, "position", s.snapshots_[k].position);
-        write_dataset(one.id, "radius", s.snapshots_[k].radius);
-        write_attr(one.id, "time", s.snapshots_[k].time_s);
-      }
-    }
-    (void)n;
-  }
-
-  static const Scene& scene(const Simulation& s) { return s.scene_; }
-
-  // Reads the state into a Simulation built for `scene`. Shapes and index ranges are
-  // checked, so a damaged file is an error rather than an out-of-bounds access.
-  static Simulation load(hid_t file, const Scene& scene) {
-    const auto fail = [](const std::string& what) { throw std::runtime_error(what); };
-    Particles p;
-    hsize_t n = 0;
-    {
-      Group g(file, "particles", false);
-      n = rows_of(g.id, "/particles", "radius");
-      if (static_cast<std::int64_t>(n) != scene.count)
-        fail("/particles has " + std::to_string(n) + " particles, the scene " + std::to_string(scene.count));
-      p.position = get_vec3(g.id, "/particles", "position", n);
-      p.velocity = get_vec3(g.id, "/particles", "velocity", n);
-      p.angular_velocity = get_vec3(g.id, "/particles", "angular_velocity", n);
-      p.force = get_vec3(g.id, "/particles", "force", n);
-      p.torque = get_vec3(g.id, "/particles", "torque", n);
-      p.rolling_torque = get_doubles(g.id, "/particles", "rolling_torque", n);
-      p.radius = get_doubles(g.id, "/particles", "radius", n);
-      p.mass = get_doubles(g.id, "/particles", "mass", n);
-      p.inv_mass = get_doubles(g.id, "/particles", "inv_mass", n);
-      p.inv_inertia = get_doubles(g.id, "/particles", "inv_inertia", n);
-      p.image_x = get_ints(g.id, "/particles", "image_x", n);
-      p.image_y = get_ints(g.id, "/particles", "image_y", n);
-      for (hsize_t k = 0; k < n; ++k)
-        if (!p.position[k].allFinite() || !(p.radius[k] > 0.0) || !(p.mass[k] > 0.0))
-          fail("/particles: particle " + std::to_string(k) + " has a non-finite position or a bad radius or mass");
-    }
-    PairList l;
-    {
-      Group g(file, "pairs", false);
-      const hsize_t m = rows_of(g.id, "/pairs", "i");
-      l.i = get_ints(g.id, "/pairs", "i", m);
-      l.j = get_ints(g.id, "/pairs", "j", m);
-      l.shift_x = get_doubles(g.id, "/pairs", "shift_x", m);
-      l.shift_y = get_doubles(g.id, "/pairs", "shift_y", m);
-      l.history = get_vec3(g.id, "/pairs", "history", m);
-      l.start = get_ints(g.id, "/pairs", "start", n + 1);
-      l.middle = get_ints(g.id, "/pairs", "middle", n);
-      l.entry = get_ints(g.id, "/pairs", "entry", 2 * m);
-      l.reference_position = get_vec3(g.id, "/pairs", "reference_position", n);
-      const hsize_t md = rows_of(g.id, "/pairs", "dashpot_coefficient");
-      if (md != 0 && md != m) fail("dataset /pairs/dashpot_coefficient has the wrong length");
-      l.dashpot_coefficient = get_doubles(g.id, "/pairs", "dashpot_coefficient", md);
-      const hsize_t mn = rows_of(g.id, "/pairs", "contact_normal");
-      if (mn != 0 && mn != m) fail("dataset /pairs/contact_normal has the wrong length");
-      l.contact_normal = get_vec3(g.id, "/pairs", "contact_normal", mn);
-      l.far_start = get_ints(g.id, "/pairs", "far_start", n + 1);
-      const hsize_t mf = rows_of(g.id, "/pairs", "far_j");
-      l.far_j = get_ints(g.id, "/pairs", "far_j", mf);
-      {
-        const auto far_sx = get_doubles(g.id, "/pairs", "far_shift_x", mf);
-        const auto far_sy = get_doubles(g.id, "/pairs", "far_shift_y", mf);
-        l.box_m = scene.width_diameters * scene.diameter_m;  // as Simulation's box_
-        const double L = l.box_m;
-        const auto image_of = [L](double shift) { return shift == L ? -1 : shift == -L ? 1 : shift == 0.0 ? 0 : 2; };
-        l.far_image.resize(mf);
-        for (hsize_t q = 0; q < mf; ++q) {
-          const int kx = image_of(far_sx[q]), ky = image_of(far_sy[q]);
-          if (kx == 2 || ky == 2)
-            fail("/pairs/far_shift_x or far_shift_y: entry " + std::to_string(q) + " is not -L, 0 or L");
-          l.far_image[q] = PairList::far_image_code(kx, ky);
-        }
-      }
-      l.reach_m = attr_double(g.id, "/pairs", "reach_m");
-      l.builds = attr_int(g.id, "/pairs", "builds");
-      l.identity = next_list_identity();
-      const auto in = [](std::int64_t v, std::int64_t lo, std::int64_t hi) { return v >= lo && v < hi; };
-      const std::int64_t N = static_cast<std::int64_t>(n), M = static_cast<std::int64_t>(m);
-      for (std::int64_t k = 0; k < M; ++k)
-        if (!in(l.i[k], 0, N) || !in(l.j[k], l.i[k] + 1, N) ||
-            (k > 0 && (l.i[k] < l.i[k - 1] || (l.i[k] == l.i[k - 1] && l.j[k] <= l.j[k - 1]))))
-          fail("/pairs: pair " + std::to_string(k) + " is out of range or out of order");
-      if (l.start[0] != 0 || l.start[N] != 2 * M) fail("/pairs/start is inconsistent with /pairs/entry");
-      for (std::int64_t q = 0; q < N; ++q)
-        if (l.start[q + 1] < l.start[q] || l.middle[q] < l.start[q] || l.middle[q] > l.start[q + 1])
-          fail("/pairs/start or /pairs/middle is not monotonic at particle " + std::to_string(q));
-      for (std::int64_t e : l.entry)
-        if (!in(e, 0, M)) fail("/pairs/entry holds a pair index out of range");
-      const std::int64_t MF = static_cast<std::int64_t>(mf);
-      if (l.far_start[0] != 0 || l.far_start[N] != MF) fail("/pairs/far_start is inconsistent with /pairs/far_j");
-      for (std::int64_t q = 0; q < N; ++q)
-        if (l.far_start[q + 1] < l.far_start[q]) fail("/pairs/far_start is not monotonic at particle " + std::to_string(q));
-      for (std::int64_t e : l.far_j)
-        if (!in(e, 0, N)) fail("/pairs/far_j holds a particle index out of range");
-      for (std::int64_t q = 0; q < N; ++q)
-        for (std::int32_t e = l.far_start[q]; e < l.far_start[q + 1]; ++e)
-          if (l.far_j[e] == q || (e > l.far_start[q] && l.far_j[e] <= l.far_j[e - 1]))
-            fail("/pairs/far_j: the row of particle " + std::to_string(q) + " is not sorted or lists itself");
-      l.index_far_rows();
-    }
-    Group gr(file, "run", false);
-    const std::int64_t steps = attr_int(gr.id, "/run", "steps");
-    if (steps < 0) fail("/run@steps is negative");
-    RunLoopState loop;
-    loop.started = attr_int(gr.id, "/run", "started") != 0;
-    loop.first_step = attr_int(gr.id, "/run", "first_step");
-    loop.disp_ratio = attr_double(gr.id, "/run", "disp_ratio");
-    loop.last_disp = attr_double(gr.id, "/run", "last_disp");
-    const std::int64_t next_snap = attr_int(gr.id, "/run", "next_snap");
-    loop.wall_s = attr_double(gr.id, "/run", "wall_s");
-    loop.dashpot_max_sweeps = attr_int(gr.id, "/run", "dashpot_max_sweeps");
-    loop.dashpot_capped = attr_int(gr.id, "/run", "dashpot_capped");
-    loop.dashpot_sweeps = attr_int(gr.id, "/run", "dashpot_sweeps");
-    loop.window_start = get_vec3(gr.id, "/run", "window_start", loop.started ? n : 0);
-    if (next_snap < 0 || next_snap > static_cast<std::int64_t>(scene.snapshot_times_s.size()))
-      fail("/run@next_snap is out of range");
-    loop.next_snap = static_cast<std::size_t>(next_snap);
-
-    std::vector<TimeseriesSample> ts;
-    {
-      Group g(file, "timeseries", false);
-      const hsize_t t = rows_of(g.id, "/timeseries", "time");
-      const auto time = get_doubles(g.id, "/timeseries", "time", t);
-      const auto ke = get_doubles(g.id, "/timeseries", "kinetic_energy", t);
-      const auto vmax = get_doubles(g.id, "/timeseries", "max_speed", t);
-      const auto nc = get<std::int64_t>(g.id, "/timeseries", "contacts", H5T_NATIVE_INT64, t);
-      for (hsize_t k = 0; k < t; ++k) ts.push_back({time[k], ke[k], vmax[k], nc[k]});
-    }
-    std::vector<Snapshot> snaps;
-    {
-      Group g(file, "snapshots", false);
-      for (std::size_t k = 0; k < loop.next_snap; ++k) {
-        char name[32];
-        std::snprintf(name, sizeof name, "%04zu", k);
-        Group one(g.id, name, false);
-        const std::string w = std::string("/snapshots/") + name;
-        snaps.push_back({attr_double(one.id, w, "time"), get_vec3(one.id, w, "position", n),
-                         get_doubles(one.id, w, "radius", n)});
-      }
-    }
-
-    // The constructor sets up the laws, kernels and work arrays for `scene` (its own list
-    // build and force evaluation are overwritten below by the saved state).
-    Simulation sim(scene, p);
-    sim.p_ = std::move(p);
-    sim.list_ = std::move(l);
-    sim.floor_history_ = get_vec3(file, "", "floor_history", n);
-    // The held far force: a run with van_der_waals.far_update_interval_steps > 1 continues
-    // from the value it held, not from one evaluated at the restored positions.
-    const hsize_t nf = rows_of(file, "", "far_force");
-    if (nf != 0 && nf != n) fail("dataset /far_force has the wrong length");
-    sim.far_force_ = get_vec3(file, "", "far_force", nf);
-    sim.far_due_ = attr_int(gr.id, "/run", "far_due") != 0;
-    if (nf == 0 && !sim.far_due_ && (sim.pair_flags_ & kVanDerWaals) != 0u)
-      fail("dataset /far_force is empty but the scene has particle van der Waals on");
-    // The warm start's impulses: without them the next solve would start from zero and the
-    // run would leave its own bits.
-    {
-      Group g(file, "dashpot_warm", false);
-      const hsize_t nwp = rows_of(g.id, "/dashpot_warm", "pair"), nwf = rows_of(g.id, "/dashpot_warm", "floor");
-      if (nwp != 0 && nwp != sim.list_.size()) fail("dataset /dashpot_warm/pair has the wrong length");
-      if (nwf != 0 && nwf != n) fail("dataset /dashpot_warm/floor has the wrong length");
-      sim.dashpot_.warm_pair_ = get_doubles(g.id, "/dashpot_warm", "pair", nwp);
-      sim.dashpot_.warm_floor_ = get_doubles(g.id, "/dashpot_warm", "floor", nwf);
-      sim.dashpot_.warm_builds_ = attr_int(g.id, "/dashpot_warm", "builds");
-    }
-    sim.steps_ = steps;
-    sim.energy_bound_j_ = attr_double(gr.id, "/run", "energy_bound_j");
-    sim.stats_.max_overlap_fraction = attr_double(gr.id, "/run", "max_overlap_fraction");
-    sim.stats_.contacts = attr_int(gr.id, "/run", "contacts");
-    sim.timeseries_ = std::move(ts);
-    sim.snapshots_ = std::move(snaps);
-    sim.loop_ = std::move(loop);
-    // The state check_restored_state cannot see: finite, or a resumed run would carry it on.
-    const auto finite = [&fail](const char* what, const auto& v) {
-      for (const auto& x : v)
-        if (!std::isfinite(static_cast<double>(x.squaredNorm()))) fail(std::string("dataset ") + what + " holds a non-finite value");
-    };
-    finite("/far_force", sim.far_force_);
-    finite("/run/window_start", sim.loop_.window_start);
-    for (const auto* warm : {&sim.dashpot_.warm_pair_, &sim.dashpot_.warm_floor_})
-      for (double x : *warm)
-        if (!std::isfinite(x)) fail("dataset /dashpot_warm holds a non-finite value");
-    // (The energy bound and the window ratios are infinite until first set.)
-    for (const auto& [name, v] : {std::pair{"energy_bound_j", sim.energy_bound_j_}, std::pair{"disp_ratio", sim.loop_.disp_ratio},
-                                  std::pair{"last_disp", sim.loop_.last_disp}})
-      if (std::isnan(v) || v < 0.0) fail(std::string("attribute /run@") + name + " is NaN or negative");
-    for (const auto& [name, v] : {std::pair{"max_overlap_fraction", sim.stats_.max_overlap_fraction}, std::pair{"wall_s", sim.loop_.wall_s}})
-      if (!(std::isfinite(v) && v >= 0.0)) fail(std::string("attribute /run@") + name + " is not finite and >= 0");
-    return sim;
-  }
-};
 
 std::string checkpoint_path_for(const std::string& output_path) { return output_path + ".ckpt"; }
 
@@ -523,14 +148,14 @@ void write_checkpoint(const std::string& path, const Simulation& sim) {
   std::vector<char> bytes;
   try {
     bytes = finepack::sealed_hdf5([&sim](hid_t file) {
-      const Scene& scene = CheckpointAccess::scene(sim);
+      const Scene& scene = sim.scene();
       write_attr(file, "format", std::string("packsim-checkpoint"));
       write_attr(file, "format_version", std::int64_t{5});
       write_attr(file, "build", build_identity());
       write_attr(file, "scene_identity", scene_identity(scene));
       write_attr(file, "scene_resolved", scene_to_yaml(scene));
       write_attr(file, "scene_given", scene.given_yaml);
-      CheckpointAccess::save(file, sim);
+      sim.save_state(file);
     });
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": checkpoint not written: " + e.what());
@@ -570,7 +195,7 @@ Simulation read_checkpoint(const std::string& path, const Scene& scene) {
     if (stored != mine)
       throw SceneError(path + ": written for a different scene (" + first_difference(stored, mine) +
                        "); resume with the same scene and --set options, or delete it to start over");
-    Simulation sim = CheckpointAccess::load(file, scene);
+    Simulation sim = Simulation::load_state(file, scene);
     check_restored_state(sim, scene);  // a sound checksum does not make sound numbers
     H5Fclose(file);
     return sim;

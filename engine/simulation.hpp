@@ -115,10 +115,17 @@ class Simulation {
 
   const std::vector<TimeseriesSample>& timeseries() const { return timeseries_; }
   const std::vector<Snapshot>& snapshots() const { return snapshots_; }
+  const Scene& scene() const { return scene_; }
+
+  // The state a resumed run needs (checkpoint.hpp lists it), written into and read from an
+  // open HDF5 file (`file`: its hid_t): this class's own members in simulation_state.cpp,
+  // each part's by its own state functions (state_hdf5.hpp). load_state throws
+  // std::runtime_error naming the dataset; it checks shapes and indices, not physics
+  // (check_restored_state does).
+  void save_state(std::int64_t file) const;
+  static Simulation load_state(std::int64_t file, const Scene& scene);
 
  private:
-  friend struct CheckpointAccess;  // checkpoint.cpp: saves and restores every member below
-
   void evaluate_forces(double dt_history);
   void sample();
   void note_dashpot_sweeps();  // loop_.dashpot_max_sweeps, dashpot_capped after an apply()
