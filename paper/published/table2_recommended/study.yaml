@@ -1,23 +1,24 @@
 # Table II and Figs. 2-12 in the recommended speed settings of the trade-off study (issue 5):
-# the implicit dashpot for d <= 100 µm, at time-step safety factor 0.2 from 2 to 100 µm
-# (measured: at 100 µm against the explicit reference in tradeoff_ci, at 10 µm against factor
-# 0.05; docs/measurements.md §3) and at factor 0.05 at 1 µm (against the explicit
-# reference, bench/reference_1um.sh, N = 369: factor 0.2 gives a mean coordination 0.09-0.11
-# higher, outside the 0.1 tolerance; factor 0.05 takes 22x fewer steps than the explicit
-# scheme and differs by -0.0011 / +0.011 over three seeds each, within the seed spread;
-# docs/measurements.md §2);
+# the implicit dashpot for d <= 100 µm at time-step safety factor 0.2 (measured: at 100 µm
+# against the explicit reference in tradeoff_ci, at 10 µm against factor 0.05, at 20 and 100 µm
+# in studies/sensitivity.yaml; docs/measurements.md §3), at 1 µm with the contacts' velocity
+# predicted with the dashpot impulses (integrator.contact_velocity: predicted_with_dashpot):
+# against the explicit reference (bench/reference_1um.sh, N = 369, three seeds) it differs by
+# -0.0011 in porosity and +0.021 in mean coordination in 88x fewer steps, where the plain
+# prediction at the same factor gives +0.114 and needed factor 0.05 (4x the steps) for +0.011
+# (docs/measurements.md §2.7);
 # the paper's explicit scheme at its default factor for 200 and 1000 µm (cheap there, and
 # factor 0.2 or the implicit scheme was not within tolerance at 1000 µm in tradeoff_ci).
 # The implicit dashpot's system is solved by conjugate gradients (studies/dashpot_solver.yaml:
 # the packings of Gauss-Seidel within the seed spread at 1 and 10 µm, fewer passes), warm
 # started from the last impulses (integrator.dashpot_warm_start, the scene's default since
-# 11b44b1). Every other key as table2.yaml. Run time, and the numbers of the earlier setting
-# (factor 0.2 at 1 µm, cold solve, 60164de): docs/measurements.md §4.
+# 11b44b1). Every other key as table2.yaml. Run time: docs/measurements.md §4.
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
-  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.2 from 2 to 100 µm
-  and 0.05 at 1 µm, explicit (the paper's scheme, default factor 0.05) at 200 and 1000 µm.
+  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.2 from 1 to 100 µm
+  (at 1 µm with the dashpot-inclusive contact velocity), explicit (the paper's scheme, default
+  factor 0.05) at 200 and 1000 µm.
 scene: scenes/paper.yaml
 
 grid:
@@ -41,7 +42,7 @@ overrides_by_size:
       time_step.safety_factor: 0.05
   - d_um: 1
     set:
-      time_step.safety_factor: 0.05
+      integrator.contact_velocity: predicted_with_dashpot
       output.snapshot_times_s: [0.0, 0.002, 0.004, 0.008]
 
 analysis:

@@ -3,27 +3,39 @@ d_um~1/seed~1:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1/seed~1/packing.h5
       --set particles.diameter_m=1.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
-      --set integrator.dashpot_solver=conjugate_gradient --set time_step.safety_factor=0.05
-      --set output.snapshot_times_s=[0.0, 0.002, 0.004, 0.008] --threads 1 --resume
+      --set integrator.dashpot_solver=conjugate_gradient --set time_step.safety_factor=0.2
+      --set integrator.contact_velocity=predicted_with_dashpot --set output.snapshot_times_s=[0.0,
+      0.002, 0.004, 0.008] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 16
-    dashpot_mean_sweeps: 4.49081097894515
+    dashpot_max_sweeps: 21
+    dashpot_max_sweeps_unit: '1'
+    dashpot_mean_sweeps: 7.098534523975193
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
-    final_kinetic_energy_per_particle_mgd: 1.1382070959593916e-18
-    final_speed_ratio: 4.684251604823834e-09
-    git_revision: e01b24c12ff3
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
-      (backward-Euler) impulses after the kick
-    last_window_displacement_d: 9.701030691272646e-09
-    list_builds: 1226
-    particle_steps_per_s: 4518156.326615149
+    dashpot_sweep_cap_hits_unit: '1'
+    final_kinetic_energy_per_particle_mgd: 9.09382068277156e-22
+    final_kinetic_energy_per_particle_mgd_unit: '1'
+    final_speed_ratio: 1.526991015880191e-10
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 7.719513783101456e-11
+    last_window_displacement_d_unit: '1'
+    list_builds: 1249
+    list_builds_unit: '1'
+    particle_steps_per_s: 5304226.622681473
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.006385507826586102
-    state_hash: da8c31c1a0a68453
-    steps: 11612336
+    simulated_time_s_unit: s
+    state_hash: e5845acbea95e738
+    steps: 2903084
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.10014647806535158
 
       impact_overlap_m: 5.510915213698047e-09
@@ -44,18 +56,20 @@ d_um~1/seed~1:
 
       vdw_well_s: 1.0997800660583886e-08
 
-      automatic_s: 5.498900330291943e-10
+      automatic_s: 2.1995601321167773e-09
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 5.498900330291943e-10
+      chosen_s: 2.1995601321167773e-09
 
       '
-    time_step_s: 5.498900330291943e-10
+    time_step_s: 2.1995601321167773e-09
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 2631.837714403
+    wall_time_s: 560.456742867
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -64,10 +78,11 @@ d_um~1/seed~1:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 5.498900330291943e-10\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
+    \ 1\ntime_step:\n  value_s: 2.1995601321167773e-09\n  safety_factor: 0.2\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0015963771420352522\n\
     \  displacement_tolerance_diameters: 0.001\n  speed_tolerance: 0.001\n  max_time_s:\
@@ -79,27 +94,39 @@ d_um~1/seed~2:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1/seed~2/packing.h5
       --set particles.diameter_m=1.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
-      --set integrator.dashpot_solver=conjugate_gradient --set time_step.safety_factor=0.05
-      --set output.snapshot_times_s=[0.0, 0.002, 0.004, 0.008] --threads 1 --resume
+      --set integrator.dashpot_solver=conjugate_gradient --set time_step.safety_factor=0.2
+      --set integrator.contact_velocity=predicted_with_dashpot --set output.snapshot_times_s=[0.0,
+      0.002, 0.004, 0.008] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 15
-    dashpot_mean_sweeps: 4.2112099150420725
+    dashpot_max_sweeps: 19
+    dashpot_max_sweeps_unit: '1'
+    dashpot_mean_sweeps: 6.557868115424838
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
-    final_kinetic_energy_per_particle_mgd: 1.7036688195257252e-18
-    final_speed_ratio: 9.69766788306317e-09
-    git_revision: e01b24c12ff3
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
-      (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.316485560146255e-08
-    list_builds: 1283
-    particle_steps_per_s: 4622137.06338711
+    dashpot_sweep_cap_hits_unit: '1'
+    final_kinetic_energy_per_particle_mgd: 3.2037304115032385e-21
+    final_kinetic_energy_per_particle_mgd_unit: '1'
+    final_speed_ratio: 2.832279502434954e-10
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 4.802877106511084e-10
+    last_window_displacement_d_unit: '1'
+    list_builds: 1271
+    list_builds_unit: '1'
+    particle_steps_per_s: 5303862.063589172
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.006385507826586102
-    state_hash: 15d1cf617d090f15
-    steps: 11612336
+    simulated_time_s_unit: s
+    state_hash: 8f6daeb776dc37cd
+    steps: 2903084
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.10014647806535158
 
       impact_overlap_m: 5.510915213698047e-09
@@ -120,18 +147,20 @@ d_um~1/seed~2:
 
       vdw_well_s: 1.0997800660583886e-08
 
-      automatic_s: 5.498900330291943e-10
+      automatic_s: 2.1995601321167773e-09
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 5.498900330291943e-10
+      chosen_s: 2.1995601321167773e-09
 
       '
-    time_step_s: 5.498900330291943e-10
+    time_step_s: 2.1995601321167773e-09
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 2572.630271786
+    wall_time_s: 560.492290619
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -140,10 +169,11 @@ d_um~1/seed~2:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 5.498900330291943e-10\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
+    \ 1\ntime_step:\n  value_s: 2.1995601321167773e-09\n  safety_factor: 0.2\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0015963771420352522\n\
     \  displacement_tolerance_diameters: 0.001\n  speed_tolerance: 0.001\n  max_time_s:\
@@ -155,27 +185,39 @@ d_um~1/seed~3:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1/seed~3/packing.h5
       --set particles.diameter_m=1.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
-      --set integrator.dashpot_solver=conjugate_gradient --set time_step.safety_factor=0.05
-      --set output.snapshot_times_s=[0.0, 0.002, 0.004, 0.008] --threads 1 --resume
+      --set integrator.dashpot_solver=conjugate_gradient --set time_step.safety_factor=0.2
+      --set integrator.contact_velocity=predicted_with_dashpot --set output.snapshot_times_s=[0.0,
+      0.002, 0.004, 0.008] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 15
-    dashpot_mean_sweeps: 4.259955662667701
+    dashpot_max_sweeps: 21
+    dashpot_max_sweeps_unit: '1'
+    dashpot_mean_sweeps: 7.026534196048065
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
-    final_kinetic_energy_per_particle_mgd: 9.628251603625513e-19
-    final_speed_ratio: 6.550997213046895e-09
-    git_revision: e01b24c12ff3
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
-      (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.734233466828301e-08
-    list_builds: 1290
-    particle_steps_per_s: 4517381.817780194
+    dashpot_sweep_cap_hits_unit: '1'
+    final_kinetic_energy_per_particle_mgd: 6.192249815036816e-22
+    final_kinetic_energy_per_particle_mgd_unit: '1'
+    final_speed_ratio: 2.628441321941808e-10
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 4.608638600169892e-10
+    last_window_displacement_d_unit: '1'
+    list_builds: 1289
+    list_builds_unit: '1'
+    particle_steps_per_s: 5203349.525123817
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.006385507826586102
-    state_hash: 11323e7e484f9470
-    steps: 11612336
+    simulated_time_s_unit: s
+    state_hash: 21ef5c55deff75bc
+    steps: 2903084
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.10014647806535158
 
       impact_overlap_m: 5.510915213698047e-09
@@ -196,18 +238,20 @@ d_um~1/seed~3:
 
       vdw_well_s: 1.0997800660583886e-08
 
-      automatic_s: 5.498900330291943e-10
+      automatic_s: 2.1995601321167773e-09
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 5.498900330291943e-10
+      chosen_s: 2.1995601321167773e-09
 
       '
-    time_step_s: 5.498900330291943e-10
+    time_step_s: 2.1995601321167773e-09
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 2632.286641034
+    wall_time_s: 571.319385826
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -216,10 +260,11 @@ d_um~1/seed~3:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 5.498900330291943e-10\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
+    \ 1\ntime_step:\n  value_s: 2.1995601321167773e-09\n  safety_factor: 0.2\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0015963771420352522\n\
     \  displacement_tolerance_diameters: 0.001\n  speed_tolerance: 0.001\n  max_time_s:\
@@ -236,22 +281,33 @@ d_um~10/seed~1:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 11
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 5.494443343553473
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 3.24876634796297e-27
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.9389305772602828e-12
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 0.0
+    last_window_displacement_d_unit: '1'
     list_builds: 1554
-    particle_steps_per_s: 4593629.017280578
+    list_builds_unit: '1'
+    particle_steps_per_s: 5578717.11232379
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.02019272228470168
+    simulated_time_s_unit: s
     state_hash: e51eab13cd8336db
     steps: 918448
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.13272287237534341
 
       impact_overlap_m: 6.90353931543492e-08
@@ -282,8 +338,10 @@ d_um~10/seed~1:
 
       '
     time_step_s: 2.1985700099190893e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 204.738953489
+    wall_time_s: 168.58654436
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -292,7 +350,8 @@ d_um~10/seed~1:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1985700099190893e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -312,22 +371,33 @@ d_um~10/seed~2:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 11
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 5.54173671236695
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 2.625318071594372e-26
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 5.845750966449863e-12
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 2.7105054312137607e-15
+    last_window_displacement_d_unit: '1'
     list_builds: 1543
-    particle_steps_per_s: 4752424.8408642
+    list_builds_unit: '1'
+    particle_steps_per_s: 5488940.107009564
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.02019272228470168
+    simulated_time_s_unit: s
     state_hash: 752685e4468fc30a
     steps: 918448
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.13272287237534341
 
       impact_overlap_m: 6.90353931543492e-08
@@ -358,8 +428,10 @@ d_um~10/seed~2:
 
       '
     time_step_s: 2.1985700099190893e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 197.897968544
+    wall_time_s: 171.343973634
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -368,7 +440,8 @@ d_um~10/seed~2:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1985700099190893e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -388,22 +461,33 @@ d_um~10/seed~3:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 11
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 5.6185924516140275
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 7.297232347654551e-27
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.373214237907226e-12
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 5.529431079676073e-13
+    last_window_displacement_d_unit: '1'
     list_builds: 1555
-    particle_steps_per_s: 3660945.327542866
+    list_builds_unit: '1'
+    particle_steps_per_s: 5533030.838654194
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.02019272228470168
+    simulated_time_s_unit: s
     state_hash: 851499d6f7626e40
     steps: 918448
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.13272287237534341
 
       impact_overlap_m: 6.90353931543492e-08
@@ -434,8 +518,10 @@ d_um~10/seed~3:
 
       '
     time_step_s: 2.1985700099190893e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 256.899755862
+    wall_time_s: 169.978549097
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -444,7 +530,8 @@ d_um~10/seed~3:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1985700099190893e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -464,22 +551,33 @@ d_um~100/seed~1:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 6
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 3.7928483880296917
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.1841169675882254e-13
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 7.002905759895621e-07
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 6.764018587607411e-07
+    last_window_displacement_d_unit: '1'
     list_builds: 1664
-    particle_steps_per_s: 4563662.35629104
+    list_builds_unit: '1'
+    particle_steps_per_s: 4886439.3255955605
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.07981878994297413
+    simulated_time_s_unit: s
     state_hash: 97044aabdf18cb16
     steps: 363065
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.4187204681135651
 
       impact_overlap_m: 1.7308304917319309e-06
@@ -510,8 +608,10 @@ d_um~100/seed~1:
 
       '
     time_step_s: 2.1984710711022581e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 81.466093756
+    wall_time_s: 76.085314377
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -520,7 +620,8 @@ d_um~100/seed~1:
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.448072329071987e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1984710711022581e-07\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -540,22 +641,33 @@ d_um~100/seed~2:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 6
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 3.807483508462672
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.6499379500854108e-12
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.600205063107732e-06
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 6.8720865729958675e-06
+    last_window_displacement_d_unit: '1'
     list_builds: 1674
-    particle_steps_per_s: 4435394.906366096
+    list_builds_unit: '1'
+    particle_steps_per_s: 4916658.892775261
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.07981878994297413
+    simulated_time_s_unit: s
     state_hash: a5b8c8f09a74e9a1
     steps: 363065
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.4187204681135651
 
       impact_overlap_m: 1.7308304917319309e-06
@@ -586,8 +698,10 @@ d_um~100/seed~2:
 
       '
     time_step_s: 2.1984710711022581e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 83.821753941
+    wall_time_s: 75.617197486
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -596,7 +710,8 @@ d_um~100/seed~2:
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.448072329071987e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1984710711022581e-07\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -616,22 +731,33 @@ d_um~100/seed~3:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 6
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 3.8193977465664353
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.1940141194395733e-16
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.2424134518067915e-08
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 4.269218649987794e-08
+    last_window_displacement_d_unit: '1'
     list_builds: 1688
-    particle_steps_per_s: 3042787.3600973417
+    list_builds_unit: '1'
+    particle_steps_per_s: 4663774.9014788745
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.11174630592016378
+    simulated_time_s_unit: s
     state_hash: 9d25ac90d203fd7f
     steps: 508291
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.4187204681135651
 
       impact_overlap_m: 1.7308304917319309e-06
@@ -662,8 +788,10 @@ d_um~100/seed~3:
 
       '
     time_step_s: 2.1984710711022581e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 171.057925511
+    wall_time_s: 111.603797408
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -672,7 +800,8 @@ d_um~100/seed~3:
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.448072329071987e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1984710711022581e-07\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -692,21 +821,32 @@ d_um~1000/seed~1:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.1970945062766461e-09
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 7.366749119222966e-05
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 5.6936274055011235e-06
+    last_window_displacement_d_unit: '1'
     list_builds: 1875
-    particle_steps_per_s: 10955793.308885612
+    list_builds_unit: '1'
+    particle_steps_per_s: 11064548.926501658
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.353371306245875
+    simulated_time_s_unit: s
     state_hash: 37acf42ad0f68875
     steps: 642943
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 1.3241072601535901
 
       impact_overlap_m: 4.347641426633847e-05
@@ -737,8 +877,10 @@ d_um~1000/seed~1:
 
       '
     time_step_s: 5.496152944287052e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 60.094790385
+    wall_time_s: 59.504085528
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -747,7 +889,8 @@ d_um~1000/seed~1:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 5.496152944287052e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
@@ -767,21 +910,32 @@ d_um~1000/seed~2:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 3.71110646719674e-09
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.00012801913894702657
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 6.512297914910299e-06
+    last_window_displacement_d_unit: '1'
     list_builds: 1846
-    particle_steps_per_s: 11047054.884262191
+    list_builds_unit: '1'
+    particle_steps_per_s: 10167087.057357399
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.353371306245875
+    simulated_time_s_unit: s
     state_hash: 1c033213787548c7
     steps: 642943
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 1.3241072601535901
 
       impact_overlap_m: 4.347641426633847e-05
@@ -812,8 +966,10 @@ d_um~1000/seed~2:
 
       '
     time_step_s: 5.496152944287052e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 59.598131182
+    wall_time_s: 64.756493003
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -822,7 +978,8 @@ d_um~1000/seed~2:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 5.496152944287052e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
@@ -842,21 +999,32 @@ d_um~1000/seed~3:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 5.203145019642917e-10
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 4.7312667334330614e-05
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 6.059544001114373e-06
+    last_window_displacement_d_unit: '1'
     list_builds: 1888
-    particle_steps_per_s: 10872877.415023874
+    list_builds_unit: '1'
+    particle_steps_per_s: 11168072.938894732
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.353371306245875
+    simulated_time_s_unit: s
     state_hash: 957be0a251f5566c
     steps: 642943
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 1.3241072601535901
 
       impact_overlap_m: 4.347641426633847e-05
@@ -887,8 +1055,10 @@ d_um~1000/seed~3:
 
       '
     time_step_s: 5.496152944287052e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 60.55285497
+    wall_time_s: 58.952467635
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -897,7 +1067,8 @@ d_um~1000/seed~3:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 5.496152944287052e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
@@ -917,22 +1088,33 @@ d_um~2/seed~1:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 20
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 7.159757152374904
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 3.1411814167720246e-20
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.1083528487575057e-09
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 1.2071179184872712e-09
+    last_window_displacement_d_unit: '1'
     list_builds: 1389
-    particle_steps_per_s: 4884621.643335654
+    list_builds_unit: '1'
+    particle_steps_per_s: 5971094.9426195165
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009030471646969306
+    simulated_time_s_unit: s
     state_hash: 78da485cbfa5c3e3
     steps: 2053304
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.07466950057704565
 
       impact_overlap_m: 8.714847217198145e-09
@@ -963,8 +1145,10 @@ d_um~2/seed~1:
 
       '
     time_step_s: 4.398019799780893e-09
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 430.45201413
+    wall_time_s: 352.128887661
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -973,7 +1157,8 @@ d_um~2/seed~1:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.398019799780893e-09\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -993,22 +1178,33 @@ d_um~2/seed~2:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 19
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 7.08121081924547
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 2.4116106846406753e-20
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 7.28679585735672e-10
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 1.1837249937144378e-09
+    last_window_displacement_d_unit: '1'
     list_builds: 1413
-    particle_steps_per_s: 5078194.095927167
+    list_builds_unit: '1'
+    particle_steps_per_s: 5668711.716350577
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009030471646969306
+    simulated_time_s_unit: s
     state_hash: 6f04a11735491552
     steps: 2053304
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.07466950057704565
 
       impact_overlap_m: 8.714847217198145e-09
@@ -1039,8 +1235,10 @@ d_um~2/seed~2:
 
       '
     time_step_s: 4.398019799780893e-09
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 414.043199692
+    wall_time_s: 370.912174235
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1049,7 +1247,8 @@ d_um~2/seed~2:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.398019799780893e-09\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1069,22 +1268,33 @@ d_um~2/seed~3:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 20
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 7.2601244141150065
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 2.2956442917195505e-20
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 9.638459523533835e-10
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 7.496846510206813e-10
+    last_window_displacement_d_unit: '1'
     list_builds: 1381
-    particle_steps_per_s: 3747550.833924448
+    list_builds_unit: '1'
+    particle_steps_per_s: 6016539.921509374
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009030471646969306
+    simulated_time_s_unit: s
     state_hash: dfa46de0adebe667
     steps: 2053304
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.07466950057704565
 
       impact_overlap_m: 8.714847217198145e-09
@@ -1115,8 +1325,10 @@ d_um~2/seed~3:
 
       '
     time_step_s: 4.398019799780893e-09
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 561.057758411
+    wall_time_s: 349.469162885
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1125,7 +1337,8 @@ d_um~2/seed~3:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.398019799780893e-09\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1145,22 +1358,33 @@ d_um~20/seed~1:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 9
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 4.988444944692173
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.4775709396436457e-27
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 5.6019919864934586e-14
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 1.900543753532138e-11
+    last_window_displacement_d_unit: '1'
     list_builds: 1582
-    particle_steps_per_s: 3556279.5773901367
+    list_builds_unit: '1'
+    particle_steps_per_s: 4836507.908431659
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.028556775704759844
+    simulated_time_s_unit: s
     state_hash: 76b74422869923c6
     steps: 649456
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.1873122812442093
 
       impact_overlap_m: 1.8188554384320478e-07
@@ -1191,8 +1415,10 @@ d_um~20/seed~1:
 
       '
     time_step_s: 4.397030084372127e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 187.006176803
+    wall_time_s: 137.505805971
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1201,7 +1427,8 @@ d_um~20/seed~1:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 6.791289154110714e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.397030084372127e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1221,22 +1448,33 @@ d_um~20/seed~2:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 9
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 5.002356587667217
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 6.477086504492761e-27
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.1808932743881558e-13
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 7.284483346386982e-13
+    last_window_displacement_d_unit: '1'
     list_builds: 1559
-    particle_steps_per_s: 4151986.1596114924
+    list_builds_unit: '1'
+    particle_steps_per_s: 5602105.179308712
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.028556775704759844
+    simulated_time_s_unit: s
     state_hash: eed018ddb300a211
     steps: 649456
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.1873122812442093
 
       impact_overlap_m: 1.8188554384320478e-07
@@ -1267,8 +1505,10 @@ d_um~20/seed~2:
 
       '
     time_step_s: 4.397030084372127e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 160.175571249
+    wall_time_s: 118.714117031
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1277,7 +1517,8 @@ d_um~20/seed~2:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 6.791289154110714e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.397030084372127e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1297,22 +1538,33 @@ d_um~20/seed~3:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 8
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 5.09787653051169
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.6035725895114578e-28
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.9422102637204803e-14
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 7.232419476939168e-13
+    last_window_displacement_d_unit: '1'
     list_builds: 1583
-    particle_steps_per_s: 4560453.791715251
+    list_builds_unit: '1'
+    particle_steps_per_s: 5321080.969962201
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.028556775704759844
+    simulated_time_s_unit: s
     state_hash: d9acebd0c1137b93
     steps: 649456
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.1873122812442093
 
       impact_overlap_m: 1.8188554384320478e-07
@@ -1343,8 +1595,10 @@ d_um~20/seed~3:
 
       '
     time_step_s: 4.397030084372127e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 145.82914814
+    wall_time_s: 124.983709844
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1353,7 +1607,8 @@ d_um~20/seed~3:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 6.791289154110714e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.397030084372127e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1373,21 +1628,32 @@ d_um~200/seed~1:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 2.3220909728187106e-12
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 3.2000407328099293e-06
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 1.0893830979444755e-06
+    last_window_displacement_d_unit: '1'
     list_builds: 1763
-    particle_steps_per_s: 10745938.9669682
+    list_builds_unit: '1'
+    particle_steps_per_s: 11400406.203112556
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.15803307036651756
+    simulated_time_s_unit: s
     state_hash: 250b4e074b7ef45c
     steps: 1437667
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.592158941944225
 
       impact_overlap_m: 4.567681505687734e-06
@@ -1418,8 +1684,10 @@ d_um~200/seed~1:
 
       '
     time_step_s: 1.099232787331959e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 136.998827165
+    wall_time_s: 129.13421951
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1428,7 +1696,8 @@ d_um~200/seed~1:
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.099232787331959e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
@@ -1448,21 +1717,32 @@ d_um~200/seed~2:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.7378923226849114e-11
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 8.589676712218566e-06
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 1.3771142246719293e-06
+    last_window_displacement_d_unit: '1'
     list_builds: 1784
-    particle_steps_per_s: 11242115.13968691
+    list_builds_unit: '1'
+    particle_steps_per_s: 11339247.77608885
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.15803307036651756
+    simulated_time_s_unit: s
     state_hash: 2bd1aff8f4bbf085
     steps: 1437667
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.592158941944225
 
       impact_overlap_m: 4.567681505687734e-06
@@ -1493,8 +1773,10 @@ d_um~200/seed~2:
 
       '
     time_step_s: 1.099232787331959e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 130.952292911
+    wall_time_s: 129.830713824
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1503,7 +1785,8 @@ d_um~200/seed~2:
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.099232787331959e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
@@ -1523,21 +1806,32 @@ d_um~200/seed~3:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 6.816441560559032e-12
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 5.3940215947504955e-06
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 9.713714716897835e-07
+    last_window_displacement_d_unit: '1'
     list_builds: 1851
-    particle_steps_per_s: 9246630.505331777
+    list_builds_unit: '1'
+    particle_steps_per_s: 11627384.47426603
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.15803307036651756
+    simulated_time_s_unit: s
     state_hash: 66410b37f90d7624
     steps: 1437667
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.592158941944225
 
       impact_overlap_m: 4.567681505687734e-06
@@ -1568,8 +1862,10 @@ d_um~200/seed~3:
 
       '
     time_step_s: 1.099232787331959e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 159.21390362
+    wall_time_s: 126.613536421
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1578,7 +1874,8 @@ d_um~200/seed~3:
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.099232787331959e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
@@ -1598,22 +1895,33 @@ d_um~5/seed~1:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 15
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 6.985010625028872
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 3.892396091973143e-22
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 9.101936736618783e-11
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 3.2050459202519204e-10
+    last_window_displacement_d_unit: '1'
     list_builds: 1516
-    particle_steps_per_s: 4572122.421329496
+    list_builds_unit: '1'
+    particle_steps_per_s: 5192202.664778931
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.014278447512785083
+    simulated_time_s_unit: s
     state_hash: a8eb03d47320edd2
     steps: 1298820
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.0953799896320402
 
       impact_overlap_m: 2.6500313144943864e-08
@@ -1644,8 +1952,10 @@ d_um~5/seed~1:
 
       '
     time_step_s: 1.0993399788103882e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 290.892601871
+    wall_time_s: 256.152952734
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1654,7 +1964,8 @@ d_um~5/seed~1:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.0993399788103882e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1674,22 +1985,33 @@ d_um~5/seed~2:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 15
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 7.412029380514621
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 6.46193767766697e-22
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.1182954677452949e-10
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 3.6672175665456545e-10
+    last_window_displacement_d_unit: '1'
     list_builds: 1501
-    particle_steps_per_s: 3297781.7485275166
+    list_builds_unit: '1'
+    particle_steps_per_s: 4680016.4362362325
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.014278447512785083
+    simulated_time_s_unit: s
     state_hash: b9137b7bde70d8c7
     steps: 1298820
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.0953799896320402
 
       impact_overlap_m: 2.6500313144943864e-08
@@ -1720,8 +2042,10 @@ d_um~5/seed~2:
 
       '
     time_step_s: 1.0993399788103882e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 403.299944542
+    wall_time_s: 284.18649625
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1730,7 +2054,8 @@ d_um~5/seed~2:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.0993399788103882e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1750,22 +2075,33 @@ d_um~5/seed~3:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 15
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 7.408441123481314
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.4930776163387113e-21
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.185729712811658e-10
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 4.234548164427085e-10
+    last_window_displacement_d_unit: '1'
     list_builds: 1514
-    particle_steps_per_s: 4024039.574914075
+    list_builds_unit: '1'
+    particle_steps_per_s: 5262468.067906176
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.014278447512785083
+    simulated_time_s_unit: s
     state_hash: a092b94f85c0038c
     steps: 1298820
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.0953799896320402
 
       impact_overlap_m: 2.6500313144943864e-08
@@ -1796,8 +2132,10 @@ d_um~5/seed~3:
 
       '
     time_step_s: 1.0993399788103882e-08
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 330.512929476
+    wall_time_s: 252.732870012
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1806,7 +2144,8 @@ d_um~5/seed~3:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.0993399788103882e-08\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1826,22 +2165,33 @@ d_um~50/seed~1:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 7
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 4.174898237413575
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 1.0686279469267254e-28
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.2894809226142685e-13
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 3.5300135876874086e-11
+    last_window_displacement_d_unit: '1'
     list_builds: 1622
-    particle_steps_per_s: 4236483.706620127
+    list_builds_unit: '1'
+    particle_steps_per_s: 4785401.826045156
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.056440530779641764
+    simulated_time_s_unit: s
     state_hash: 624447150bf3aaeb
     steps: 513450
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.2960849740000087
 
       impact_overlap_m: 6.558707809831606e-07
@@ -1872,8 +2222,10 @@ d_um~50/seed~1:
 
       '
     time_step_s: 1.0992410318364352e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 124.106968122
+    wall_time_s: 109.871116229
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1882,7 +2234,8 @@ d_um~50/seed~1:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 2.871451599046924e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.0992410318364352e-07\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1902,22 +2255,33 @@ d_um~50/seed~2:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 6
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 4.484949849060278
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 5.893046086792904e-23
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.9149359513855477e-11
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 1.4195949748145777e-07
+    last_window_displacement_d_unit: '1'
     list_builds: 1655
-    particle_steps_per_s: 2586000.5403805575
+    list_builds_unit: '1'
+    particle_steps_per_s: 5053147.555460047
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.056440530779641764
+    simulated_time_s_unit: s
     state_hash: 96cb5d1d24e98be2
     steps: 513450
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.2960849740000087
 
       impact_overlap_m: 6.558707809831606e-07
@@ -1948,8 +2312,10 @@ d_um~50/seed~2:
 
       '
     time_step_s: 1.0992410318364352e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 203.320188428
+    wall_time_s: 104.049588881
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -1958,7 +2324,8 @@ d_um~50/seed~2:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 2.871451599046924e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.0992410318364352e-07\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
@@ -1978,22 +2345,33 @@ d_um~50/seed~3:
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 6
+    dashpot_max_sweeps_unit: '1'
     dashpot_mean_sweeps: 4.395072548446781
+    dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
+    dashpot_sweep_cap_hits_unit: '1'
     final_kinetic_energy_per_particle_mgd: 2.2586236082852598e-25
+    final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.5834649152158656e-12
-    git_revision: e01b24c12ff3
+    final_speed_ratio_unit: '1'
+    git_revision: 49436accb5c9
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot as implicit
       (backward-Euler) impulses after the kick
     last_window_displacement_d: 1.872847566390622e-09
+    last_window_displacement_d_unit: '1'
     list_builds: 1636
-    particle_steps_per_s: 3927721.293107824
+    list_builds_unit: '1'
+    particle_steps_per_s: 4416259.024616314
+    particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.056440530779641764
+    simulated_time_s_unit: s
     state_hash: 16933dfe68655a0b
     steps: 513450
+    steps_unit: '1'
     stop_reason: settled
     threads: 1
+    threads_unit: '1'
     time_step_limits: 'impact_speed_m_s: 0.2960849740000087
 
       impact_overlap_m: 6.558707809831606e-07
@@ -2024,8 +2402,10 @@ d_um~50/seed~3:
 
       '
     time_step_s: 1.0992410318364352e-07
+    time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 133.863102026
+    wall_time_s: 119.054872233
+    wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
@@ -2034,7 +2414,8 @@ d_um~50/seed~3:
     \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
     \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
-    \  tangential_law: partial_slip\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
+    \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
+    \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 2.871451599046924e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 1.0992410318364352e-07\n  safety_factor: 0.2\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted\n\
