@@ -1,4 +1,6 @@
-// Checkpoint file (see checkpoint.hpp) through the HDF5 C API.
+// Checkpoint file (see checkpoint.hpp) through the HDF5 C API: the file, its seal, its
+// identity and the resume; each part writes and reads its own groups below
+// (Simulation::save_state/load_state, simulation_state.cpp, and the parts' *_state.cpp).
 //
 // Layout (format = "packsim-checkpoint", format_version = 5; 2 added the far pairs, 3 dashpot_sweeps,
 // 4 the held far force, 5 the dashpot warm start):
