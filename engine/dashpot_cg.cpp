@@ -130,8 +130,7 @@ double ImplicitDashpot::solve_conjugate_gradient(const PairList& list, Particles
   for (std::size_t k = 0; k < m; ++k) {  // r = b − A·J0, b = −G v̂; z = diag(A)⁻¹ r; d = z
     const Contact& c = contacts_[k];
     s.r[k] = -c.normal_velocity(v);
-    s.j[k] = warm ? (c.k >= 0 ? warm_pair_[static_cast<std::size_t>(c.k)] : warm_floor_[static_cast<std::size_t>(c.a)])
-                  : 0.0;
+    s.j[k] = warm ? warm_slot(c.a, c.k) : 0.0;
     any_guess = any_guess || s.j[k] != 0.0;
   }
   double first = 0.0;
@@ -175,22 +174,18 @@ double ImplicitDashpot::solve_conjugate_gradient(const PairList& list, Particles
   }
 
   if (warm_start) {  // the next application's J0: these impulses, every other entry 0
-    const auto entry = [&](const Contact& c) -> double& {
-      return c.k >= 0 ? warm_pair_[static_cast<std::size_t>(c.k)] : warm_floor_[static_cast<std::size_t>(c.a)];
-    };
     if (warm_written_known_ && warm_builds_ == list.builds && warm_pair_.size() == list.size() &&
         warm_floor_.size() == n) {
-      for (const std::int32_t e : warm_written_)  // the only nonzero entries
-        (e >= 0 ? warm_pair_[static_cast<std::size_t>(e)] : warm_floor_[static_cast<std::size_t>(-1 - e)]) = 0.0;
+      for (const WarmEntry& e : warm_written_) warm_slot(e.a, e.k) = 0.0;  // the only nonzero entries
     } else {
       warm_pair_.assign(list.size(), 0.0);
       warm_floor_.assign(n, 0.0);
       warm_written_known_ = true;
     }
-    for (std::size_t k = 0; k < m; ++k) entry(contacts_[k]) = s.j[k];
+    for (std::size_t k = 0; k < m; ++k) warm_slot(contacts_[k].a, contacts_[k].k) = s.j[k];
     if (!reuse) {  // a reuse writes the same entries
       warm_written_.resize(m);
-      for (std::size_t k = 0; k < m; ++k) warm_written_[k] = contacts_[k].k >= 0 ? contacts_[k].k : -1 - contacts_[k].a;
+      for (std::size_t k = 0; k < m; ++k) warm_written_[k] = {contacts_[k].a, contacts_[k].k};
     }
     warm_builds_ = list.builds;
   }

@@ -115,7 +115,14 @@ struct ImplicitDashpot {
   // next one clears only those; false until an application has cleared the whole arrays
   // (e.g. after a checkpoint restored them).
   mutable bool warm_written_known_ = false;
-  mutable std::vector<std::int32_t> warm_written_{};  // pair index, or −1 − particle for the floor
+  struct WarmEntry {
+    std::int32_t a, k;  // a contact's particle and pair index (floor: k = −1)
+  };
+  mutable std::vector<WarmEntry> warm_written_{};
+  // A contact's warm-start impulse: by pair index, or by particle for the floor.
+  double& warm_slot(std::int32_t a, std::int32_t k) const {
+    return k >= 0 ? warm_pair_[static_cast<std::size_t>(k)] : warm_floor_[static_cast<std::size_t>(a)];
+  }
   // Scratch of the conjugate-gradient solver: the contacts as arrays (a floor contact's b is
   // a phantom particle n), per-particle work space, the CG vectors, and each particle's
   // contacts (CSR: first[i] .. first[i + 1] into entry_*, the normal signed for that particle).

@@ -7,10 +7,6 @@ namespace packsim {
 
 using namespace state;
 
-namespace {
-[[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what); }
-}  // namespace
-
 void save_pair_list(hid_t group, const PairList& l) {
   write_dataset(group, "i", l.i);
   write_dataset(group, "j", l.j);

@@ -7,10 +7,6 @@ namespace packsim {
 
 using namespace state;
 
-namespace {
-[[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what); }
-}  // namespace
-
 void save_particles(hid_t group, const Particles& p) {
   write_dataset(group, "position", p.position);
   write_dataset(group, "velocity", p.velocity);

@@ -141,7 +141,7 @@ void Simulation::step() {
   FirstHalfResult drift;
   if (implicit_dashpot_) {
     kick_half(p_, dt_, threads_);
-    if (predict_with_dashpot_) dashpot_dv_.assign(p_.velocity.begin(), p_.velocity.end());
+    if (predict_with_dashpot_) v_before_dashpot_.assign(p_.velocity.begin(), p_.velocity.end());
     dashpot_.apply(list_, p_, 0.5 * dt_, force_evaluations_);
     note_dashpot_sweeps();
     drift = drift_and_predict(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(),
@@ -149,7 +149,7 @@ void Simulation::step() {
     // v* = v(t+dt/2) + (v(t+dt/2) − v(t)): the whole change of the first half step, the
     // dashpot's impulses with the kick, as the explicit scheme's a(t) includes its dashpot.
     if (predict_with_dashpot_)
-      for (std::size_t a = 0; a < p_.size(); ++a) v_pred_[a] += p_.velocity[a] - dashpot_dv_[a];
+      for (std::size_t a = 0; a < p_.size(); ++a) v_pred_[a] += p_.velocity[a] - v_before_dashpot_[a];
   } else {
     drift = first_half(p_, list_.reference_position.data(), dt_, prediction_, v_pred_.data(), w_pred_.data(),
                        threads_);

@@ -145,7 +145,7 @@ class Simulation {
   bool implicit_dashpot_ = false;  // integrator.scheme: implicit_dashpot
   ImplicitDashpot dashpot_;
   bool predict_with_dashpot_ = false;    // integrator.contact_velocity: predicted_with_dashpot
-  std::vector<Vec3> dashpot_dv_;        // its scratch: v before the first dashpot impulses
+  std::vector<Vec3> v_before_dashpot_;  // its scratch: v(t+dt/2) before the first impulses
   std::int64_t force_evaluations_ = 0;  // numbers evaluate_forces' results for dashpot_.apply's reuse
   unsigned pair_flags_ = 0, floor_flags_ = 0;
   PairKernel pair_kernel_ = nullptr;

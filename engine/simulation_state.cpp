@@ -14,10 +14,6 @@ namespace packsim {
 using namespace state;
 static_assert(std::is_same_v<hid_t, std::int64_t>, "Simulation::save_state takes an HDF5 hid_t as std::int64_t");
 
-namespace {
-[[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what); }
-}  // namespace
-
 void Simulation::save_state(std::int64_t file) const {
   {
     Group g(file, "particles", true);

@@ -22,6 +22,9 @@ namespace state {
 using h5::write_attr;
 using h5::write_dataset;
 
+// A refusal naming what is wrong (read_checkpoint adds the file's name).
+[[noreturn]] inline void fail(const std::string& what) { throw std::runtime_error(what); }
+
 // A group handle closed on scope exit.
 struct Group {
   hid_t id;

@@ -5,6 +5,7 @@ meaning. Fails with a diff when they differ; --write puts the output into the RE
 usage: key_table.py PACKSIM README [--write]
 """
 import difflib
+import os
 import subprocess
 import sys
 
@@ -26,7 +27,6 @@ if "--write" in sys.argv[3:]:
     tmp = readme + ".tmp"
     with open(tmp, "w", encoding="utf-8") as out:
         out.write(head + BEGIN + new + END + tail)
-    import os
     os.replace(tmp, readme)
     print(f"{readme}: key table rewritten")
     sys.exit(0)
