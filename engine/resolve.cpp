@@ -50,7 +50,7 @@ TimeStepLimits resolve_scene(Scene& s) {
                      " d) must be wider than twice the neighbour reach (" +
                      format_double(reach / d) +
                      " d = d + van_der_waals.cutoff_gap_m + neighbour.skin_diameters)");
-  if (!s.window_s) s.window_s = 5.0 * std::sqrt(d / s.gravity_m_s2);
+  if (!s.window_s) s.window_s = s.window_sqrt_d_over_g * std::sqrt(d / s.gravity_m_s2);
   if (!s.timeseries_interval_s) s.timeseries_interval_s = *s.window_s / 20.0;
   TimeStepLimits limits = time_step_limits(s);
   if (!s.time_step_s) s.time_step_s = limits.automatic_s;

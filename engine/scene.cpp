@@ -346,7 +346,10 @@ const std::vector<Field>& fields() {
     f.push_back(doc(real("neighbour.skin_diameters", PACKSIM_REF(skin_diameters), {0.0, 2.0, false, true}),
                     "d", "Verlet skin"));
     f.push_back(doc(real_or_auto("end.window_s", PACKSIM_REF(window_s), positive(1e6)),
-                    "s", "auto = 5 √(d/g)"));
+                    "s", "auto = `end.window_sqrt_d_over_g` × √(d/g)"));
+    f.push_back(doc(real("end.window_sqrt_d_over_g", PACKSIM_REF(window_sqrt_d_over_g), positive(1e6)),
+                    "√(d/g)", "*added*: the auto window's length; a shorter window ends a settled run "
+                    "sooner (keep displacement tolerance / window, the creep speed it allows)"));
     f.push_back(doc(real("end.displacement_tolerance_diameters", PACKSIM_REF(displacement_tolerance_diameters), positive(1e3)),
                     "d", "max displacement of any particle over a window"));
     f.push_back(doc(real("end.speed_tolerance", PACKSIM_REF(speed_tolerance), positive(1e3)),

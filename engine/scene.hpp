@@ -80,6 +80,7 @@ struct Scene {
                                               // gradients start from the last impulses
   double skin_diameters = 0.1;                // neighbour.skin_diameters
   std::optional<double> window_s;             // end.window_s (auto: empty)
+  double window_sqrt_d_over_g = 5.0;          // end.window_sqrt_d_over_g: the auto window, in √(d/g)
   double displacement_tolerance_diameters = 1.0e-3;  // end.displacement_tolerance_diameters
   double speed_tolerance = 1.0e-3;            // end.speed_tolerance (times sqrt(g d))
   double max_time_s = 5.0;                    // end.max_time_s

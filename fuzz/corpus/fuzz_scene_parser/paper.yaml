@@ -71,7 +71,8 @@ neighbour:
   skin_diameters: 0.1          # Verlet skin; list reach = d + vdW cut-off + skin
 
 end:                           # "at rest" definition: see engine/README.md
-  window_s: auto               # auto = 5 sqrt(d/g)
+  window_s: auto               # auto = window_sqrt_d_over_g * sqrt(d/g)
+  window_sqrt_d_over_g: 5.0    # the auto window in sqrt(d/g); only when it ends, never the trajectory
   displacement_tolerance_diameters: 1.0e-3   # max displacement of any particle over the window
   speed_tolerance: 1.0e-3      # and max speed < tol * sqrt(g d) at the window's end
   max_time_s: 5.0              # cap on simulated time; the run records why it stopped
