@@ -51,26 +51,6 @@ variants:
     value: 0.4
     set: {integrator.scheme: implicit_dashpot, integrator.dashpot_solver: conjugate_gradient,
           time_step.safety_factor: 0.4, integrator.contact_velocity: predicted_with_dashpot}
-  - name: implicit_sf0.4_pwd_window1
-    description: as implicit_sf0.4_pwd, the at-rest window 1 sqrt(d/g) long at the same creep speed (2e-4 d)
-    knob: end.window_sqrt_d_over_g (implicit_sf0.4_pwd)
-    value: 1.0
-    set: {integrator.scheme: implicit_dashpot, integrator.dashpot_solver: conjugate_gradient,
-          time_step.safety_factor: 0.4, integrator.contact_velocity: predicted_with_dashpot,
-          end.window_sqrt_d_over_g: 1.0, end.displacement_tolerance_diameters: 2.0e-4}
-    diameters_um: [20, 50, 100]
-    note: >-
-      the window decides only when a run stops: implicit_sf0.4_pwd's trajectory cut earlier
-      (bench/paired_difference.py); at 200 and 1000 µm table2_recommended keeps the explicit
-      scheme, whose short-window runs are explicit_window1
-  - name: explicit_window1
-    description: the explicit scheme, the at-rest window 1 sqrt(d/g) long at the same creep speed (2e-4 d)
-    knob: end.window_sqrt_d_over_g (explicit)
-    value: 1.0
-    set: {integrator.scheme: explicit, end.window_sqrt_d_over_g: 1.0,
-          end.displacement_tolerance_diameters: 2.0e-4}
-    diameters_um: [200, 1000]
-    note: "the explicit scheme's trajectory cut earlier (bench/paired_difference.py)"
 
 tradeoff:
   reference: explicit

@@ -1,7 +1,6 @@
-# How the implicit scheme's packing converges as the step shrinks at 2, 5 and 10 µm, whether a
-# step twice factor 0.2's (safety factor 0.4, contacts' velocity predicted with the dashpot
-# impulses) stays within the trade-off thresholds, and what a shorter at-rest window changes
-# (1, 2, 5, 10 µm; issue 23).
+# How the implicit scheme's packing converges as the step shrinks at 2, 5 and 10 µm, and
+# whether a step twice factor 0.2's (safety factor 0.4, contacts' velocity predicted with the
+# dashpot impulses) stays within the trade-off thresholds (issue 23).
 #
 #   ./run.sh study studies/step_convergence_fine.yaml
 #
@@ -28,7 +27,7 @@ description: >
 scene: scenes/paper.yaml
 
 grid:
-  diameters_um: [1, 2, 5, 10]
+  diameters_um: [2, 5, 10]
   seeds: [1, 2, 3]
 
 overrides:
@@ -44,30 +43,16 @@ variants:
     value: 0.05
     default: true
     set: {time_step.safety_factor: 0.05}
-    diameters_um: [2, 5, 10]
-    note: >-
-      1 µm is measured against the explicit scheme instead (bench/reference_1um.sh,
-      docs/measurements.md §2.7); here it runs factor 0.4 with and without the short window
   - name: implicit_sf0.2
     description: implicit dashpot at safety factor 0.2, plain contact velocity (table2_recommended at 2-100 µm)
     knob: time_step.safety_factor
     value: 0.2
     set: {time_step.safety_factor: 0.2}
-    diameters_um: [2, 5, 10]
   - name: implicit_sf0.4_pwd
     description: implicit dashpot at safety factor 0.4, contact velocity predicted_with_dashpot
     knob: time_step.safety_factor (predicted_with_dashpot)
     value: 0.4
     set: {time_step.safety_factor: 0.4, integrator.contact_velocity: predicted_with_dashpot}
-  - name: implicit_sf0.4_pwd_window1
-    description: as implicit_sf0.4_pwd, the at-rest window 1 sqrt(d/g) long at the same creep speed (2e-4 d)
-    knob: end.window_sqrt_d_over_g (implicit_sf0.4_pwd)
-    value: 1.0
-    set: {time_step.safety_factor: 0.4, integrator.contact_velocity: predicted_with_dashpot,
-          end.window_sqrt_d_over_g: 1.0, end.displacement_tolerance_diameters: 2.0e-4}
-    note: >-
-      the window decides only when a run stops: this is implicit_sf0.4_pwd's trajectory cut
-      earlier (bench/paired_difference.py compares the two seed by seed)
 
 tradeoff:
   reference: implicit_sf0.05

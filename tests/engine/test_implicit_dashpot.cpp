@@ -213,14 +213,15 @@ TEST(ImplicitDashpot, OneMicronClusterSettlesImplicitly) {
               static_cast<long long>(r.dashpot_max_sweeps));
 }
 
-TEST(ImplicitDashpot, OneMicronClusterSettlesAtFactorPointTwo) {
+TEST(ImplicitDashpot, OneMicronClusterSettlesAtFactorsPointTwoAndPointFour) {
   // Factor 0.2 at 1 µm (c dt/m* ≈ 30 per contact): with a single sweep contact loops ratcheted
-  // there (engine/README.md); converged sweeps settle, with either contact velocity (the
-  // setting of studies/table2_recommended.yaml at 1 µm: predicted_with_dashpot).
-  for (const char* velocity : {"predicted", "predicted_with_dashpot"}) {
-    const RunSummary r = settle_cluster(1e-6, "implicit_dashpot", 0.01, 2, "2.0e-4", 0.2, velocity);
-    std::printf("1 µm cluster, factor 0.2, %s: at most %lld sweeps per application, %lld capped\n", velocity,
-                static_cast<long long>(r.dashpot_max_sweeps), static_cast<long long>(r.dashpot_capped));
+  // there (engine/README.md); converged sweeps settle, with either contact velocity; and at
+  // factor 0.4 with predicted_with_dashpot, the setting of studies/table2_recommended.yaml.
+  struct Case { double factor; const char* velocity; };
+  for (const Case c : {Case{0.2, "predicted"}, Case{0.2, "predicted_with_dashpot"}, Case{0.4, "predicted_with_dashpot"}}) {
+    const RunSummary r = settle_cluster(1e-6, "implicit_dashpot", 0.01, 2, "2.0e-4", c.factor, c.velocity);
+    std::printf("1 µm cluster, factor %.1f, %s: at most %lld sweeps per application, %lld capped\n", c.factor,
+                c.velocity, static_cast<long long>(r.dashpot_max_sweeps), static_cast<long long>(r.dashpot_capped));
   }
 }
 
