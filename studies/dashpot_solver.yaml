@@ -1,7 +1,7 @@
 # The implicit dashpot's two solvers of its coupled per-step system (integrator.dashpot_solver,
 # engine/dashpot_cg.cpp): Gauss-Seidel sweeps (the default, as validated in tradeoff.yaml)
-# against preconditioned conjugate gradients, in the recommended setting of the small sizes
-# (implicit dashpot, safety factor 0.2; studies/table2_recommended.yaml), N = 1024, one seed.
+# against preconditioned conjugate gradients, in the implicit dashpot at safety factor 0.2,
+# N = 1024, one seed.
 # Both stop at the same relative tolerance (1e-6 of the first correction, at most 50 passes);
 # the question is whether the packings agree within the trade-off thresholds and what the
 # faster solver saves. The difference of one seed is a chaotic divergence, so it is read

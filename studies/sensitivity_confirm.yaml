@@ -1,14 +1,14 @@
 # The factors of the sensitivity screen (studies/sensitivity.yaml, docs/fidelity.md) that moved
 # N̄ or porosity beyond the seed spread at 20 or 100 µm, confirmed with three seeds at four
 # sizes that span the pattern of Table II: 2 and 10 µm (ours above the paper), 100 and 1000 µm
-# (below). Recommended settings as table2_recommended (implicit dashpot, factor 0.2; explicit
-# at 1000 µm). About 2.8 hours on 2 cores with nothing else running (estimated from the
+# (below). In the settings of the screen (implicit dashpot, factor 0.2; explicit at 1000 µm),
+# so that its rows compare with the screen's. About 2.8 hours on 2 cores with nothing else running (estimated from the
 # table2_recommended run times per size, 8 settings x 4 sizes x 3 seeds); runs resume, so it
 # may run across several sittings: ./run.sh study studies/sensitivity_confirm.yaml
 name: sensitivity_confirm
 description: >
   The factors that moved N̄ or porosity beyond the seed spread in the sensitivity screen,
-  with three seeds at 2, 10, 100 and 1000 µm (N = 1024, recommended settings).
+  with three seeds at 2, 10, 100 and 1000 µm (N = 1024, the screen's settings).
 scene: scenes/paper.yaml
 
 grid:

@@ -40,7 +40,7 @@ variants:
     default: true
     set: {integrator.scheme: explicit}
   - name: implicit_sf0.2
-    description: implicit dashpot (conjugate gradients) at safety factor 0.2, plain contact velocity (table2_recommended at 2-100 µm)
+    description: implicit dashpot (conjugate gradients) at safety factor 0.2, plain contact velocity
     knob: time_step.safety_factor (implicit)
     value: 0.2
     set: {integrator.scheme: implicit_dashpot, integrator.dashpot_solver: conjugate_gradient,

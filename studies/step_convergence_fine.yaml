@@ -44,7 +44,7 @@ variants:
     default: true
     set: {time_step.safety_factor: 0.05}
   - name: implicit_sf0.2
-    description: implicit dashpot at safety factor 0.2, plain contact velocity (table2_recommended at 2-100 µm)
+    description: implicit dashpot at safety factor 0.2, plain contact velocity
     knob: time_step.safety_factor
     value: 0.2
     set: {time_step.safety_factor: 0.2}

@@ -1,48 +1,55 @@
-# Table II and Figs. 2-12 in the recommended speed settings of the trade-off study (issue 5):
-# the implicit dashpot for d <= 100 µm at time-step safety factor 0.2 (measured: at 100 µm
-# against the explicit reference in tradeoff_ci, at 10 µm against factor 0.05, at 20 and 100 µm
-# in studies/sensitivity.yaml; docs/measurements.md §3), at 1 µm with the contacts' velocity
-# predicted with the dashpot impulses (integrator.contact_velocity: predicted_with_dashpot):
-# against the explicit reference (bench/reference_1um.sh, N = 369, three seeds) it differs by
-# -0.0011 in porosity and +0.021 in mean coordination in 88x fewer steps, where the plain
-# prediction at the same factor gives +0.114 and needed factor 0.05 (4x the steps) for +0.011
-# (docs/measurements.md §2.7);
-# the paper's explicit scheme at its default factor for 200 and 1000 µm (cheap there, and
-# factor 0.2 or the implicit scheme was not within tolerance at 1000 µm in tradeoff_ci).
-# The implicit dashpot's system is solved by conjugate gradients (studies/dashpot_solver.yaml:
-# the packings of Gauss-Seidel within the seed spread at 1 and 10 µm, fewer passes), warm
-# started from the last impulses (integrator.dashpot_warm_start, the scene's default since
-# 11b44b1). Every other key as table2.yaml. Run time: docs/measurements.md §4.
+# Table II and Figs. 2-12 in the recommended speed settings of the trade-off study (issues 5
+# and 23), five seeds:
+# - 1 to 100 µm: the implicit dashpot (conjugate-gradient solve, warm started) at time-step
+#   safety factor 0.4, the contacts' velocity predicted with the dashpot impulses
+#   (integrator.contact_velocity: predicted_with_dashpot). Measured against the paper's
+#   explicit scheme at 1 µm (bench/reference_1um.sh) and at 20-100 µm
+#   (studies/step_convergence_coarse.yaml), against factor 0.05 at 2-10 µm
+#   (studies/step_convergence_fine.yaml, where the explicit step is too small to afford),
+#   three seeds each at N = 369: within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size, the
+#   largest ΔN̄ -0.078 at 20 µm (docs/measurements.md §3);
+# - 200 and 1000 µm: the paper's explicit scheme at its default factor 0.05 (cheap there; the
+#   implicit factor 0.4 is within 0.01 / 0.1 too, ΔN̄ +0.058 and -0.036, but outside the
+#   explicit seeds' std at both);
+# - every size: the at-rest window 1 sqrt(d/g) at the default's creep speed (displacement
+#   2e-4 d per window): the window only decides when a run stops, and a settled bed no longer
+#   moves, so the runs end sooner in the same state (studies/rest_window.yaml).
+# Every other key as table2.yaml. Run time: docs/measurements.md §4.
 name: table2_recommended
 description: >
-  Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, three seeds,
-  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.2 from 1 to 100 µm
-  (at 1 µm with the dashpot-inclusive contact velocity), explicit (the paper's scheme, default
-  factor 0.05) at 200 and 1000 µm.
+  Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, five seeds,
+  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.4 with the
+  dashpot-inclusive contact velocity from 1 to 100 µm, explicit (the paper's scheme, default
+  factor 0.05) at 200 and 1000 µm; an at-rest window of 1 sqrt(d/g) at the default's creep
+  speed.
 scene: scenes/paper.yaml
 
 grid:
   diameters_um: [1, 2, 5, 10, 20, 50, 100, 200, 1000]
-  seeds: [1, 2, 3]
+  seeds: [1, 2, 3, 4, 5]
 
 overrides:
   integrator.scheme: implicit_dashpot
   integrator.dashpot_solver: conjugate_gradient
-  time_step.safety_factor: 0.2
+  integrator.contact_velocity: predicted_with_dashpot
+  time_step.safety_factor: 0.4
+  end.window_sqrt_d_over_g: 1.0
+  end.displacement_tolerance_diameters: 2.0e-4
 
 overrides_by_size:
   - d_um: 1000
     set:
       integrator.scheme: explicit
+      integrator.contact_velocity: predicted
       time_step.safety_factor: 0.05
       output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]
   - d_um: 200
     set:
       integrator.scheme: explicit
+      integrator.contact_velocity: predicted
       time_step.safety_factor: 0.05
   - d_um: 1
     set:
-      integrator.contact_velocity: predicted_with_dashpot
       output.snapshot_times_s: [0.0, 0.002, 0.004, 0.008]
 
 analysis:
@@ -59,10 +66,10 @@ figures:
 
 reference:
   checks:
-    # Three seeds give a measured spread s per size; the difference of our 3-seed mean from
-    # the paper's single packing then has a standard deviation s sqrt(1 + 1/3). Tolerance =
+    # The seeds give a measured spread s per size; the difference of our n-seed mean from
+    # the paper's single packing then has a standard deviation s sqrt(1 + 1/n). Tolerance =
     # 3 of those, with a floor of 0.01: the one-seed scatter expected for N = 1024, which also
-    # covers a spread that three seeds happen to underestimate.
+    # covers a spread that a few seeds happen to underestimate.
     - quantity: porosity
       tolerance:
         abs: 0.01
