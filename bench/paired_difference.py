@@ -27,8 +27,8 @@ def runs(study, variant):
         s = pd.read_csv(summary).iloc[0]
         with h5py.File(summary.parents[1] / "packing.h5", "r") as f:
             prov = f["provenance"].attrs
-            steps, state = int(prov["steps"]), prov["state_hash"]
-        out[(d_um, seed)] = (float(s["porosity"]), float(s["coordination_mean"]), steps, state)
+            steps = int(prov["steps"])
+        out[(d_um, seed)] = (float(s["porosity"]), float(s["coordination_mean"]), steps)
     return out
 
 
@@ -47,8 +47,8 @@ def main() -> int:
     print("| d (µm) | seed | Δε | ΔN̄ | steps B / A | steps A | steps B |")
     print("|---|---|---|---|---|---|---|")
     for key in both:
-        ea, na, sa, _ = a[key]
-        eb, nb, sb, _ = b[key]
+        ea, na, sa = a[key]
+        eb, nb, sb = b[key]
         print(f"| {key[0]:g} | {key[1]} | {eb - ea:+.2g} | {nb - na:+.3g} | {sb / sa:.3f} | {sa} | {sb} |")
     return 0
 

@@ -19,6 +19,7 @@ import sys
 
 import h5py
 import numpy as np
+import yaml
 
 
 def main() -> int:
@@ -42,20 +43,20 @@ def main() -> int:
         x = np.stack([f["snapshots"][s]["position"][()] for s in snaps])
         d = 2.0 * float(f["particles/radius"][0])
         box = float(f["box"].attrs["length_x"])  # square periodic box (docs/interfaces.md §2)
+        g = float(yaml.safe_load(f["scene"].attrs["resolved"])["forces"]["gravity_m_s2"])
     dx = np.diff(x, axis=0)
     dx[..., :2] -= box * np.round(dx[..., :2] / box)
     disp = np.linalg.norm(dx, axis=2)  # (intervals, particles), m
     dt = np.diff(t)
-    g = 9.81
     height = x[0, :, 2].max()
     t_fall = np.sqrt(2.0 * height / g)
     before = t[1:] <= t_fall
+    w = np.broadcast_to(dt[:, None], disp.shape)  # each (interval, particle) weighted by its time
     print(f"{args.packing}: N = {x.shape[1]}, d = {d:.3g} m, {len(dt)} intervals of "
           f"{dt.mean():.3g} s to t = {t[-1]:.4g} s; column's fall {t_fall:.4g} s")
     print("tolerance (d per interval) | quiet share of particle-time | before the fall ends | after")
     for tol in args.tolerance_d:
         quiet = disp < tol * d
-        w = dt[:, None] * np.ones_like(disp)
         share = (w * quiet).sum() / w.sum()
         b = (w[before] * quiet[before]).sum() / max(w[before].sum(), 1e-300)
         a = (w[~before] * quiet[~before]).sum() / max(w[~before].sum(), 1e-300)

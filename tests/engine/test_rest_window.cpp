@@ -14,8 +14,9 @@ namespace packsim {
 namespace {
 
 TEST(RestWindow, AutoWindowIsTheFactorTimesSqrtDOverG) {
-  const double d = 2e-4, g = 9.81;
+  const double d = 2e-4;
   const Scene five = testing::resolved_scene("particles: {count: 1, diameter_m: 2e-4}\n");
+  const double g = five.gravity_m_s2;
   EXPECT_DOUBLE_EQ(*five.window_s, 5.0 * std::sqrt(d / g));
   const Scene one = testing::resolved_scene("particles: {count: 1, diameter_m: 2e-4}\n"
                                             "end: {window_sqrt_d_over_g: 1.0}\n");
@@ -26,8 +27,8 @@ TEST(RestWindow, AutoWindowIsTheFactorTimesSqrtDOverG) {
   EXPECT_EQ(*given.window_s, 0.01);
 }
 
-// A small coarse bed (16 spheres of 1 mm in a 3 d box, the paper's particles per floor area
-// halved), cheap to settle.
+// A small coarse bed (16 spheres of 1 mm in a 3 d box: a sixth of the paper's particles per
+// floor area), cheap to settle.
 Scene small_bed(const std::vector<Override>& extra) {
   std::vector<Override> sets{{"particles.count", "16"}, {"box.width_diameters", "3"}};
   sets.insert(sets.end(), extra.begin(), extra.end());
@@ -37,24 +38,24 @@ Scene small_bed(const std::vector<Override>& extra) {
 }
 
 TEST(RestWindow, AShorterWindowStopsTheSameTrajectorySooner) {
+  const Scene base = small_bed({});  // the default window
   // One √(d/g) at the default window's creep speed (1e-3 d per 5 √(d/g)).
   Simulation short_run(small_bed({{"end.window_sqrt_d_over_g", "1"},
                                   {"end.displacement_tolerance_diameters", "2e-4"}}),
-                       initial_column(small_bed({})));
+                       initial_column(base));
   const RunSummary s = short_run.run();
   ASSERT_EQ(s.stop_reason, "settled");
 
-  Simulation long_run(small_bed({}), initial_column(small_bed({})));
+  Simulation long_run(base, initial_column(base));
   const RunSummary l = long_run.run();
   ASSERT_EQ(l.stop_reason, "settled");
   EXPECT_LT(s.steps, l.steps);
 
   // The default window's run capped at the short run's step count ends in the short run's
   // state, bit for bit: the window only reads positions.
-  const Scene capped_scene = small_bed({});
-  Scene capped_at = capped_scene;
-  capped_at.max_time_s = static_cast<double>(s.steps) * *capped_scene.time_step_s;
-  Simulation capped(capped_at, initial_column(capped_scene));
+  Scene capped_at = base;
+  capped_at.max_time_s = static_cast<double>(s.steps) * *base.time_step_s;
+  Simulation capped(capped_at, initial_column(base));
   const RunSummary c = capped.run();
   ASSERT_EQ(c.steps, s.steps);
   const Particles &a = short_run.particles(), &b = capped.particles();
