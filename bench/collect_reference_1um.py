@@ -3,17 +3,17 @@
 can be made again once the run folders (outside git, and lost with the machine) are gone.
 
     /usr/bin/python3 bench/collect_reference_1um.py [OUTDIR] [RESULTS]
-        OUTDIR   the runs' folder (default /work/ref1um)
-        RESULTS  default bench/results/reference_1um
+        OUTDIR   the runs' folder (default /work/ref1um), one size D per folder
+        RESULTS  default bench/results/reference_<D>um
 
-For every finished run OUTDIR/variant~V/d_um~1/seed~S (a packing and its analysis):
+For every finished run OUTDIR/variant~V/d_um~D/seed~S (a packing and its analysis):
   - one row of RESULTS/runs.csv (porosity and N̄ at c = 1.005 from packstat's summary.csv;
     steps, simulated time, time step, wall time, stop reason, state hash, git revision and the
     dashpot passes per application from the packing's /provenance; wall time includes any
     time the run was paused), replacing a row of the same variant and seed and keeping the
     others (rows of runs whose folders are gone stay as they were recorded);
   - the run itself, packing.h5 and packstat's analysis/ (≈ 0.2 MB), under
-    RESULTS/runs/variant~V/d_um~1/seed~S/: the run folders' layout, so that
+    RESULTS/runs/variant~V/d_um~D/seed~S/: the run folders' layout, so that
     `bench/compare_reference_1um.py RESULTS/runs` compares them again, g(r) included.
 Every file is written under a temporary name, then renamed.
 """
@@ -50,11 +50,17 @@ def main():
     if len(sys.argv) > 3:
         sys.exit(__doc__)
     outdir = Path(sys.argv[1] if len(sys.argv) > 1 else "/work/ref1um")
-    results = Path(sys.argv[2] if len(sys.argv) > 2 else Path(__file__).resolve().parent / "results" / "reference_1um")
     if not outdir.is_dir():
         sys.exit(f"collect_reference_1um.py: {outdir}: no such folder")
-    runs = [r for r in sorted(outdir.glob("variant~*/d_um~1/seed~*"))
+    runs = [r for r in sorted(outdir.glob("variant~*/d_um~*/seed~*"))
             if (r / "packing.h5").is_file() and (r / "analysis" / "summary.csv").is_file()]
+    sizes = sorted({r.parent.name.removeprefix("d_um~") for r in runs}, key=int)
+    if len(sizes) > 1:
+        sys.exit(f"collect_reference_1um.py: {outdir} holds runs of several sizes ({', '.join(sizes)} µm): "
+                 "one size per OUTDIR")
+    d_um = sizes[0] if sizes else "1"
+    results = Path(sys.argv[2] if len(sys.argv) > 2 else
+                   Path(__file__).resolve().parent / "results" / f"reference_{d_um}um")
     table = results / "runs.csv"
     rows = {}
     if table.is_file():

@@ -1,14 +1,16 @@
 # The factors of the sensitivity screen (studies/sensitivity.yaml, docs/fidelity.md) that moved
 # N̄ or porosity beyond the seed spread at 20 or 100 µm, confirmed with three seeds at four
 # sizes that span the pattern of Table II: 2 and 10 µm (ours above the paper), 100 and 1000 µm
-# (below). In the settings of the screen (implicit dashpot, factor 0.2; explicit at 1000 µm),
-# so that its rows compare with the screen's. About 2.8 hours on 2 cores with nothing else running (estimated from the
-# table2_recommended run times per size, 8 settings x 4 sizes x 3 seeds); runs resume, so it
-# may run across several sittings: ./run.sh study studies/sensitivity_confirm.yaml
+# (below). In table2_recommended's settings (implicit dashpot, factor 0.4, the
+# dashpot-inclusive contact velocity at 2-100 µm; explicit at 1000 µm; the at-rest window
+# 1 sqrt(d/g)), so that the baseline is table2_recommended's seeds 1-3 at these sizes.
+# About 100 minutes on one core (8 settings x 4 sizes x 3 seeds; docs/measurements.md §4 per
+# size); runs resume, so it may run across several sittings:
+#   ./run.sh study studies/sensitivity_confirm.yaml
 name: sensitivity_confirm
 description: >
   The factors that moved N̄ or porosity beyond the seed spread in the sensitivity screen,
-  with three seeds at 2, 10, 100 and 1000 µm (N = 1024, the screen's settings).
+  with three seeds at 2, 10, 100 and 1000 µm (N = 1024, table2_recommended's settings).
 scene: scenes/paper.yaml
 
 grid:
@@ -18,12 +20,16 @@ grid:
 overrides:
   integrator.scheme: implicit_dashpot
   integrator.dashpot_solver: conjugate_gradient
-  time_step.safety_factor: 0.2
+  integrator.contact_velocity: predicted_with_dashpot
+  time_step.safety_factor: 0.4
+  end.window_sqrt_d_over_g: 1.0
+  end.displacement_tolerance_diameters: 2.0e-4
 
 overrides_by_size:
   - d_um: 1000
     set:
       integrator.scheme: explicit
+      integrator.contact_velocity: predicted
       time_step.safety_factor: 0.05
 
 variants:

@@ -16,9 +16,9 @@ def run(*args):
     return subprocess.run([sys.executable, *map(str, args)], capture_output=True, text=True)
 
 
-def fake_run(outdir, variant, seed, porosity, coordination, steps, state_hash):
+def fake_run(outdir, variant, seed, porosity, coordination, steps, state_hash, d_um=1):
     """A finished run folder as bench/reference_1um.sh leaves it (only what the tools read)."""
-    d = outdir / f"variant~{variant}" / "d_um~1" / f"seed~{seed}"
+    d = outdir / f"variant~{variant}" / f"d_um~{d_um}" / f"seed~{seed}"
     (d / "analysis").mkdir(parents=True)
     (d / "analysis" / "summary.csv").write_text(
         "n_particles,porosity,coordination_mean,coordination_mean_c1.005\n"
@@ -72,6 +72,19 @@ def test_collect_refuses_an_analysis_without_the_contact_separation(tmp_path):
     assert not (tmp_path / "results" / "runs.csv").exists()
 
 
+def test_collect_files_another_size_under_its_own_name_and_refuses_mixed_sizes(tmp_path):
+    out = tmp_path / "runs"
+    fake_run(out, "explicit-win1", 1, 0.78, 2.6, 2.2e8, "e2", d_um=2)
+    results = tmp_path / "bench" / "results"
+    r = run(COLLECT, out, results / "reference_2um")
+    assert r.returncode == 0, r.stderr
+    assert (results / "reference_2um" / "runs" / "variant~explicit-win1" / "d_um~2" / "seed~1" / "packing.h5").is_file()
+    fake_run(out, "implicit", 1, 0.78, 2.6, 1e6, "i1", d_um=1)
+    r = run(COLLECT, out, tmp_path / "mixed")
+    assert r.returncode != 0 and "several sizes" in r.stderr
+    assert not (tmp_path / "mixed").exists()
+
+
 def test_the_rule_on_recorded_rows(tmp_path):
     # Explicit: ε 0.856 ± 0.004, N̄ 2.22 ± 0.02 (three seeds). "close" differs by −0.002 / +0.01:
     # within. "connected" by +0.15 in N̄: outside 0.1. "spread" by +0.03 in N̄: inside 0.1 but
@@ -93,3 +106,22 @@ def test_the_rule_on_recorded_rows(tmp_path):
     assert "no (N̄)" in table["connected"]
     assert "no (N̄)" in table["spread"] and "| 10.0 |" in table["spread"]
     assert (tmp_path / "comparison_runs.md").read_text() == r.stdout.rstrip("\n") + "\n"
+
+
+def test_the_rule_takes_the_one_explicit_variant_as_reference(tmp_path):
+    # A reference with the at-rest window option (explicit-win1) is the reference; two explicit
+    # variants are refused, since which one is the reference would be a guess.
+    header = "variant,seed,porosity,coordination_mean_c1_005,steps,stop_reason\n"
+    rows_ = [f"explicit-win1,{s},0.78,{2.5 + 0.01 * s},200000000,settled" for s in (1, 2, 3)]
+    rows_ += [f"implicit-sf0.4-pwd-win1,{s},0.78,{2.5 + 0.01 * s + 0.2},2000000,settled" for s in (1, 2, 3)]
+    csv_path = tmp_path / "reference_2um" / "runs.csv"
+    csv_path.parent.mkdir()
+    csv_path.write_text(header + "\n".join(rows_) + "\n")
+    r = run(COMPARE, "--runs-csv", csv_path)
+    assert r.returncode == 0, r.stderr
+    table = {line.split("|")[1].strip(): line for line in r.stdout.splitlines() if line.startswith("| ")}
+    assert table["explicit-win1"].rstrip().endswith("| reference |")
+    assert "no (N̄)" in table["implicit-sf0.4-pwd-win1"] and "| +0.200 |" in table["implicit-sf0.4-pwd-win1"]
+    csv_path.write_text(header + "\n".join(rows_ + ["explicit,1,0.78,2.5,300000000,settled"]) + "\n")
+    r = run(COMPARE, "--runs-csv", csv_path)
+    assert r.returncode != 0 and "exactly one explicit variant" in r.stderr
