@@ -109,10 +109,14 @@ publish() {
   rm -rf "$dst"; mv "$tmp" "$dst"
   echo "run.sh: published $dst (report.md, figures, tables, study.yaml; no HDF5)"
   # The README's headline table comes from the published reproduction (headline.py).
-  # The reproduction's report carries the sensitivity section of the published screen.
+  # The reproduction's report carries the sensitivity sections of the published screen and
+  # of its confirmation.
   if [ "$1" = table2_recommended ]; then
     [ ! -f paper/published/sensitivity/report.md ] || /usr/bin/python3 workflow/scripts/attach_section.py \
       "$dst/report.md" paper/published/sensitivity/report.md "Sensitivity"
+    [ ! -f paper/published/sensitivity_confirm/report.md ] || /usr/bin/python3 workflow/scripts/attach_section.py \
+      "$dst/report.md" paper/published/sensitivity_confirm/report.md "Sensitivity" \
+      "Sensitivity confirmed: three seeds at 2, 10, 100 and 1000 µm"
     /usr/bin/python3 workflow/scripts/headline.py
   fi
 }

@@ -32,3 +32,27 @@ def test_a_missing_section_is_refused_and_nothing_written(tmp_path):
                        capture_output=True, text=True)
     assert r.returncode == 2 and "no section" in r.stderr
     assert main.read_text() == "# R\n"
+
+
+def test_a_renamed_section_sits_beside_one_of_the_same_name_and_attaching_twice_changes_nothing(tmp_path):
+    for name in ("main", "screen", "confirm"):
+        (tmp_path / name).mkdir()
+    main = tmp_path / "main" / "report.md"
+    main.write_text("# R\n\n## Table II\n\nrows\n\n## Figures\n\n![f](figures/a.png)\n")
+    (tmp_path / "screen" / "report.md").write_text("# S\n\n## Sensitivity: what moves N\n\nscreen rows\n")
+    (tmp_path / "confirm" / "report.md").write_text("# C\n\n## Sensitivity: what moves N\n\nconfirmed rows\n")
+
+    def attach(other, *heading):
+        r = subprocess.run([sys.executable, str(SCRIPT), str(main), str(tmp_path / other / "report.md"),
+                            "Sensitivity", *heading], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+
+    attach("screen")
+    attach("confirm", "Sensitivity confirmed: three seeds")
+    once = main.read_text()
+    assert once.index("screen rows") < once.index("## Sensitivity confirmed: three seeds") \
+        < once.index("confirmed rows") < once.index("## Figures")
+    attach("screen")
+    assert main.read_text() == once
+    attach("confirm", "Sensitivity confirmed: three seeds")
+    assert main.read_text() == once
