@@ -4,6 +4,12 @@
 # (below). In table2_recommended's settings (implicit dashpot, factor 0.4, the
 # dashpot-inclusive contact velocity at 2-100 µm; explicit at 1000 µm; the at-rest window
 # 1 sqrt(d/g)), so that the baseline is table2_recommended's seeds 1-3 at these sizes.
+# Not here: friction_load_net (|F_n| of Eqs. 6-7 the net force with cohesion), the screen's
+# largest effect. Under it the friction of a contact held by van der Waals vanishes, and a 2 µm
+# bed does not come to rest: seed 1 ran 2.6 times the column's fall (16.2 ms simulated, 2.75
+# times the baseline's steps, 25 minutes) and still crept at 322 times the displacement
+# tolerance (docs/fidelity.md). It raises N̄ at 20 and 100 µm in the screen, away from the
+# paper at fine sizes.
 # About 100 minutes on one core (8 settings x 4 sizes x 3 seeds; docs/measurements.md §4 per
 # size); runs resume, so it may run across several sittings:
 #   ./run.sh study studies/sensitivity_confirm.yaml
@@ -49,11 +55,6 @@ variants:
     knob: initial porosity
     value: 0.98
     set: {initial.porosity: 0.98}
-  - name: friction_load_net
-    description: "|F_n| of Eqs. 6-7 is the net normal force, van der Waals included"
-    knob: friction load
-    value: net
-    set: {forces.friction_load: net}
   - name: friction_load_elastic_plus_vdw
     description: "|F_n| of Eqs. 6-7 is the elastic part plus the van der Waals pull"
     knob: friction load
