@@ -6,7 +6,7 @@ and 0.1 in mean coordination and <= the reference's seed std; steps speed-up).
 
     /usr/bin/python3 bench/compare_reference_1um.py [OUTDIR]     (default /work/ref1um)
 
-Reads OUTDIR/variant~{explicit[-winW],implicit[-sfF][-farK][-cold][-pwd][-winW]}/d_um~D/seed~*/
+Reads OUTDIR/variant~{explicit[-winW][-spdS],implicit[-sfF][-farK][-cold][-pwd][-winW][-spdS]}/d_um~D/seed~*/
 {packing.h5,analysis/} (one size D per OUTDIR; the one explicit folder is the reference): only
 runs that have finished (a packing and its analysis); prints the table and writes
 OUTDIR/comparison.md and comparison.csv (each under a temporary name, then renamed).
@@ -137,6 +137,8 @@ def options(name):
             changed["integrator.dashpot_warm_start"] = False
         elif opt == "pwd":
             changed["integrator.contact_velocity"] = "predicted_with_dashpot"
+        elif opt.startswith("spd"):
+            changed["end.speed_tolerance"] = float(opt.removeprefix("spd"))
         elif opt.startswith("win"):
             w = float(opt.removeprefix("win"))
             changed["end.window_sqrt_d_over_g"] = w

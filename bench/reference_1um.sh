@@ -3,7 +3,7 @@
 # against, and its implicit counterpart on the same scene: resumable, one run per call.
 #
 #   bench/reference_1um.sh MODE SEED [OUTDIR]
-#         MODE: explicit[-winW] | implicit[-sfF][-farK][-cold][-pwd][-winW]
+#         MODE: explicit[-winW][-spdS] | implicit[-sfF][-farK][-cold][-pwd][-winW][-spdS]
 #   environment: D_UM (default 1), COUNT (default 369), BOX_D (default 6): another size's
 #         reference, on a scene of COUNT spheres in a BOX_D d box (keep COUNT / BOX_D^2 at
 #         the paper's 1024 / 100, e.g. D_UM=2 COUNT=207 BOX_D=4.5)
@@ -21,6 +21,9 @@
 #         (end.window_sqrt_d_over_g = W, end.displacement_tolerance_diameters = 2e-4 W):
 #         table2_recommended's win1; the window only decides when a settled bed stops
 #         (docs/measurements.md §3.2).
+#   spdS  the at-rest speed tolerance S sqrt(g d) (end.speed_tolerance = S; default 1e-3):
+#         an explicit 2 µm bed kept one vibration at 5.5 times 1e-3 while no particle moved
+#         (docs/measurements.md §3).
 # explicit: 2.5e-11 s at 1 µm (below), the scene's own explicit step at any other size.
 # A packsim without a key MODE sets refuses it: pass PACKSIM=... .
 #
@@ -78,12 +81,19 @@ implicit_set() {  # the implicit setting, then MODE's options (implicit[-sfF][-f
       cold) mode_set+=(--set integrator.dashpot_warm_start=false) ;;
       pwd) mode_set+=(--set integrator.contact_velocity=predicted_with_dashpot) ;;
       win*) window_set "$opt" ;;
-      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (sfF, farK, cold, pwd, winW)" >&2; exit 2 ;;
+      spd*) speed_set "$opt" ;;
+      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (sfF, farK, cold, pwd, winW, spdS)" >&2; exit 2 ;;
     esac
   done
   mode_set+=(--set time_step.safety_factor="$f")
 }
-explicit_set() {  # the explicit scheme, then MODE's options (explicit[-winW])
+speed_set() {  # option spdS of either mode
+  local s=${1#spd}
+  [[ $s =~ ^[0-9]*\.?[0-9]+([eE]-?[0-9]+)?$ ]] || { echo "reference_1um.sh: option spdS of MODE needs a speed tolerance S in sqrt(g d), e.g. spd0.01, got '$1'" >&2; exit 2; }
+  mode_set+=(--set end.speed_tolerance="$s")
+}
+
+explicit_set() {  # the explicit scheme, then MODE's options (explicit[-winW][-spdS])
   mode_set=(--set integrator.scheme=explicit)
   [[ $d_um != 1 ]] || mode_set+=(--set time_step.value_s=2.5e-11)
   local opt
@@ -92,14 +102,15 @@ explicit_set() {  # the explicit scheme, then MODE's options (explicit[-winW])
     case $opt in
       "") ;;
       win*) window_set "$opt" ;;
-      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (winW)" >&2; exit 2 ;;
+      spd*) speed_set "$opt" ;;
+      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (winW, spdS)" >&2; exit 2 ;;
     esac
   done
 }
 case $mode in
   explicit|explicit-*) explicit_set ;;
   implicit|implicit-*) implicit_set ;;
-  *) echo "reference_1um.sh: MODE must be explicit[-winW] or implicit[-sfF][-farK][-cold][-pwd][-winW], got '$mode'" >&2; exit 2 ;;
+  *) echo "reference_1um.sh: MODE must be explicit[-winW][-spdS] or implicit[-sfF][-farK][-cold][-pwd][-winW][-spdS], got '$mode'" >&2; exit 2 ;;
 esac
 
 packsim=${PACKSIM:-$outdir/bin/packsim}

@@ -4,13 +4,13 @@
 # (below). In table2_recommended's settings (implicit dashpot, factor 0.4, the
 # dashpot-inclusive contact velocity at 2-100 µm; explicit at 1000 µm; the at-rest window
 # 1 sqrt(d/g)), so that the baseline is table2_recommended's seeds 1-3 at these sizes.
-# Not here: friction_load_net (|F_n| of Eqs. 6-7 the net force with cohesion), the screen's
-# largest effect. Under it the friction of a contact held by van der Waals vanishes, and a 2 µm
-# bed does not come to rest: seed 1 ran 2.6 times the column's fall (16.2 ms simulated, 2.75
-# times the baseline's steps, 25 minutes) and still crept at 322 times the displacement
-# tolerance (docs/fidelity.md). It raises N̄ at 20 and 100 µm in the screen, away from the
-# paper at fine sizes.
-# About 100 minutes on one core (8 settings x 4 sizes x 3 seeds; docs/measurements.md §4 per
+# friction_load_net (|F_n| of Eqs. 6-7 the net force with cohesion), the screen's largest
+# effect, runs at 100 and 1000 µm only: under it the friction of a contact held by van der
+# Waals vanishes, and a 2 µm bed does not come to rest (seed 1 ran 2.6 times the column's fall,
+# 16.2 ms simulated, 2.75 times the baseline's steps, 25 minutes, and still crept at 322 times
+# the displacement tolerance; docs/fidelity.md). Finite size (box20_n4096, the screen's row
+# that was not reached): one seed at 2 and 100 µm.
+# About 2 hours on one core (7 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
 # size); runs resume, so it may run across several sittings:
 #   ./run.sh study studies/sensitivity_confirm.yaml
 name: sensitivity_confirm
@@ -75,6 +75,22 @@ variants:
     knob: mu_r
     value: x2
     set: {material.rolling_friction: 0.004}
+
+  - name: friction_load_net
+    description: "|F_n| of Eqs. 6-7 is the net normal force, van der Waals included"
+    knob: friction load
+    value: net
+    set: {forces.friction_load: net}
+    diameters_um: [100, 1000]
+    note: "at 2 µm the bed does not come to rest under it (seed 1: 2.6 falls, still creeping at 322 x the displacement tolerance)"
+  - name: box20_n4096
+    description: box 20 d wide with N = 4096 (same column height and bed depth)
+    knob: finite size
+    value: 20 d, N 4096
+    candidate: false
+    set: {box.width_diameters: 20.0, particles.count: 4096}
+    diameters_um: [2, 100]
+    seeds: [1]
 
 sensitivity:
   note: the screen's largest effects, confirmed across sizes
