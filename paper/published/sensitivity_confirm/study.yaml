@@ -1,0 +1,117 @@
+# The factors of the sensitivity screen (studies/sensitivity.yaml, docs/fidelity.md) that moved
+# N̄ or porosity beyond the seed spread at 20 or 100 µm, confirmed with three seeds at four
+# sizes that span the pattern of Table II: 2 and 10 µm (ours above the paper), 100 and 1000 µm
+# (below). In table2_recommended's settings (implicit dashpot, factor 0.4, the
+# dashpot-inclusive contact velocity at 2-100 µm; explicit at 1000 µm; the at-rest window
+# 1 sqrt(d/g)), so that the baseline is table2_recommended's seeds 1-3 at these sizes.
+# friction_load_net (|F_n| of Eqs. 6-7 the net force with cohesion), the screen's largest
+# effect, runs at 100 and 1000 µm only: under it the friction of a contact held by van der
+# Waals vanishes, and a 2 µm bed does not come to rest (seed 1 ran 2.6 times the column's fall,
+# 16.2 ms simulated, 2.75 times the baseline's steps, 25 minutes, and still crept at 322 times
+# the displacement tolerance; docs/fidelity.md). Finite size (box20_n4096, the screen's row
+# that was not reached): one seed at 2 and 100 µm.
+# About 2 hours on one core (7 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
+# size); runs resume, so it may run across several sittings:
+#   ./run.sh study studies/sensitivity_confirm.yaml
+name: sensitivity_confirm
+description: >
+  The factors that moved N̄ or porosity beyond the seed spread in the sensitivity screen,
+  with three seeds at 2, 10, 100 and 1000 µm (N = 1024, table2_recommended's settings).
+scene: scenes/paper.yaml
+
+grid:
+  diameters_um: [2, 10, 100, 1000]
+  seeds: [1, 2, 3]
+
+overrides:
+  integrator.scheme: implicit_dashpot
+  integrator.dashpot_solver: conjugate_gradient
+  integrator.contact_velocity: predicted_with_dashpot
+  time_step.safety_factor: 0.4
+  end.window_sqrt_d_over_g: 1.0
+  end.displacement_tolerance_diameters: 2.0e-4
+
+overrides_by_size:
+  - d_um: 1000
+    set:
+      integrator.scheme: explicit
+      integrator.contact_velocity: predicted
+      time_step.safety_factor: 0.05
+
+variants:
+  - name: baseline
+    description: the recommended settings of table2_recommended at these sizes
+    knob: baseline
+    value: recommended
+    default: true
+    set: {}
+  - name: initial_porosity_0.85
+    description: "initial column porosity 0.85 (0.4x as tall, slower impacts; paper 0.94)"
+    knob: initial porosity
+    value: 0.85
+    set: {initial.porosity: 0.85}
+  - name: initial_porosity_0.98
+    description: "initial column porosity 0.98 (3x taller, faster impacts; paper 0.94)"
+    knob: initial porosity
+    value: 0.98
+    set: {initial.porosity: 0.98}
+  - name: friction_load_elastic_plus_vdw
+    description: "|F_n| of Eqs. 6-7 is the elastic part plus the van der Waals pull"
+    knob: friction load
+    value: elastic + vdW
+    set: {forces.friction_load: elastic_plus_vdw}
+  - name: hmin_2nm
+    description: van der Waals held below h_min = 2 nm (paper 1 nm)
+    knob: h_min
+    value: 2 nm
+    set: {material.min_separation_m: 2.0e-9}
+  - name: mu_0.2
+    description: sliding friction mu = 0.2 (paper 0.3)
+    knob: mu
+    value: 0.2
+    set: {material.sliding_friction: 0.2}
+  - name: mu_r_x2
+    description: rolling friction mu_r = 0.004 (x 2)
+    knob: mu_r
+    value: x2
+    set: {material.rolling_friction: 0.004}
+
+  - name: friction_load_net
+    description: "|F_n| of Eqs. 6-7 is the net normal force, van der Waals included"
+    knob: friction load
+    value: net
+    set: {forces.friction_load: net}
+    diameters_um: [100, 1000]
+    note: "at 2 µm the bed does not come to rest under it (seed 1: 2.6 falls, still creeping at 322 x the displacement tolerance)"
+  - name: box20_n4096
+    description: box 20 d wide with N = 4096 (same column height and bed depth)
+    knob: finite size
+    value: 20 d, N 4096
+    candidate: false
+    set: {box.width_diameters: 20.0, particles.count: 4096}
+    diameters_um: [2, 100]
+    seeds: [1]
+
+sensitivity:
+  note: the screen's largest effects, confirmed across sizes
+
+tradeoff:
+  reference: baseline
+  thresholds:
+    porosity: 0.01
+    coordination_mean: 0.1
+  rdf_range_d: [0.8, 3.0]
+
+analysis:
+  sample: slab
+  floor_margin_d: 2.0
+  surface_margin_d: 2.0
+  contact_separation: 1.005
+  critical_separations: [1.001, 1.002, 1.005, 1.01, 1.02, 1.05]
+
+figures:
+  wanted: []
+
+reference:
+  require_settled: true
+  checks: []
