@@ -27,15 +27,21 @@ import tradeofflib as tl  # noqa: E402
 
 
 
+def the_reference(variants, where):
+    """The one explicit variant (explicit[-options]) among `variants`: the reference; exits if
+    there is none or more than one, since which one is the reference would be a guess."""
+    references = sorted(v for v in set(variants) if v.split("-")[0] == "explicit")
+    if len(references) != 1:
+        sys.exit(f"compare_reference_1um.py: {where} needs exactly one explicit variant, has {references or 'none'}")
+    return references[0]
+
+
 def from_runs_csv(path):
     """The target's quantities from recorded rows: per variant seed means and stds (ddof 1) of
     ε and N̄, differences from explicit, tradeofflib's within rule, steps speed-up."""
     import pandas as pd
     runs = pd.read_csv(path)
-    references = sorted(v for v in set(runs["variant"]) if v.split("-")[0] == "explicit")
-    if len(references) != 1:
-        sys.exit(f"compare_reference_1um.py: {path} needs exactly one explicit variant, has {references or 'none'}")
-    reference = references[0]
+    reference = the_reference(runs["variant"], path)
     g = runs.groupby("variant")
     s = pd.DataFrame({"n_seeds": g.size(), "seeds": g["seed"].apply(lambda x: " ".join(str(v) for v in sorted(x))),
                       "eps": g["porosity"].mean(), "eps_std": g["porosity"].std(ddof=1),
@@ -93,10 +99,7 @@ if len(sizes) != 1:
 d_um = sizes.pop()
 
 runs = tl.load_runs(analyses, packings)
-references = sorted(v for v in set(runs["variant"]) if v.split("-")[0] == "explicit")
-if len(references) != 1:
-    sys.exit(f"compare_reference_1um.py: {outdir} needs exactly one explicit variant folder, has {references or 'none'}")
-reference = references[0]
+reference = the_reference(runs["variant"], outdir)
 
 
 def scene_counts(packing):

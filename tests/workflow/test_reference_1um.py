@@ -33,6 +33,11 @@ def fake_run(outdir, variant, seed, porosity, coordination, steps, state_hash, d
     return d
 
 
+def table_rows(text):
+    """The printed table's rows, keyed by their first column (the variant)."""
+    return {line.split("|")[1].strip(): line for line in text.splitlines() if line.startswith("| ")}
+
+
 def rows(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
@@ -100,7 +105,7 @@ def test_the_rule_on_recorded_rows(tmp_path):
     csv_path.write_text(header + "\n".join(lines) + "\n")
     r = run(COMPARE, "--runs-csv", csv_path)
     assert r.returncode == 0, r.stderr
-    table = {line.split("|")[1].strip(): line for line in r.stdout.splitlines() if line.startswith("| ")}
+    table = table_rows(r.stdout)
     assert table["explicit"].rstrip().endswith("| reference |")
     assert "| yes |" in table["close"] and "| 100.0 |" in table["close"]
     assert "no (N̄)" in table["connected"]
@@ -119,7 +124,7 @@ def test_the_rule_takes_the_one_explicit_variant_as_reference(tmp_path):
     csv_path.write_text(header + "\n".join(rows_) + "\n")
     r = run(COMPARE, "--runs-csv", csv_path)
     assert r.returncode == 0, r.stderr
-    table = {line.split("|")[1].strip(): line for line in r.stdout.splitlines() if line.startswith("| ")}
+    table = table_rows(r.stdout)
     assert table["explicit-win1"].rstrip().endswith("| reference |")
     assert "no (N̄)" in table["implicit-sf0.4-pwd-win1"] and "| +0.200 |" in table["implicit-sf0.4-pwd-win1"]
     csv_path.write_text(header + "\n".join(rows_ + ["explicit,1,0.78,2.5,300000000,settled"]) + "\n")
