@@ -16,8 +16,8 @@ ypos = {lab: i for i, lab in enumerate(labels)}
 fig, axes = plt.subplots(1, 2, figsize=(10, 0.22 * len(labels) + 1.6), sharey=True)
 quantities = [("coordination", "ΔN̄ (variant − baseline)"), ("porosity", "Δε (variant − baseline)")]
 if tab.empty:
-    for ax in axes:
-        no_data(ax)
+    for ax, (q, _) in zip(axes, quantities):
+        no_data(ax, q)
 for ax, (q, xlabel) in zip(axes, quantities):
     n = len(sizes)
     for k, d in enumerate(sizes):
@@ -38,6 +38,8 @@ axes[0].set_yticks(range(len(labels)))
 axes[0].set_yticklabels([f"{f}: {v}" + (" (measured)" if k == "measurement" else "")
                          for k, f, v in labels])
 axes[0].invert_yaxis()
-axes[0].legend(title="size (dashed: paper − baseline)", loc="lower right")
+if sizes:  # beside the panels: inside, it hides the rows at its corner
+    axes[1].legend(title="size (dashed:\npaper − baseline)", loc="upper left",
+                   bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
 fig.suptitle("One factor at a time around the baseline: difference ± 2 standard errors")
 save(fig, snakemake.output)
