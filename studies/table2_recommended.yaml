@@ -3,11 +3,11 @@
 # - 1 to 100 µm: the implicit dashpot (conjugate-gradient solve, warm started) at time-step
 #   safety factor 0.4, the contacts' velocity predicted with the dashpot impulses
 #   (integrator.contact_velocity: predicted_with_dashpot). Measured against the paper's
-#   explicit scheme at 1 µm (bench/reference_1um.sh, N = 369), 2 µm (N = 207, two seeds),
-#   10 µm (N = 256) and 20-100 µm (studies/step_convergence_coarse.yaml, N = 369), and
-#   against factor 0.05 at 2-10 µm (studies/step_convergence_fine.yaml): within
-#   |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size, the largest ΔN̄ +0.079 at 2 µm and -0.078
-#   at 20 µm (docs/measurements.md §3);
+#   explicit scheme at 1 µm (bench/reference_1um.sh, N = 369), 2 and 5 µm (N = 207),
+#   10 µm (N = 256) and 20-100 µm (studies/step_convergence_coarse.yaml, N = 369), three
+#   seeds each, and against factor 0.05 at 2-10 µm (studies/step_convergence_fine.yaml):
+#   within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size, the largest ΔN̄ +0.081 at 5 µm and
+#   -0.078 at 20 µm (docs/measurements.md §3);
 # - 200 and 1000 µm: the paper's explicit scheme at its default factor 0.05 (cheap there; the
 #   implicit factor 0.4 is within 0.01 / 0.1 too, ΔN̄ +0.058 and -0.036, but outside the
 #   explicit seeds' std at both);
