@@ -142,7 +142,20 @@ def test_missing_comparisons_are_said_not_invented(synthetic):
     assert "infeasible" in r["note"]
     assert math.isnan(r["porosity_difference"]) and math.isnan(r["steps_speedup"])
     assert r["steps_mean"] == 1e6                     # its own numbers are still reported
-    assert row(t, "defaults", 1)["status"] == "not run"
+    # limited by its diameters_um to other sizes: left out by design, not owed
+    assert row(t, "defaults", 1)["status"] == "left out at this size"
+
+
+def test_a_run_still_owed_is_not_run_and_each_note_stays_with_its_variant(synthetic):
+    runs, _ = synthetic
+    settings = dict(SETTINGS, variants=SETTINGS["variants"] + [
+        {"name": "pending", "knob": "k", "value": 1, "set": {}, "note": "its own note"}])
+    t = tl.compare(runs, tl.load_curves([], 1.005), settings)
+    assert {row(t, "pending", d)["status"] for d in (1, 100, 1000)} == {"not run"}
+    md = tl.to_markdown(t, tl.recommend(t), settings)
+    assert "- 100 µm, not run: `pending` (its own note)\n" in md
+    assert ("- 1 µm, left out at this size: `reference` (explicit at 1 µm is infeasible "
+            "(~1e9 steps)), `defaults` (explicit)\n") in md
 
 
 def test_recommendation_and_markdown(synthetic):
@@ -154,6 +167,6 @@ def test_recommendation_and_markdown(synthetic):
     md = tl.to_markdown(t, tl.recommend(t), SETTINGS)
     assert "| 100 | `implicit` |" in md
     assert "no comparison: reference not run at 1 µm: explicit at 1 µm is infeasible" in md
-    assert "1 µm, not run: `reference`, `defaults`" in md
+    assert "1 µm, left out at this size: `reference` (" in md
     assert "speed-up vs `defaults`" in md
     t.to_csv("/dev/null", index=False)

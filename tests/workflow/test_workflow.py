@@ -117,7 +117,7 @@ def test_tradeoff_study_runs_variants_and_reports_them(repo):
     assert set(table["variant"]) == {"explicit", "explicit_sf0.2", "implicit", "implicit_sf0.2",
                                      "cutoff_tol1e-2", "skin0.4", "end_tol1e-2", "n512"}
     assert set(table.loc[table["variant"] == "explicit", "status"]) == {"reference"}
-    assert table.loc[(table["variant"] == "explicit_sf0.2") & (table["d_um"] == 100), "status"].item() == "not run"
+    assert table.loc[(table["variant"] == "explicit_sf0.2") & (table["d_um"] == 100), "status"].item() == "left out at this size"
     # Table II and the aggregate come from the reference variant only
     agg = pd.read_csv(dest / "results/tradeoff_ci/aggregate/runs.csv")
     assert len(agg) == 2

@@ -166,7 +166,11 @@ def compare(runs, curves, settings):
                    "candidate": v.get("candidate", True) is not False, "note": v.get("note") or ""}
             mine = s.get((name, key))
             if mine is None:
-                row["status"] = "not run"
+                # A variant limited to other sizes is left out here by design; any other
+                # missing result is a run the study still owes.
+                wanted = v.get("diameters_um")
+                row["status"] = ("left out at this size" if wanted is not None
+                                 and not any(size_key(w) == key for w in wanted) else "not run")
                 rows.append(row)
                 continue
             row.update({k: val for k, val in mine.items() if not k.startswith("_")})
@@ -270,7 +274,7 @@ def to_markdown(table_, rec, settings):
     text += "\nEvery variant:\n\n"
     rows = []
     for _, t in table_.iterrows():
-        if t["status"] == "not run":
+        if t["status"] in ("not run", "left out at this size"):
             continue
         rows.append([fmt(t["d_um"]), f"`{t['variant']}`" + (" (default)" if t["default"] else ""),
                      t["knob"] or "—", fmt(t["value"]), fmt(t["n_seeds"]),
@@ -293,12 +297,13 @@ def to_markdown(table_, rec, settings):
         text += "; ".join(f"{fmt(r['d_um'])} µm: g(r) RMS {fmt(r['reference_rdf_rms_between_seeds'], 2)}, "
                           f"coord. TVD {fmt(r['reference_coordination_tvd_between_seeds'], 2)}"
                           for _, r in noise.iterrows()) + ".\n"
-    missing = table_[table_["status"].isin(["not run", "no reference at this size"])]
+    missing = table_[table_["status"].isin(["not run", "no reference at this size",
+                                            "left out at this size"])]
     if len(missing):
         text += "\nComparisons not made:\n\n"
         for (d_um, status), part in missing.groupby(["d_um", "status"], sort=True):
-            names = ", ".join(f"`{n}`" for n in part["variant"])
-            notes = sorted({n for n in part["note"] if n})
-            text += (f"- {fmt(d_um)} µm, {status}: {names}"
-                     + (f" ({'; '.join(notes)})" if notes else "") + "\n")
+            # each variant with its own note, so that a note is never read as the group's
+            names = ", ".join(f"`{n}`" + (f" ({note})" if note else "")
+                              for n, note in zip(part["variant"], part["note"]))
+            text += f"- {fmt(d_um)} µm, {status}: {names}\n"
     return text
