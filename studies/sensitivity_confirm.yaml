@@ -13,7 +13,7 @@
 # The screen's rows at 100 µm that it did not reach run here with one seed (h_min 0.4 nm at
 # 2 µm too); its integrator rows are docs/measurements.md §3 (every size against the explicit
 # scheme).
-# About 2.5 hours on one core (7 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
+# About 3 hours of one core (7 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
 # size); runs resume, so it may run across several sittings:
 #   ./run.sh study studies/sensitivity_confirm.yaml
 name: sensitivity_confirm

@@ -8,9 +8,12 @@
 # effect, runs at 100 and 1000 µm only: under it the friction of a contact held by van der
 # Waals vanishes, and a 2 µm bed does not come to rest (seed 1 ran 2.6 times the column's fall,
 # 16.2 ms simulated, 2.75 times the baseline's steps, 25 minutes, and still crept at 322 times
-# the displacement tolerance; docs/fidelity.md). Finite size (box20_n4096, the screen's row
-# that was not reached): one seed at 2 and 100 µm.
-# About 2 hours on one core (7 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
+# the displacement tolerance; docs/fidelity.md). Finite size, one seed at 2 and 100 µm: a 20 d
+# box with N = 4096 (box20_n4096) and N = 4096 in the 10 d box (box10_n4096, four times as deep).
+# The screen's rows at 100 µm that it did not reach run here with one seed (h_min 0.4 nm at
+# 2 µm too); its integrator rows are docs/measurements.md §3 (every size against the explicit
+# scheme).
+# About 3 hours of one core (7 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
 # size); runs resume, so it may run across several sittings:
 #   ./run.sh study studies/sensitivity_confirm.yaml
 name: sensitivity_confirm
@@ -89,6 +92,117 @@ variants:
     value: 20 d, N 4096
     candidate: false
     set: {box.width_diameters: 20.0, particles.count: 4096}
+    diameters_um: [2, 100]
+    seeds: [1]
+
+  # --- the screen's rows at 100 µm it did not reach, one seed (h_min 0.4 nm at 2 µm too: the
+  # screen reached it at neither size) -----------------------------------------------------
+  - name: hmin_0.4nm
+    description: van der Waals held below h_min = 0.4 nm (paper 1 nm)
+    knob: h_min
+    value: 0.4 nm
+    set: {material.min_separation_m: 4.0e-10}
+    diameters_um: [2, 100]
+    seeds: [1]
+  - name: tension_clip
+    description: >-
+      the dashpot may not pull (F_n clipped at 0; the paper's Eq. 5 lets it), solved by
+      Gauss-Seidel (conjugate gradients cannot keep F_n >= 0)
+    knob: dashpot tension
+    value: clip
+    set: {forces.dashpot_tension: clip, integrator.dashpot_solver: gauss_seidel}
+    diameters_um: [100]
+    seeds: [1]
+  - name: vdw_cutoff_1e-2
+    description: van der Waals cut off where |F_v| = 1e-2 m g (default 1e-3)
+    knob: vdW cut-off tolerance
+    value: 1e-2
+    set: {van_der_waals.cutoff_force_tolerance: 1.0e-2}
+    diameters_um: [100]
+    seeds: [1]
+  - name: vdw_cutoff_1e-4
+    description: van der Waals cut off where |F_v| = 1e-4 m g (default 1e-3)
+    knob: vdW cut-off tolerance
+    value: 1e-4
+    set: {van_der_waals.cutoff_force_tolerance: 1.0e-4}
+    diameters_um: [100]
+    seeds: [1]
+  - name: floor_vdw_off
+    description: no van der Waals attraction to the floor
+    knob: floor vdW
+    value: "off"
+    set: {forces.floor.van_der_waals: false}
+    diameters_um: [100]
+    seeds: [1]
+  - name: tangential_linear_spring
+    description: a linear tangential spring capped at mu |F_n| instead of the partial-slip Eq. 6
+    knob: tangential law
+    value: linear spring
+    set: {forces.tangential_law: linear_spring}
+    diameters_um: [100]
+    seeds: [1]
+  - name: mu_0.4
+    description: sliding friction mu = 0.4 (paper 0.3)
+    knob: mu
+    value: 0.4
+    set: {material.sliding_friction: 0.4}
+    diameters_um: [100]
+    seeds: [1]
+  - name: mu_r_x0.5
+    description: rolling friction mu_r = 0.001 (x 0.5; also the arm R-bar between equal spheres)
+    knob: mu_r
+    value: x0.5
+    set: {material.rolling_friction: 0.001}
+    diameters_um: [100]
+    seeds: [1]
+  - name: gamma_n_x0.5
+    description: normal damping gamma_n = 1e-5 s (x 0.5)
+    knob: gamma_n
+    value: x0.5
+    set: {material.normal_damping_s: 1.0e-5}
+    diameters_um: [100]
+    seeds: [1]
+  - name: gamma_n_x2
+    description: normal damping gamma_n = 4e-5 s (x 2)
+    knob: gamma_n
+    value: x2
+    set: {material.normal_damping_s: 4.0e-5}
+    diameters_um: [100]
+    seeds: [1]
+  - name: Y_x0.1
+    description: Young's modulus 1e6 Pa (x 0.1; larger overlaps, longer steps)
+    knob: Y
+    value: x0.1
+    set: {material.youngs_modulus_pa: 1.0e6}
+    diameters_um: [100]
+    seeds: [1]
+  - name: Y_x10
+    description: Young's modulus 1e8 Pa (x 10; smaller overlaps, shorter steps)
+    knob: Y
+    value: x10
+    set: {material.youngs_modulus_pa: 1.0e8}
+    diameters_um: [100]
+    seeds: [1]
+  - name: poisson_0.2
+    description: Poisson ratio 0.2 (paper 0.29)
+    knob: Poisson ratio
+    value: 0.2
+    set: {material.poisson_ratio: 0.2}
+    diameters_um: [100]
+    seeds: [1]
+  - name: rest_strict
+    description: rest criterion ten times stricter (displacement 2e-5 d, speed 1e-4 sqrt(g d))
+    knob: rest criterion
+    value: x0.1
+    set: {end.displacement_tolerance_diameters: 2.0e-5, end.speed_tolerance: 1.0e-4}
+    diameters_um: [100]
+    seeds: [1]
+  - name: box10_n4096
+    description: N = 4096 in the 10 d box (a column and bed four times as deep)
+    knob: finite size
+    value: 10 d, N 4096
+    candidate: false
+    set: {particles.count: 4096}
     diameters_um: [2, 100]
     seeds: [1]
 
