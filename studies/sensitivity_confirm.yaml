@@ -13,7 +13,7 @@
 # The screen's rows at 100 µm that it did not reach run here with one seed (h_min 0.4 nm at
 # 2 µm too); its integrator rows are docs/measurements.md §3 (every size against the explicit
 # scheme).
-# About 3 hours of one core (7 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
+# About 3.7 hours of one core (9 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
 # size); runs resume, so it may run across several sittings:
 #   ./run.sh study studies/sensitivity_confirm.yaml
 name: sensitivity_confirm
@@ -78,6 +78,18 @@ variants:
     knob: mu_r
     value: x2
     set: {material.rolling_friction: 0.004}
+  - name: tension_clip
+    description: >-
+      the dashpot may not pull (F_n clipped at 0; the paper's Eq. 5 lets it), solved by
+      Gauss-Seidel (conjugate gradients cannot keep F_n >= 0)
+    knob: dashpot tension
+    value: clip
+    set: {forces.dashpot_tension: clip, integrator.dashpot_solver: gauss_seidel}
+  - name: initial_speed_0.05
+    description: every particle starts at 0.05 m/s in a random direction (paper at rest)
+    knob: initial velocity
+    value: 0.05 m/s
+    set: {initial.random_speed_m_s: 0.05}
 
   - name: friction_load_net
     description: "|F_n| of Eqs. 6-7 is the net normal force, van der Waals included"
@@ -103,15 +115,6 @@ variants:
     value: 0.4 nm
     set: {material.min_separation_m: 4.0e-10}
     diameters_um: [2, 100]
-    seeds: [1]
-  - name: tension_clip
-    description: >-
-      the dashpot may not pull (F_n clipped at 0; the paper's Eq. 5 lets it), solved by
-      Gauss-Seidel (conjugate gradients cannot keep F_n >= 0)
-    knob: dashpot tension
-    value: clip
-    set: {forces.dashpot_tension: clip, integrator.dashpot_solver: gauss_seidel}
-    diameters_um: [100]
     seeds: [1]
   - name: vdw_cutoff_1e-2
     description: van der Waals cut off where |F_v| = 1e-2 m g (default 1e-3)
