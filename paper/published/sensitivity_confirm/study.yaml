@@ -1,25 +1,27 @@
-# The factors of the sensitivity screen (studies/sensitivity.yaml, docs/fidelity.md) that moved
-# N̄ or porosity beyond the seed spread at 20 or 100 µm, confirmed with three seeds at four
-# sizes that span the pattern of Table II: 2 and 10 µm (ours above the paper), 100 and 1000 µm
-# (below). In table2_recommended's settings (implicit dashpot, factor 0.4, the
-# dashpot-inclusive contact velocity at 2-100 µm; explicit at 1000 µm; the at-rest window
-# 1 sqrt(d/g)), so that the baseline is table2_recommended's seeds 1-3 at these sizes.
+# The factors of the sensitivity screen (studies/sensitivity.yaml, docs/fidelity.md) that
+# moved N̄ by more than 0.1 or porosity by more than 0.01 at 20 or 100 µm (and mu_r x 2),
+# confirmed with three seeds at four sizes that span the pattern of Table II: 2 and 10 µm
+# (ours above the paper), 100 and 1000 µm (below). In table2_recommended's settings
+# (implicit dashpot, factor 0.4, the dashpot-inclusive contact velocity at 2-100 µm; explicit
+# at 1000 µm; the at-rest window 1 sqrt(d/g)), so that the baseline is table2_recommended's
+# seeds 1-3 at these sizes.
 # friction_load_net (|F_n| of Eqs. 6-7 the net force with cohesion), the screen's largest
 # effect, runs at 100 and 1000 µm only: under it the friction of a contact held by van der
-# Waals vanishes, and a 2 µm bed does not come to rest (seed 1 ran 2.6 times the column's fall,
-# 16.2 ms simulated, 2.75 times the baseline's steps, 25 minutes, and still crept at 322 times
-# the displacement tolerance; docs/fidelity.md). Finite size, one seed at 2 and 100 µm: a 20 d
-# box with N = 4096 (box20_n4096) and N = 4096 in the 10 d box (box10_n4096, four times as deep).
-# The screen's rows at 100 µm that it did not reach run here with one seed (h_min 0.4 nm at
-# 2 µm too); its integrator rows are docs/measurements.md §3 (every size against the explicit
-# scheme).
-# About 3 hours of one core (7 settings x 4 sizes x 3 seeds and the rows above; docs/measurements.md §4 per
-# size); runs resume, so it may run across several sittings:
+# Waals vanishes, and a 2 µm bed does not come to rest (seed 1 ran 2.6 times the column's
+# fall, 16.2 ms simulated, 2.75 times the baseline's steps, 25 minutes, and still crept at 322
+# times the displacement tolerance; docs/fidelity.md). Finite size, one seed at 2 and 100 µm:
+# a 20 d box with N = 4096 (box20_n4096) and N = 4096 in the 10 d box (box10_n4096, four
+# times as deep). The screen's rows at 100 µm that it did not reach run here with one seed
+# (h_min 0.4 nm at 2 µm too); its integrator rows are docs/measurements.md §3 (every size
+# against the explicit scheme).
+# About 4 hours of one core (132 runs; their wall times summed 240 minutes, 2026-12-22);
+# runs resume, so it may run across several sittings:
 #   ./run.sh study studies/sensitivity_confirm.yaml
 name: sensitivity_confirm
 description: >
-  The factors that moved N̄ or porosity beyond the seed spread in the sensitivity screen,
-  with three seeds at 2, 10, 100 and 1000 µm (N = 1024, table2_recommended's settings).
+  The factors that moved N̄ by more than 0.1 or porosity by more than 0.01 in the
+  sensitivity screen, with three seeds at 2, 10, 100 and 1000 µm (N = 1024,
+  table2_recommended's settings), and the screen's unreached rows with one seed.
 scene: scenes/paper.yaml
 
 grid:
@@ -78,6 +80,18 @@ variants:
     knob: mu_r
     value: x2
     set: {material.rolling_friction: 0.004}
+  - name: tension_clip
+    description: >-
+      the dashpot may not pull (F_n clipped at 0; the paper's Eq. 5 lets it), solved by
+      Gauss-Seidel (conjugate gradients cannot keep F_n >= 0)
+    knob: dashpot tension
+    value: clip
+    set: {forces.dashpot_tension: clip, integrator.dashpot_solver: gauss_seidel}
+  - name: initial_speed_0.05
+    description: every particle starts at 0.05 m/s in a random direction (paper at rest)
+    knob: initial velocity
+    value: 0.05 m/s
+    set: {initial.random_speed_m_s: 0.05}
 
   - name: friction_load_net
     description: "|F_n| of Eqs. 6-7 is the net normal force, van der Waals included"
@@ -103,15 +117,6 @@ variants:
     value: 0.4 nm
     set: {material.min_separation_m: 4.0e-10}
     diameters_um: [2, 100]
-    seeds: [1]
-  - name: tension_clip
-    description: >-
-      the dashpot may not pull (F_n clipped at 0; the paper's Eq. 5 lets it), solved by
-      Gauss-Seidel (conjugate gradients cannot keep F_n >= 0)
-    knob: dashpot tension
-    value: clip
-    set: {forces.dashpot_tension: clip, integrator.dashpot_solver: gauss_seidel}
-    diameters_um: [100]
     seeds: [1]
   - name: vdw_cutoff_1e-2
     description: van der Waals cut off where |F_v| = 1e-2 m g (default 1e-3)
