@@ -17,9 +17,9 @@ SETTINGS = {
     "overrides": {"time_step.safety_factor": 0.02},
     "variants": [
         {"name": "reference", "set": {}, "note": "explicit at 1 µm is infeasible (~1e9 steps)",
-         "diameters_um": [100, 1000]},
+         "sizes": [100, 1000]},
         {"name": "defaults", "knob": "combined", "set": {"time_step.safety_factor": 0.05},
-         "diameters_um": [100, 1000], "note": "explicit"},
+         "sizes": [100, 1000], "note": "explicit"},
         {"name": "implicit", "knob": "integrator.scheme", "value": "implicit_dashpot", "set": {}},
         {"name": "fast", "knob": "time_step.safety_factor", "value": 0.4, "default": False, "set": {}},
         {"name": "small_n", "knob": "particles.count", "value": 256, "candidate": False, "set": {}},
@@ -142,7 +142,7 @@ def test_missing_comparisons_are_said_not_invented(synthetic):
     assert "infeasible" in r["note"]
     assert math.isnan(r["porosity_difference"]) and math.isnan(r["steps_speedup"])
     assert r["steps_mean"] == 1e6                     # its own numbers are still reported
-    # limited by its diameters_um to other sizes: left out by design, not owed
+    # limited by its sizes (the study's diameters_um) to other sizes: left out by design, not owed
     assert row(t, "defaults", 1)["status"] == "left out at this size"
 
 

@@ -210,8 +210,9 @@ def grid_seeds():
 def tradeoff_settings(wildcards):
     """What compare_variants needs to know of the variants (params: a change reruns it)."""
     t = STUDY["tradeoff"]
-    variants = [{k: v.get(k) for k in ("name", "knob", "value", "default", "candidate", "note",
-                                       "diameters_um", "set")} for v in STUDY["variants"]]
+    variants = [{**{k: v.get(k) for k in ("name", "knob", "value", "default", "candidate", "note",
+                                          "set")},
+                 "sizes": studylib.variant_sizes(STUDY, v["name"])} for v in STUDY["variants"]]
     return {"reference": t["reference"], "baseline": t.get("baseline"),
             "thresholds": t["thresholds"], "rdf_range_d": t["rdf_range_d"],
             "contact_separation": STUDY["analysis"]["contact_separation"],

@@ -166,11 +166,10 @@ def compare(runs, curves, settings):
                    "candidate": v.get("candidate", True) is not False, "note": v.get("note") or ""}
             mine = s.get((name, key))
             if mine is None:
-                # A variant limited to other sizes is left out here by design; any other
-                # missing result is a run the study still owes.
-                wanted = v.get("diameters_um")
-                row["status"] = ("left out at this size" if wanted is not None
-                                 and not any(size_key(w) == key for w in wanted) else "not run")
+                # A variant limited to other sizes (its `sizes`, studylib.variant_sizes) is left
+                # out here by design; any other missing result is a run the study still owes.
+                runs_here = key in {size_key(w) for w in v.get("sizes", settings["sizes"])}
+                row["status"] = "not run" if runs_here else "left out at this size"
                 rows.append(row)
                 continue
             row.update({k: val for k, val in mine.items() if not k.startswith("_")})
