@@ -104,7 +104,7 @@ publish() {
     find "$res/$part" -maxdepth 1 -type f \( -name '*.md' -o -name '*.csv' -o -name '*.yaml' \) \
       -exec cp {} "$tmp/$part/" \;
   done
-  find "$tmp" -name '*.h5' -delete
+  find "$tmp" \( -name '*.h5' -o -name .snakemake_timestamp \) -delete  # no HDF5, no Snakemake markers
   [ ! -f "studies/$1.yaml" ] || cp "studies/$1.yaml" "$tmp/study.yaml"  # the settings, as run
   rm -rf "$dst"; mv "$tmp" "$dst"
   echo "run.sh: published $dst (report.md, figures, tables, study.yaml; no HDF5)"
