@@ -1,6 +1,6 @@
 # The quick study: what CI runs (target: under 15 minutes on 2 cores).
 # One coarse size, where gravity dominates, and one fine size, where van der Waals is
-# already ~20 m g at contact (SPEC §5); N = 1024 as in the paper. Sizes and seeds are
+# already ~20 m g at contact (docs/model.md, "Scales"); N = 1024 as in the paper. Sizes and seeds are
 # tentative until the engine's speed is measured (see docs/measurements.md).
 name: quick
 description: >
@@ -14,7 +14,7 @@ grid:
 
 overrides: {}              # any scene key, e.g. forces.dashpot_tension: clip
 
-overrides_by_size:         # Fig. 2 snapshots, spaced on the column's free-fall time (SPEC §5)
+overrides_by_size:         # Fig. 2 snapshots, spaced on the column's free-fall time (docs/model.md, "Scales")
   - d_um: 1000
     set:
       output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]

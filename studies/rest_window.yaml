@@ -1,6 +1,6 @@
 # What a shorter at-rest window costs: table2_recommended's settings with the default window
 # (5 sqrt(d/g), displacement 1e-3 d) against a window of 1 sqrt(d/g) at the same creep speed
-# (displacement 2e-4 d), at every Table II size, three seeds (issue 23).
+# (displacement 2e-4 d), at every Table II size, three seeds (docs/measurements.md §3.2).
 #
 #   ./run.sh study studies/rest_window.yaml
 #   bench/paired_difference.py results/rest_window window5 window1   # seed by seed

@@ -1,4 +1,4 @@
-# Why our mean coordination numbers differ from the paper's (issue 22): one factor at a time
+# Why our mean coordination numbers differ from the paper's (docs/fidelity.md): one factor at a time
 # around the paper's scene, in the recommended speed settings of table2_recommended (implicit
 # dashpot, conjugate gradients, time-step safety factor 0.2), N = 1024 in the 10 d box.
 #
@@ -54,7 +54,7 @@ variants:
     set: {time_step.safety_factor: 0.05}
     seeds: [1]
 
-  # --- choices SPEC.md names as ours or unstated ------------------------------------------
+  # --- choices the paper leaves open (docs/model.md) ----------------------------------------
   - name: tension_clip
     description: >-
       the dashpot may not pull (F_n clipped at 0; the paper's Eq. 5 lets it), solved by

@@ -1,5 +1,5 @@
 # The implicit scheme's larger steps against the paper's explicit scheme at 20, 50, 100, 200
-# and 1000 µm, three seeds each (issue 23): where table2_recommended's setting (implicit,
+# and 1000 µm, three seeds each (docs/measurements.md §3.1): where table2_recommended's setting (implicit,
 # safety factor 0.2, at 20-100 µm; explicit at 200 and 1000 µm) stands, and what factor 0.4
 # with the dashpot-inclusive contact velocity would cost.
 #

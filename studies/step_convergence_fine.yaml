@@ -1,6 +1,6 @@
 # How the implicit scheme's packing converges as the step shrinks at 2, 5 and 10 µm, and
 # whether a step twice factor 0.2's (safety factor 0.4, contacts' velocity predicted with the
-# dashpot impulses) stays within the trade-off thresholds (issue 23).
+# dashpot impulses) stays within the trade-off thresholds (docs/measurements.md §3.1).
 #
 #   ./run.sh study studies/step_convergence_fine.yaml
 #

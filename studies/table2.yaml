@@ -13,7 +13,7 @@ grid:
 
 overrides: {}
 
-overrides_by_size:          # Fig. 2 snapshots, spaced on the column's free-fall time (SPEC §5)
+overrides_by_size:          # Fig. 2 snapshots, spaced on the column's free-fall time (docs/model.md, "Scales")
   - d_um: 1000
     set:
       output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]

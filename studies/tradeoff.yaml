@@ -1,4 +1,4 @@
-# The speed/accuracy trade-off (issue 5): what each speed knob costs in accuracy, measured.
+# The speed/accuracy trade-off (docs/measurements.md §3): what each speed knob costs in accuracy, measured.
 #
 #   snakemake --profile profiles/local --config study=studies/tradeoff.yaml
 #
@@ -17,8 +17,8 @@
 #     "Time step"), ~1e9 steps a packing: infeasible. So there is no reference at 1 µm and no
 #     error can be measured there; only the implicit variants run at 1 µm, and the table
 #     reports their porosity, coordination, steps and wall time without a difference. (Their
-#     steps against the explicit mode's are therefore not measured here either; issue 5's
-#     20x target at 1 µm is measured against explicit runs at N = 369 in a 6 d box, outside
+#     steps against the explicit mode's are therefore not measured here either; the
+#     1 µm comparison with the explicit scheme is measured against explicit runs at N = 369 in a 6 d box, outside
 #     the workflow: bench/reference_1um.sh, docs/measurements.md §2.)
 #   - 10 µm runs at N = 256 in a 5 d box (N / L^2, column height and bed depth as the paper's;
 #     ~4x cheaper per step), for every variant, so that the explicit reference (dt = 6.0e-10 s,
@@ -265,7 +265,7 @@ variants:
 tradeoff:
   reference: reference
   baseline: defaults        # speed-ups are also quoted against today's default settings
-  thresholds:               # issue 5: porosity within 0.01, mean coordination within 0.1
+  thresholds:               # porosity within 0.01, mean coordination within 0.1
     porosity: 0.01
     coordination_mean: 0.1
   rdf_range_d: [0.8, 3.0]

@@ -1,5 +1,5 @@
-# Table II and Figs. 2-12 in the recommended speed settings of the trade-off study (issues 5
-# and 23), five seeds:
+# Table II and Figs. 2-12 in the recommended speed settings of the trade-off study
+# (docs/measurements.md §3), five seeds:
 # - 1 to 100 µm: the implicit dashpot (conjugate-gradient solve, warm started) at time-step
 #   safety factor 0.4, the contacts' velocity predicted with the dashpot impulses
 #   (integrator.contact_velocity: predicted_with_dashpot). Measured against the paper's
