@@ -220,6 +220,8 @@ def write_analysis(outdir, packing, seps, contact_sep, margins=(2.0, 2.0)):
         summary[f"{k}_mean"] = float(v.mean())
     summary["log10_chi_v_mean"] = float(np.log10(ratios["chi_v"]).mean())
     summary["log10_chi_c_mean"] = float(np.log10(ratios["chi_c"]).mean())
+    summary.update(floor_margin_d=float(margins[0]), surface_margin_d=float(margins[1]),
+                   contact_separation=float(contact_sep))  # as packstat: the options it ran with
     with open(tmp / "summary.csv", "w") as fh:
         fh.write(",".join(summary) + "\n")
         fh.write(",".join(f"{v:.10g}" if isinstance(v, float) else str(v) for v in summary.values()) + "\n")

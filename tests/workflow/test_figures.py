@@ -1,10 +1,16 @@
-"""Every figure of a small study of one's own draws (studies/smoke_small.yaml: sizes outside
-Table II, N = 128 in a 5 d box, one seed), with a "no data" panel where a sample is empty.
+"""Every figure of a small study of one's own draws through the one figure rule
+(studies/smoke_small.yaml: sizes outside Table II, N = 128 in a 5 d box, one seed), with a
+"no data" panel where a sample is empty, and Snakemake's HTML report holds them with their
+captions. What each figure shows is tested in test_figure_content.py.
 
 The runs come from tests/workflow/fake_tools.py (synthetic numbers in packstat's layouts; its
 contact network uses packstat's central-sphere sample, empty in the coarse run's thin bed),
 drawn by the real rules and figure scripts."""
+import json
+import re
 import subprocess
+import sys
+from html import unescape
 from pathlib import Path
 
 import pandas as pd
@@ -34,11 +40,14 @@ def small(tmp_path_factory, request):
                for fig in figure_names(root) for ext in ("png", "pdf")]
     targets.append(f"paper/generated/{name}/report.md")
 
+    config = [f"packsim={packsim}", f"packstat={packstat}", f"study={STUDY}"]
+
     def run(*extra):
         # The figures and the report only: whether this study's check passes is not the point.
-        return subprocess.run([SNAKEMAKE, "--cores", "1", *targets, *extra, "--config",
-                               f"packsim={packsim}", f"packstat={packstat}", f"study={STUDY}"],
+        return subprocess.run([SNAKEMAKE, "--cores", "1", *targets, *extra, "--config", *config],
                               cwd=dest, capture_output=True, text=True)
+
+    run.config, run.targets = config, targets
 
     r = run()
     assert r.returncode == 0, r.stdout + r.stderr
@@ -53,6 +62,49 @@ def test_every_figure_draws(small):
         assert (results / "figures" / f"{fig}.pdf").stat().st_size > 1000, fig
         log = (results / "logs" / "figures" / f"{fig}.log").read_text()
         assert "Traceback" not in log and "Warning" not in log, (fig, log)
+
+
+def test_one_rule_draws_every_figure_of_the_schema(small):
+    root, *_ = small
+    rules = (root / "workflow/rules/figures.smk").read_text()
+    assert re.findall(r"^rule (\w+):", rules, re.M) == ["plot_figure"]
+    for fig in figure_names(root):
+        assert f'"{fig}":' in rules, fig  # a row of the figure table
+        assert (root / "figures" / f"{fig}.py").is_file() and \
+            (root / "workflow/report" / f"{fig}.rst").is_file(), fig
+
+
+# Snakemake 7.21 downloads, while writing the HTML report, the JavaScript and CSS it inlines
+# and their licence texts (snakemake/report/data/packages.py); offline it stops with a
+# ConnectionError (README). The test answers those downloads with a stand-in text, so that it
+# checks what the workflow gives the report: every figure, with its caption.
+OFFLINE_REPORT = """
+import sys, requests
+class Stand_in:
+    status_code = requests.codes.ok
+    text = "/* stand-in for a download */"
+requests.get = lambda url, *args, **kwargs: Stand_in()
+from snakemake import main
+sys.argv = ["snakemake"] + sys.argv[1:]
+sys.exit(main())
+"""
+
+
+def test_snakemake_html_report_holds_every_figure_with_its_caption(small):
+    root, dest, results, run = small
+    r = subprocess.run([sys.executable, "-c", OFFLINE_REPORT, "--cores", "1", *run.targets,
+                        "--report", "report.html", "--config", *run.config],
+                       cwd=dest, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    html = (dest / "report.html").read_text()
+    # The results' captions: JSON strings of HTML in the page's data.
+    shown = {" ".join(re.sub(r"<[^>]+>", "", unescape(json.loads(c))).split())
+             for c in re.findall(r'"caption": ("(?:[^"\\]|\\.)*")', html)}
+    for fig in figure_names(root):
+        assert f"{fig}.png" in html, fig
+        caption = " ".join((root / "workflow/report" / f"{fig}.rst").read_text().split())
+        assert caption in shown, fig
+    assert "report.md" in html
 
 
 def test_empty_contact_network_is_a_no_data_panel(small):

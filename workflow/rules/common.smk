@@ -200,6 +200,42 @@ def report_figures():
     return [f"{RESULTS}/figures/{name}.png" for name in wanted_figures()]
 
 
+def network_packings():
+    """The packings of the analyses Fig. 3 shows (their box gives the sample sphere's centre)."""
+    return [str(Path(a).parent / "packing.h5") for a in network_analyses()]
+
+
+def figure_caption_file(name):
+    """A figure's caption (reST): shown by the Markdown report and by `snakemake --report`."""
+    return f"workflow/report/{name}.rst"
+
+
+def figure_caption(wildcards):
+    return " ".join(Path(figure_caption_file(wildcards.figure)).read_text().split())
+
+
+def figure_input(wildcards):
+    """The inputs of one row of figures.smk's FIGURES table, by name."""
+    return FIGURES[wildcards.figure]["input"]
+
+
+def figure_settings(wildcards):
+    return FIGURES[wildcards.figure].get("settings", {})
+
+
+def report_sections(wildcards):
+    """The report's optional sections' inputs by name: the trade-off's Markdown and figure for
+    a study with variants, the sensitivity's too for a study with `sensitivity`; none otherwise."""
+    parts = {}
+    if HAS_VARIANTS:
+        parts.update(tradeoff_md=f"{RESULTS}/tradeoff/tradeoff.md",
+                     tradeoff_png=f"{RESULTS}/figures/fig_tradeoff.png")
+        if STUDY.get("sensitivity"):
+            parts.update(sensitivity_md=f"{RESULTS}/sensitivity/sensitivity.md",
+                         sensitivity_png=f"{RESULTS}/figures/fig_sensitivity.png")
+    return parts
+
+
 def grid_seeds():
     """The grid's seeds: one list, or {size: seeds} when grid.seeds_by_size is used."""
     if not STUDY["grid"]["seeds_by_size"]:
@@ -234,17 +270,6 @@ def sensitivity_outputs():
         return []
     return [f"{RESULTS}/sensitivity/sensitivity.csv", f"{RESULTS}/sensitivity/sensitivity.md",
             *figure_files("fig_sensitivity")]
-
-
-def tradeoff_report_files():
-    """The trade-off parts the report quotes: [markdown, figure PNG], then the sensitivity
-    section's [markdown, figure PNG] where the study has one; or none."""
-    if not HAS_VARIANTS:
-        return []
-    files = [f"{RESULTS}/tradeoff/tradeoff.md", f"{RESULTS}/figures/fig_tradeoff.png"]
-    if STUDY.get("sensitivity"):
-        files += [f"{RESULTS}/sensitivity/sensitivity.md", f"{RESULTS}/figures/fig_sensitivity.png"]
-    return files
 
 
 def check_required():

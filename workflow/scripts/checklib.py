@@ -104,14 +104,23 @@ def compare(by_size, table2, coarse, checks, require_all=False):
                          "quantity": q, "against": against, "d_um": float(key), "value": value,
                          "seed_std": std, "n_seeds": n, "reference": reference,
                          "difference": diff, "tolerance": tol, "verdict": verdict,
-                         "tolerance_source": check["tolerance"]["source"] + (
-                             f" Known disagreement at {known[key]['d_um']:g} µm (recorded "
+                         "tolerance_source": sentences(
+                             check["tolerance"]["source"],
+                             f"Known disagreement at {known[key]['d_um']:g} µm (recorded "
                              f"{known[key]['measured']:g}, may move {known[key]['tolerance']:g}): "
-                             f"{known[key]['reason']}" if verdict != "pass" and key in known else "")
-                         + (f" Reference's own scatter σ_ref = {check['tolerance']['reference_std']['value']:g}:"
-                            f" {check['tolerance']['reference_std']['source']}"
-                            if check["tolerance"].get("reference_std") else "")})
+                             f"{known[key]['reason']}" if verdict != "pass" and key in known else "",
+                             f"Reference's own scatter σ_ref = {check['tolerance']['reference_std']['value']:g}:"
+                             f" {check['tolerance']['reference_std']['source']}"
+                             if check["tolerance"].get("reference_std") else "")})
     return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def sentences(*parts):
+    """Texts joined as sentences: a full stop after each that lacks one (a study's tolerance
+    source need not end with one), empty parts left out."""
+    parts = [str(p).strip() for p in parts if p and str(p).strip()]
+    return " ".join(p if p.endswith((".", "!", "?")) or k == len(parts) - 1 else p + "."
+                    for k, p in enumerate(parts))
 
 
 def settled_rows(runs):
@@ -237,7 +246,7 @@ def statement(table):
         counts.append(f"{len(groups['fail'])} fail{'s' if len(groups['fail']) == 1 else ''}")
     for v, rows in groups["other"].items():
         counts.append(f"{len(rows)} {v}")
-    out = [head + ": " + ", ".join(counts) + " (every value in the table below)."]
+    out = [head + ": " + ", ".join(counts) + ". The check table below lists every checked value."]
 
     def section(title, rows, extra=lambda r: ""):
         if rows:

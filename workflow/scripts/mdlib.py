@@ -3,17 +3,20 @@ import math
 
 
 def fmt(value, digits=3, std=None):
-    """A number for a table: '—' when missing, 'mean ± std' when a spread is given."""
+    """A number for a table: '—' when missing, 'mean ± std' when a spread is given. A mean
+    with a spread keeps its trailing zeros (0.780 ± 0.006: three significant digits stated,
+    three shown); a plain number drops them."""
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
         return "—"
     if isinstance(value, str):
         return value
     value = float(value)
+    spread = std is not None and isinstance(std, float) and math.isfinite(std)
     if value.is_integer() and abs(value) < 1e7:
         text = str(int(value))
     else:
-        text = f"{value:.{digits}g}"
-    if std is not None and isinstance(std, float) and math.isfinite(std):
+        text = f"{value:{'#' if spread else ''}.{digits}g}"
+    if spread:
         text += f" ± {std:.1g}"
     return text
 

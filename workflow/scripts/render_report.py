@@ -1,4 +1,7 @@
-"""Fill paper/report.md.in with generated parts: check, Table II, fits, figures, settings."""
+"""Fill paper/report.md.in with generated parts: check, Table II, fits, figures, settings.
+
+The figures' captions are workflow/report/<figure>.rst, the same text the HTML report of
+`snakemake --report` shows."""
 import os
 import shutil
 import sys
@@ -8,27 +11,10 @@ import pandas as pd
 import yaml
 
 import checklib
+import runpaths
 from mdlib import fmt, table
 
-sys.stderr = open(snakemake.log[0], "w")
-inp, out = snakemake.input, snakemake.output
-
-CAPTIONS = {  # what each figure shows (words only: the numbers are in the figures)
-    "fig02_snapshots": "Fig. 2. Snapshots of the settling bed (side view).",
-    "fig03_contact_network": "Fig. 3. Contact network of a central sphere of the packing, by size.",
-    "fig04_porosity_vs_size": "Fig. 4. Porosity against particle size, ours and the paper's Table II.",
-    "fig05_rdf": "Fig. 5. Radial distribution function g(r).",
-    "fig06_angles": "Fig. 6. Angular distribution P(θ) of contact pairs.",
-    "fig07_n_within": "Fig. 7. Number of particle centres N(r) within r.",
-    "fig08_coordination": "Fig. 8. Coordination number distributions at the contact separation.",
-    "fig09_coordination_vs_porosity": "Fig. 9. Mean coordination against porosity, several critical separations, our Eq. 10 fits where made and the paper's.",
-    "fig10_vdw_ratio_pdf": "Fig. 10. PDF of log10 χ_v, van der Waals force over weight.",
-    "fig11_contact_ratio_pdf": "Fig. 11. PDF of log10 χ_c, contact force over weight.",
-    "fig12_porosity_vs_force_ratio": "Fig. 12. Porosity against force ratio, our Eq. 13 fits where made (each sign of β) and the paper's.",
-}
-
-
-def fits_part():
+def fits_part(inp):
     eq10 = pd.read_csv(inp.eq10)
     rows = [[fmt(r["c"], 4), r["status"], fmt(r.get("N0"), 3, r.get("N0_err")),
              fmt(r.get("m"), 3, r.get("m_err")), fmt(r.get("n"), 3, r.get("n_err")),
@@ -52,20 +38,26 @@ def fits_part():
     return text
 
 
-def figures_part():
+def caption_text(path):
+    """A caption file's text as one line (reST paragraphs read as plain Markdown)."""
+    return " ".join(Path(path).read_text().split())
+
+
+def figures_part(inp, out):
     Path(out.figures).mkdir(parents=True, exist_ok=True)
     here = Path(out.report).parent
+    captions = {Path(c).stem: caption_text(c) for c in inp.captions}
     parts = []
     for png in inp.figures:
         name = Path(png).stem
+        caption = captions.get(name, name)
         shutil.copy2(png, Path(out.figures) / Path(png).name)
         rel = os.path.relpath(Path(out.figures) / Path(png).name, here)
-        parts.append(f"![{CAPTIONS.get(name, name)}]({rel})\n\n*{CAPTIONS.get(name, name)}*"
-                     f" (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
+        parts.append(f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
     return "\n".join(parts) if parts else "No figures were requested by this study.\n"
 
 
-def section_with_figure(title, md, png, caption):
+def section_with_figure(out, title, md, png, caption):
     """A section: its heading, a generated Markdown part, and its figure copied beside the
     report with the caption."""
     Path(out.figures).mkdir(parents=True, exist_ok=True)
@@ -75,21 +67,20 @@ def section_with_figure(title, md, png, caption):
             f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
 
 
-def tradeoff_part():
-    """The speed/accuracy section, then the sensitivity section where the study has one
-    (inputs [md, png] and [md, png]); nothing for a study without variants."""
-    if not inp.tradeoff:
+def tradeoff_part(inp, out):
+    """The speed/accuracy section, then the sensitivity section where the study has one;
+    nothing for a study without variants (report.smk's report_sections)."""
+    if getattr(inp, "tradeoff_md", None) is None:
         return ""
-    md, png = inp.tradeoff[:2]
     text = section_with_figure(
-        "Speed against accuracy", md, png,
+        out, "Speed against accuracy", inp.tradeoff_md, inp.tradeoff_png,
         "Speed against accuracy: error of each variant against the reference variant, "
         "against its wall time, one column per size, one curve per knob, the default "
         "setting ringed.")
-    if len(inp.tradeoff) > 2:
-        md, png = inp.tradeoff[2:]
+    if getattr(inp, "sensitivity_md", None) is not None:
         text += "\n" + section_with_figure(
-            "Sensitivity: which choices move porosity and coordination", md, png,
+            out, "Sensitivity: which choices move porosity and coordination", inp.sensitivity_md,
+            inp.sensitivity_png,
             "Sensitivity: each factor's difference from the baseline, ± 2 standard errors, "
             "one colour per size; dashed: the paper's value minus the baseline's.")
     return text
@@ -104,7 +95,39 @@ def flatten(tree, prefix=""):
     return {prefix[:-1]: tree}
 
 
-def settings_part():
+def _cell(value):
+    return str(value) if isinstance(value, list) else fmt(value)
+
+
+def _values(values):
+    """One cell for the runs of a size: their value, or each seed's where they differ (a run of
+    consecutive integers as a range: seeds 1-5)."""
+    distinct = list(dict.fromkeys(_cell(v) for v in values))
+    if len(distinct) == 1:
+        return distinct[0]
+    ints = [v for v in values if isinstance(v, int) and not isinstance(v, bool)]
+    if len(ints) == len(values) > 2 and sorted(ints) == list(range(min(ints), max(ints) + 1)):
+        return f"{min(ints)}–{max(ints)}"
+    return ", ".join(distinct)
+
+
+def varying_keys_table(scenes):
+    """The scene keys that differ between runs: one row a key, one column a size in numeric
+    order (not one column a run)."""
+    keys = sorted(set().union(*scenes.values()))
+    varying = [k for k in keys if len({repr(s.get(k)) for s in scenes.values()}) > 1]
+    if not varying:
+        return "none\n"
+    by_size = {}
+    for run in sorted(scenes, key=runpaths.run_of):
+        by_size.setdefault(runpaths.run_of(run)[0], []).append(scenes[run])
+    sizes = sorted(by_size)
+    return table(["key", *[f"{fmt(d)} µm" for d in sizes]],
+                 [[f"`{k}`", *[_values([s.get(k) for s in by_size[d]]) for d in sizes]]
+                  for k in varying])
+
+
+def settings_part(inp):
     runs = pd.read_csv(inp.runs)
     prov = yaml.safe_load(open(inp.provenance))
     cols = ["prov_version", "prov_git_revision", "prov_compiler", "prov_integrator"]
@@ -119,35 +142,43 @@ def settings_part():
                     fmt(r["prov_wall_time_s"]), f"`{r['prov_state_hash']}`"] for _, r in runs.iterrows()])
     scenes = {run: flatten(yaml.safe_load(p.get("scene_resolved") or "{}") or {})
               for run, p in prov.items()}
-    first_run = sorted(scenes)[0]
-    keys = sorted(set().union(*scenes.values()))
-    varying = [k for k in keys if len({repr(s.get(k)) for s in scenes.values()}) > 1]
-    text += "\nScene keys that differ between runs:\n\n"
-    text += table(["key", *sorted(scenes)], [[k, *[fmt(scenes[r].get(k)) if not isinstance(
-        scenes[r].get(k), list) else str(scenes[r].get(k)) for r in sorted(scenes)]] for k in varying]) \
-        if varying else "none\n"
+    first_run = min(scenes, key=runpaths.run_of)
+    text += "\nScene keys that differ between runs, by size (where the seeds of a size differ, "
+    text += "their values in seed order):\n\n" + varying_keys_table(scenes)
     text += f"\nResolved scene of `{first_run}` (every key, autos filled in by packsim):\n\n```yaml\n"
     text += (prov[first_run].get("scene_resolved") or "(not recorded)").rstrip() + "\n```\n"
     return text
 
 
-check = pd.read_csv(inp.check_csv)
-parts = {
-    "study_name": snakemake.params.study_name,
-    "study_file": inp.study,
-    "description": " ".join(str(snakemake.params.description).split()),
-    "statement": checklib.statement(check),
-    "check": open(inp.check_md).read(),
-    "table2": open(inp.table2).read(),
-    "fits": fits_part(),
-    "figures": figures_part(),
-    "tradeoff": tradeoff_part(),
-    "settings": settings_part(),
-}
-text = open(inp.template).read()
-if not parts["tradeoff"]:  # a study without variants: no trade-off section at all
-    text = text.replace("{{tradeoff}}\n\n", "")
-for key, value in parts.items():
-    text = text.replace("{{" + key + "}}", value.strip() if "\n" not in value else value.rstrip())
-with open(out.report, "w") as fh:
-    fh.write(text)
+def render(inp, out, params):
+    """The report's text: the template with every {{part}} filled."""
+    check = pd.read_csv(inp.check_csv)
+    parts = {
+        "study_name": params.study_name,
+        "study_file": inp.study,
+        "description": " ".join(str(params.description).split()),
+        "statement": checklib.statement(check),
+        "check": open(inp.check_md).read(),
+        "table2": open(inp.table2).read(),
+        "fits": fits_part(inp),
+        "figures": figures_part(inp, out),
+        "tradeoff": tradeoff_part(inp, out),
+        "settings": settings_part(inp),
+    }
+    text = open(inp.template).read()
+    if not parts["tradeoff"]:  # a study without variants: no trade-off section at all
+        text = text.replace("{{tradeoff}}\n\n", "")
+    for key, value in parts.items():
+        text = text.replace("{{" + key + "}}", value.strip() if "\n" not in value else value.rstrip())
+    return text
+
+
+def main(smk):
+    sys.stderr = open(smk.log[0], "w")
+    text = render(smk.input, smk.output, smk.params)
+    with open(smk.output.report, "w") as fh:
+        fh.write(text)
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821  (defined by Snakemake's script: directive)
