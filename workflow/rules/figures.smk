@@ -32,6 +32,13 @@ FIGURES = {
         "input": {"by_size": f"{AGGREGATE}/summary_by_size.csv",
                   "fits": f"{RESULTS}/fits/eq13.csv", "paper": "paper/reference/eq13.csv"},
         "settings": {"statistic": STUDY["figures"]["force_ratio_statistic"]}},
+    # The studies of swept scene keys: their tables hold one column a swept key.
+    "fig_force_ratio": {
+        "input": {"table": f"{AGGREGATE}/summary_by_size.csv", "scene": STUDY["scene"],
+                  "paper": "paper/reference/eq13.csv"},
+        "settings": {"statistic": STUDY["figures"]["force_ratio_statistic"],
+                     "overrides": STUDY["overrides"]}},
+    "fig_size_distribution": {"input": {"table": f"{AGGREGATE}/summary_by_size.csv"}},
 }
 
 
