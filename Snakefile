@@ -1,7 +1,8 @@
 # Fine-particle packing (Yang, Zou & Yu, PRE 62, 3900, 2000): from a study YAML to packings,
 # their analysis, Table II, Figs. 2-12, the report and the check against the paper.
 #
-#   snakemake --profile profiles/local --config study=studies/quick.yaml
+#   snakemake -c all                                  # the full reproduction (table2_recommended)
+#   snakemake -c all --config study=studies/quick.yaml   # the quick study (CI's)
 #
 # See docs/workflow.md. The study file is validated before any job is scheduled.
 from snakemake.utils import min_version

@@ -23,9 +23,9 @@ def repo(tmp_path_factory, request):
     return dest, [f"packsim={packsim}", f"packstat={packstat}"]
 
 
-def snakemake(repo, *args, study=None):
+def snakemake(repo, *args, study="studies/quick.yaml"):
     dest, tools = repo
-    extra = [f"study={study}"] if study else []
+    extra = [f"study={study}"]
     return subprocess.run([SNAKEMAKE, "--cores", "2", *args, "--config", *tools, *extra],
                           cwd=dest, capture_output=True, text=True)
 

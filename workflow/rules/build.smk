@@ -1,17 +1,20 @@
 # Build the C++ tools with CMake + Ninja; every simulation and analysis depends on them.
 #
 # When does this rerun? Only when a tool's binary is missing or one of its C++ sources
-# (tool_sources) is newer than it: a second `snakemake` with nothing changed does nothing.
-# Snakemake removes a rule's outputs before running it, so a rebuild always relinks, and the
-# new binary then makes that tool's outputs out of date, as make would. packstat is built
-# after packsim (ancient input: only the order, never packsim's age, matters) so that two
-# ninja processes never share build/. After changing only build settings (CMakeLists.txt,
-# compiler), force it: snakemake -R build_packsim build_packstat.
+# (PACKSIM_SOURCES, PACKSTAT_SOURCES in common.smk) is newer than it: a second `snakemake`
+# with nothing changed does nothing. Snakemake removes a rule's outputs before running it, so
+# a rebuild always relinks, and the new binary then makes that tool's outputs out of date, as
+# make would. The two rules are independent jobs of the same invocation (an edit of engine/
+# and analysis/ rebuilds both before anything they make is redone); they share build/, so
+# each holds build/.build.lock (flock) while cmake and ninja run. After changing only build
+# settings (CMakeLists.txt, compiler), force it: snakemake -R build_packsim build_packstat.
+BUILD_COMMAND = ("mkdir -p build && flock build/.build.lock sh -c"
+                 " 'cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C build {target}'")
 
 
 rule build_packsim:
     input:
-        sources=tool_sources("engine"),
+        sources=PACKSIM_SOURCES,
     output:
         "build/engine/packsim",
     log:
@@ -19,14 +22,12 @@ rule build_packsim:
     conda:
         "../envs/build.yaml"
     shell:
-        "(cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release"
-        " && ninja -C build packsim) > {log} 2>&1"
+        "(" + BUILD_COMMAND.format(target="packsim") + ") > {log} 2>&1"
 
 
 rule build_packstat:
     input:
-        sources=tool_sources("analysis"),
-        after=packstat_build_order(),
+        sources=PACKSTAT_SOURCES,
     output:
         "build/analysis/packstat",
     log:
@@ -34,5 +35,4 @@ rule build_packstat:
     conda:
         "../envs/build.yaml"
     shell:
-        "(cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release"
-        " && ninja -C build packstat) > {log} 2>&1"
+        "(" + BUILD_COMMAND.format(target="packstat") + ") > {log} 2>&1"

@@ -1,6 +1,5 @@
 # Helpers shared by all rule files - the study, its grid as a Paramspace, the paths.
 # Functions only (no rules), so the rules stay free of lambdas and string arithmetic.
-import errno
 import functools
 import os
 import re
@@ -28,8 +27,10 @@ import studylib  # noqa: E402  (workflow/scripts/studylib.py)
 
 STUDY_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "study.schema.yaml")
 
-# Workflow-level settings (not science): which study, and where the tools are.
-config.setdefault("study", "studies/quick.yaml")
+# Workflow-level settings (not science): which study, and where the tools are. A plain
+# `snakemake` runs the full reproduction; CI's quick study is --config study=studies/quick.yaml.
+DEFAULT_STUDY = "studies/table2_recommended.yaml"
+config.setdefault("study", DEFAULT_STUDY)
 config.setdefault("packsim", "build/engine/packsim")
 config.setdefault("packstat", "build/analysis/packstat")
 config.setdefault("progress_interval_s", 30)  # seconds between a run's progress lines
@@ -83,20 +84,22 @@ wildcard_constraints:
     seed="[0-9]+",
 
 
-def tool_sources(part):
+def tool_sources(*parts):
     """C++ sources a tool is built from: editing one rebuilds the tool (and what it made)."""
     files = []
-    for pattern in ("**/*.cpp", "**/*.hpp", "**/*.h"):
-        files += Path(part).glob(pattern)
+    for part in parts:
+        for pattern in ("**/*.cpp", "**/*.hpp", "**/*.h"):
+            files += Path(part).glob(pattern)
     files += Path("cmake").glob("*.in")
     return sorted(str(f) for f in files)
 
 
-def packstat_build_order():
-    """packstat is built after packsim when both come from build/ (one ninja at a time)."""
-    if PACKSIM == "build/engine/packsim":
-        return ancient("build/engine/packsim")
-    return []
+# packsim is built from engine/; packstat from analysis/ and from engine/ too: it compiles the
+# engine's file seal (analysis/CMakeLists.txt) and reads its headers. An engine edit reruns
+# every simulation, so every analysis is redone then anyway: counting all of engine/ costs
+# nothing and cannot miss a file a later edit of analysis/CMakeLists.txt shares.
+PACKSIM_SOURCES = tool_sources("engine")
+PACKSTAT_SOURCES = tool_sources("analysis", "engine")
 
 
 def run_file(name):
@@ -137,9 +140,13 @@ def _packsim_check(packsim, args):
 
 def simulate_runtime(wildcards, input, attempt):
     """Minutes of wall time for one run on a cluster (SLURM --time), from packsim check of
-    its scene; each further attempt asks for more (a resubmitted run resumes its checkpoint)."""
-    if not Path(input.packsim).is_file():  # not built yet: Snakemake asks again once it is
-        raise FileNotFoundError(errno.ENOENT, "not built yet", input.packsim)
+    its scene; each further attempt asks for more (a resubmitted run resumes its checkpoint).
+    Before packsim is built (a fresh clone, a dry run), the most a run may ask for: Snakemake
+    evaluates resources again when a job is ready to start, by then with packsim built, so
+    only a dry run shows this placeholder. (Snakemake 7.21 cannot schedule the <TBD> that a
+    missing input file would give: "Cannot parse runtime value".)"""
+    if not Path(input.packsim).is_file():
+        return attempt * int(config["runtime_max_minutes"])
     args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
     try:
         text = _packsim_check(input.packsim, tuple(a for a in args if not a.startswith("run.seed=")))
@@ -280,7 +287,7 @@ def check_overrides():
               "(each simulation checks its own).", file=sys.stderr)
         return
     if PACKSIM == "build/engine/packsim" and any(
-            Path(s).stat().st_mtime > packsim.stat().st_mtime for s in tool_sources("engine")):
+            Path(s).stat().st_mtime > packsim.stat().st_mtime for s in PACKSIM_SOURCES):
         print(f"Scene overrides not checked before scheduling: {PACKSIM} is older than its "
               "sources and is rebuilt first (each simulation checks its own).", file=sys.stderr)
         return
