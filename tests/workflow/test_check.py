@@ -203,3 +203,53 @@ def test_the_references_own_scatter_gives_a_second_verdict_never_the_first():
     assert not checklib.passed(t)
     md = checklib.to_markdown(t)
     assert "with σ_ref" in md and "Table II about its Eq. 10" in md
+
+
+def _full_reproduction_check(root, schema, change=None):
+    """The check of studies/table2_recommended.yaml on its published per-size means, with
+    `change(by_size)` applied first, told the study's seeds per size as the workflow does."""
+    import studylib
+    study = studylib.load_study(root / "studies/table2_recommended.yaml", schema, root=root)
+    seeds = {float(d): len(studylib.seeds_for(study, d)) for d in study["grid"]["diameters_um"]}
+    by_size = pd.read_csv(root / "paper/published/table2_recommended/aggregate/summary_by_size.csv")
+    if change:
+        by_size = change(by_size)
+    return checklib.compare(by_size, pd.read_csv(root / "paper/reference/table2.csv"),
+                            pd.read_csv(root / "paper/reference/coarse_limits.csv"),
+                            study["reference"]["checks"], seeds=seeds)
+
+
+def test_full_reproduction_passes_on_its_recorded_disagreements(root, schema):
+    t = _full_reproduction_check(root, schema)
+    assert checklib.passed(t), t[["quantity", "d_um", "verdict"]]
+    assert (t["verdict"] == checklib.KNOWN).sum() >= 1
+    s = checklib.statement(t)
+    assert "PASSED" in s and "known disagreement" in s and "σ_ref" in s  # both verdicts stated
+
+
+@pytest.mark.parametrize("quantity, d_um, shift", [("coordination_mean", 20, 0.05),
+                                                    ("coordination_mean", 1000, -0.08),
+                                                    ("porosity", 50, 0.008)])
+def test_full_reproduction_fails_when_a_recorded_value_moves(root, schema, quantity, d_um, shift):
+    def move(by_size):
+        by_size.loc[by_size["d_um"] == d_um, f"{quantity}_mean"] += shift
+        return by_size
+    t = _full_reproduction_check(root, schema, move)
+    assert not checklib.passed(t)
+    row = t[(t["quantity"] == quantity) & (t["d_um"] == d_um) & (t["against"] == "table2")]
+    assert row["verdict"].item().startswith("FAIL (moved")
+
+
+def test_full_reproduction_fails_when_a_size_is_missing(root, schema):
+    t = _full_reproduction_check(root, schema, lambda b: b[b["d_um"] != 10])
+    assert not checklib.passed(t)
+    assert set(t.loc[t["d_um"] == 10, "verdict"]) == {"FAIL (no value)"}
+
+
+def test_full_reproduction_fails_when_a_run_of_a_size_is_missing(root, schema):
+    def one_seed_short(by_size):
+        by_size.loc[by_size["d_um"] == 100, "n_seeds"] = 4
+        return by_size
+    t = _full_reproduction_check(root, schema, one_seed_short)
+    assert not checklib.passed(t)
+    assert set(t.loc[t["d_um"] == 100, "verdict"]) == {"FAIL (missing runs: 4 of 5 seeds)"}

@@ -20,6 +20,7 @@ rule compare_reference:
         checks=reference_checks(),
         require_settled=STUDY["reference"]["require_settled"],
         require_all=STUDY["reference"]["require_all"],
+        seeds_by_size=reference_seed_counts(),
     log:
         f"{LOGS}/check/compare_reference.log",
     conda:

@@ -184,6 +184,15 @@ def reference_sizes():
     return studylib.variant_sizes(STUDY, REFERENCE_VARIANT)
 
 
+def reference_seed_counts():
+    """{size: number of seeds} of the runs the check reads: a size short of one fails it."""
+    counts = {}
+    for _, d_um, _ in studylib.run_grid(STUDY) if not HAS_VARIANTS else [
+            r for r in studylib.run_grid(STUDY) if r[0] == REFERENCE_VARIANT]:
+        counts[float(d_um)] = counts.get(float(d_um), 0) + 1
+    return counts
+
+
 def snapshot_packing():
     """The run Fig. 2 shows: the study's choice, else the largest size and first seed."""
     snap = STUDY["figures"].get("snapshots", {})

@@ -51,9 +51,12 @@ def tolerance_with_reference(spec, std, n):
     return max(float(spec["abs"]), k * math.sqrt(ours + float(ref["value"]) ** 2))
 
 
-def compare(by_size, table2, coarse, checks, require_all=False):
+def compare(by_size, table2, coarse, checks, require_all=False, seeds=None):
     """Rows of the check table (a DataFrame with COLUMNS). Every size of the study gets a row
-    per Table II check, so that a size without a reference is listed as such, not left out."""
+    per Table II check, so that a size without a reference is listed as such, not left out.
+    `seeds` ({size: number of seeds the study runs there}) names the study's sizes: a size
+    missing from by_size, or with fewer seeds, fails as a missing run."""
+    expected = {_size_key(d): int(n) for d, n in (seeds or {}).items()}
     by_size = by_size.assign(_key=by_size["d_um"].map(_size_key)).set_index("_key")
     table2 = table2.assign(_key=table2["d_um"].map(_size_key)).set_index("_key")
     limits = dict(zip(coarse["name"], coarse["porosity"]))
@@ -64,7 +67,7 @@ def compare(by_size, table2, coarse, checks, require_all=False):
         if check.get("d_um"):
             sizes = [_size_key(d) for d in check["d_um"]]
         else:
-            sizes = list(by_size.index)
+            sizes = list(by_size.index) + [k for k in expected if k not in by_size.index]
         for key in sizes:
             have = key in by_size.index and f"{q}_mean" in by_size.columns
             value = float(by_size.at[key, f"{q}_mean"]) if have else math.nan
@@ -84,6 +87,8 @@ def compare(by_size, table2, coarse, checks, require_all=False):
             known = {_size_key(k["d_um"]): k for k in check.get("known_disagreements", [])}
             if not math.isfinite(value):
                 verdict = "FAIL (no value)"
+            elif key in expected and n < expected[key]:
+                verdict = f"FAIL (missing runs: {n} of {expected[key]} seeds)"
             elif against == "table2" and not math.isfinite(reference):
                 verdict = "FAIL (no reference)" if require_all else NO_REFERENCE
             elif ok:
@@ -237,7 +242,7 @@ def statement(table):
         counts.append(f"{len(groups['fail'])} fail{'s' if len(groups['fail']) == 1 else ''}")
     for v, rows in groups["other"].items():
         counts.append(f"{len(rows)} {v}")
-    out = [head + ": " + ", ".join(counts) + " (every value in the table below)."]
+    out = [head + ": " + ", ".join(counts) + " (the check table below lists every value)."]
 
     def section(title, rows, extra=lambda r: ""):
         if rows:
@@ -252,10 +257,29 @@ def statement(table):
             "own tolerance):", groups[KNOWN], lambda r: _known_note(r["tolerance_source"]))
     for v, rows in groups["other"].items():
         section(f"{v[:1].upper()}{v[1:]}:", rows)
-    return "\n".join(out) + no_ref_text + "\n"
+    return "\n".join(out) + second_verdict_line(table) + no_ref_text + "\n"
 
 
 def _known_note(source):
-    """The recorded part of a known disagreement's source (compare() appends it)."""
-    marker = " Known disagreement at "
-    return f". {source[source.index(marker) + 1:]}" if marker in source else ""
+    """The recorded part of a known disagreement's source (compare() appends it; the
+    reference's scatter, appended after it, is the check table's note, not repeated here)."""
+    marker, after = " Known disagreement at ", " Reference's own scatter"
+    if marker not in source:
+        return ""
+    note = source[source.index(marker) + 1:]
+    return f". {note[:note.index(after)] if after in note else note}"
+
+
+def second_verdict_line(table):
+    """The verdict with the reference's own scatter added, where a check gives one (it never
+    decides the check): how many of those values agree, and which do not."""
+    second = table["verdict_with_reference"].fillna("").astype(str) if len(table) else pd.Series(dtype=str)
+    rows = table[second.isin(["pass", "outside"])]
+    if rows.empty:
+        return ""
+    outside = rows[rows["verdict_with_reference"] == "outside"]
+    names = "; ".join(f"{str(r['quantity']).replace('_', ' ')} at {_fmt(r['d_um'])} µm"
+                      for _, r in outside.iterrows())
+    return (f"\n\nWith the paper's own scatter σ_ref added to ours (the second verdict, which never "
+            f"decides the check), {len(rows) - len(outside)} of {len(rows)} values agree with the paper"
+            + (f"; outside: {names}." if names else "."))

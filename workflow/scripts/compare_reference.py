@@ -8,7 +8,8 @@ import checklib
 sys.stderr = open(snakemake.log[0], "w")
 table = checklib.compare(pd.read_csv(snakemake.input.by_size), pd.read_csv(snakemake.input.table2),
                          pd.read_csv(snakemake.input.coarse), snakemake.params.checks,
-                         require_all=snakemake.params.require_all)
+                         require_all=snakemake.params.require_all,
+                         seeds=snakemake.params.seeds_by_size)
 if snakemake.params.require_settled:
     table = pd.concat([checklib.settled_rows(pd.read_csv(snakemake.input.runs)), table],
                       ignore_index=True)
