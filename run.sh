@@ -30,9 +30,35 @@ SNAKEMAKE=${SNAKEMAKE:-/usr/bin/snakemake}
 # apt-get waits this long (s) for a package lock another program holds, instead of failing.
 APT_LOCK_WAIT=600
 
+# dpkg's lock: held while another apt or dpkg installs something (FINEPACK_DPKG_LOCK: tests).
+DPKG_LOCK=${FINEPACK_DPKG_LOCK:-/var/lib/dpkg/lock-frontend}
+
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 
+# lock_held: another process holds dpkg's lock (F_GETLK: needs neither root nor the lock itself).
+lock_held() {
+  [ -e "$DPKG_LOCK" ] || return 1
+  "$PY" - "$DPKG_LOCK" 2>/dev/null <<'PYEOF'
+import fcntl, struct, sys
+with open(sys.argv[1], "rb") as f:
+    query = struct.pack("hhqqi", fcntl.F_WRLCK, 0, 0, 0, 0)
+    sys.exit(0 if struct.unpack("hhqqi", fcntl.fcntl(f, fcntl.F_GETLK, query))[0] != fcntl.F_UNLCK else 1)
+PYEOF
+}
+
+# What is installed is decided only once no other apt is at work: a package another apt is
+# installing right now is not "installed" yet, and deciding then would ask for its conflict.
+wait_for_package_lock() {
+  local waited=0
+  while lock_held; do
+    if ((waited == 0)); then echo "run.sh: waiting for the package lock another program holds ($DPKG_LOCK)" >&2; fi
+    if ((waited >= APT_LOCK_WAIT)); then echo "run.sh: the package lock is still held after ${APT_LOCK_WAIT} s" >&2; exit 1; fi
+    sleep 1; waited=$((waited + 1))
+  done
+}
+
 setup() {
+  wait_for_package_lock
   # VTK's Python modules for the .vtp test: python3-paraview (pvpython) carries the same
   # modules and conflicts with python3-vtk9, so apt would remove ParaView to install it.
   installed python3-paraview || PACKAGES+=(python3-vtk9)
@@ -44,7 +70,8 @@ setup() {
     local sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
     local apt=(apt-get -o "DPkg::Lock::Timeout=${APT_LOCK_WAIT}")
     $sudo "${apt[@]}" update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo "${apt[@]}" install -y -qq --no-install-recommends "${missing[@]}"
+    # --no-remove: should ParaView arrive after all, apt stops rather than remove it.
+    DEBIAN_FRONTEND=noninteractive $sudo "${apt[@]}" install -y -qq --no-install-recommends --no-remove "${missing[@]}"
   fi
 }
 

@@ -14,10 +14,15 @@ grid:
 
 overrides: {}              # any scene key, e.g. forces.dashpot_tension: clip
 
-overrides_by_size:         # Fig. 2 snapshots, spaced on the column's free-fall time (SPEC §5)
+# Snapshots (Fig. 2 and ParaView's time series) during the fall: at 1000 µm Fig. 2's times,
+# at 100 µm about 1/4, 1/2 and 3/4 of the earliest rest time of `packsim check`.
+overrides_by_size:
   - d_um: 1000
     set:
       output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]
+  - d_um: 100
+    set:
+      output.snapshot_times_s: [0.0, 0.011, 0.022, 0.033]
 
 analysis:
   sample: slab

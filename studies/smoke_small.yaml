@@ -27,6 +27,7 @@ overrides_by_size:
       integrator.scheme: implicit_dashpot
       integrator.dashpot_solver: conjugate_gradient
       time_step.safety_factor: 0.2
+      output.snapshot_times_s: [0.0, 0.002, 0.004, 0.006]   # ~1/4 .. 3/4 of the earliest rest time
 
 analysis:
   sample: slab

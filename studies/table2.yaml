@@ -13,13 +13,38 @@ grid:
 
 overrides: {}
 
-overrides_by_size:          # Fig. 2 snapshots, spaced on the column's free-fall time (SPEC §5)
+# ParaView's time series (packing.pvd) of every size: snapshots at about 0, 1/4, 1/2 and 3/4
+# of the earliest rest time (`packsim check`: the column's free fall onto its densest bed, then
+# one at-rest window), which every run outlasts; 1 µm keeps its earlier times. Snapshots only read the state: the runs' bits
+# do not change. 1000 µm keeps Fig. 2's times (0.05, 0.1, 0.2 s).
+overrides_by_size:
   - d_um: 1000
     set:
       output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]
   - d_um: 1
     set:
       output.snapshot_times_s: [0.0, 0.002, 0.004, 0.008]
+  - d_um: 2
+    set:
+      output.snapshot_times_s: [0.0, 0.0015, 0.003, 0.0045]
+  - d_um: 5
+    set:
+      output.snapshot_times_s: [0.0, 0.0025, 0.005, 0.0075]
+  - d_um: 10
+    set:
+      output.snapshot_times_s: [0.0, 0.0035, 0.007, 0.01]
+  - d_um: 20
+    set:
+      output.snapshot_times_s: [0.0, 0.005, 0.01, 0.015]
+  - d_um: 50
+    set:
+      output.snapshot_times_s: [0.0, 0.008, 0.015, 0.023]
+  - d_um: 100
+    set:
+      output.snapshot_times_s: [0.0, 0.011, 0.022, 0.033]
+  - d_um: 200
+    set:
+      output.snapshot_times_s: [0.0, 0.015, 0.03, 0.045]
 
 analysis:
   sample: slab

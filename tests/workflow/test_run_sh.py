@@ -119,3 +119,26 @@ def test_slurm_packages_only_when_asked(fake):
     del fake["env"]["FINEPACK_SLURM_TEST"]
     run_sh(fake, "test")
     assert "slurmd" not in [c for c in calls(fake) if " install " in c][0].split()
+
+
+def test_setup_decides_after_another_apt_releases_the_lock(fake, tmp_path):
+    """Another apt holds dpkg's lock while it installs python3-paraview: run.sh waits for the
+    lock before deciding, so it does not ask for python3-vtk9 (which would remove ParaView)."""
+    lock = tmp_path / "lock-frontend"
+    lock.write_text("")
+    holder = subprocess.Popen(["/usr/bin/python3", "-c", f"""
+import fcntl, sys, time
+f = open({str(lock)!r}, "w")
+fcntl.lockf(f, fcntl.LOCK_EX)
+print("locked", flush=True)
+time.sleep(2)
+open({str(fake['installed'])!r}, "a").write("python3-paraview\\n")
+"""], stdout=subprocess.PIPE, text=True)
+    assert holder.stdout.readline().strip() == "locked"
+    fake["env"]["FINEPACK_DPKG_LOCK"] = str(lock)
+    r = run_sh(fake, "setup")
+    holder.wait()
+    assert r.returncode == 0, r.stderr
+    assert "waiting for the package lock" in r.stderr
+    install = [c for c in calls(fake) if " install " in c][0].split()
+    assert "python3-vtk9" not in install and "--no-remove" in install
