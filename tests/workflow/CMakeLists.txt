@@ -6,6 +6,7 @@
 add_test(NAME workflow_py COMMAND /usr/bin/python3 -m pytest -q -rs
          --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_real.py ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(workflow_py PROPERTIES TIMEOUT 1500 LABELS workflow)  # ~7-13 min on a loaded 2-core machine
-add_test(NAME workflow_slurm COMMAND /usr/bin/python3 -m pytest -q -rs
-         ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_real.py)
-set_tests_properties(workflow_slurm PROPERTIES TIMEOUT 900 LABELS workflow)
+# Skipped (exit 77, which ctest reports as "Skipped") where SLURM or the tools are missing.
+add_test(NAME workflow_slurm COMMAND ${CMAKE_COMMAND} -E env FINEPACK_SKIP_RETURN_CODE=77
+         /usr/bin/python3 -m pytest -q -rs ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_real.py)
+set_tests_properties(workflow_slurm PROPERTIES TIMEOUT 900 LABELS workflow SKIP_RETURN_CODE 77)

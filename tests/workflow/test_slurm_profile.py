@@ -28,6 +28,7 @@ def test_slurm_profile(tmp_path, root):
     r = subprocess.run([SNAKEMAKE, "--profile", "profiles/slurm", "--max-status-checks-per-second",
                         "10", "--latency-wait", "5", "--restart-times", "0",
                         "--config", "study=studies/onslurm.yaml", f"packsim={packsim}",
+                        "slurm_extra=--qos=long --constraint=avx2",
                         f"packstat={packstat}"], cwd=dest, env=env, capture_output=True,
                        text=True, timeout=600)
     out = r.stdout + r.stderr
@@ -38,6 +39,7 @@ def test_slurm_profile(tmp_path, root):
             "analyse_onslurm_d1000um_s1"} <= set(names), sbatch
     for line in sbatch:
         assert " -A acme" in line and " -p p1" in line, line
+        assert "--qos=long --constraint=avx2" in line, line  # extra flags beside the job name
     minutes = {name: int(re.search(r" -t (\d+)", line)[1]) for name, line in names.items()}
     # The fake's time step is proportional to d: the 100 µm run takes 10x the steps.
     assert minutes["simulate_onslurm_d100um_s1"] > minutes["simulate_onslurm_d1000um_s1"]

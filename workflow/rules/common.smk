@@ -41,6 +41,10 @@ config.setdefault("runtime_ns_per_particle_step", 400)
 config.setdefault("runtime_safety", 2)
 config.setdefault("runtime_min_minutes", 10)
 config.setdefault("runtime_max_minutes", 2880)
+# Extra sbatch options for every submitted job, after its --job-name (profiles/slurm; e.g.
+# --config slurm_extra="--qos=long --constraint=avx2"): a rule's slurm_extra resource would
+# replace the job names instead.
+config.setdefault("slurm_extra", "")
 
 try:
     STUDY = studylib.load_study(config["study"], STUDY_SCHEMA)
@@ -162,7 +166,8 @@ def slurm_job_name(wildcards, rulename):
     names every job snakejob_<rule>_<n>; sbatch takes the last --job-name it is given)."""
     variant = f"_{wildcards.variant}" if wildcards.get("variant") else ""
     step = rulename.replace("_packing", "").replace("_finest", "")
-    return f"--job-name={step}_{STUDY['name']}{variant}_d{wildcards.d_um}um_s{wildcards.seed}"
+    name = f"--job-name={step}_{STUDY['name']}{variant}_d{wildcards.d_um}um_s{wildcards.seed}"
+    return f"{name} {config['slurm_extra']}".strip()
 
 
 def packstat_options(wildcards):
