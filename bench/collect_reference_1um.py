@@ -2,8 +2,8 @@
 """Records the finished runs of bench/reference_1um.sh in the repository, so that a comparison
 can be made again once the run folders (outside git, and lost with the machine) are gone.
 
-    /usr/bin/python3 bench/collect_reference_1um.py [OUTDIR] [RESULTS]
-        OUTDIR   the runs' folder (default /work/ref1um), one size D per folder
+    /usr/bin/python3 bench/collect_reference_1um.py OUTDIR [RESULTS]
+        OUTDIR   the runs' folder (bench/reference_1um.sh's OUTDIR), one size D per folder
         RESULTS  default bench/results/reference_<D>um
 
 For every finished run OUTDIR/variant~V/d_um~D/seed~S (a packing and its analysis):
@@ -25,6 +25,9 @@ from pathlib import Path
 
 import h5py
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow" / "scripts"))
+from runpaths import format_size, parse_run  # noqa: E402  (the one reader of run paths)
+
 COLUMNS = ["variant", "seed", "porosity", "coordination_mean_c1_005", "steps", "simulated_time_s",
            "time_step_s", "wall_time_s", "stop_reason", "state_hash", "git_revision", "dashpot_mean_sweeps"]
 
@@ -41,20 +44,21 @@ def row_of(run):
                  "(packstat must run with --contact-separation 1.005)")
     with h5py.File(run / "packing.h5", "r") as h5:
         prov = {k: text(v) for k, v in h5["provenance"].attrs.items()}
-    return {"variant": run.parts[-3].removeprefix("variant~"), "seed": run.name.removeprefix("seed~"),
+    variant, _, seed = parse_run(run)
+    return {"variant": variant, "seed": str(seed),
             "porosity": summary["porosity"], "coordination_mean_c1_005": summary["coordination_mean_c1.005"],
             **{k: prov.get(k, "") for k in COLUMNS[4:]}}
 
 
 def main():
-    if len(sys.argv) > 3:
+    if not 2 <= len(sys.argv) <= 3:
         sys.exit(__doc__)
-    outdir = Path(sys.argv[1] if len(sys.argv) > 1 else "/work/ref1um")
+    outdir = Path(sys.argv[1])
     if not outdir.is_dir():
         sys.exit(f"collect_reference_1um.py: {outdir}: no such folder")
     runs = [r for r in sorted(outdir.glob("variant~*/d_um~*/seed~*"))
             if (r / "packing.h5").is_file() and (r / "analysis" / "summary.csv").is_file()]
-    sizes = sorted({r.parent.name.removeprefix("d_um~") for r in runs}, key=int)
+    sizes = sorted({format_size(parse_run(r)[1]) for r in runs}, key=float)
     if len(sizes) > 1:
         sys.exit(f"collect_reference_1um.py: {outdir} holds runs of several sizes ({', '.join(sizes)} µm): "
                  "one size per OUTDIR")

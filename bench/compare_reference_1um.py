@@ -4,7 +4,7 @@ reference on the scene of bench/reference_1um.sh, with the trade-off study's own
 (workflow/scripts/tradeofflib.py: differences of seed means, within = |Δ| <= 0.01 in porosity
 and 0.1 in mean coordination and <= the reference's seed std; steps speed-up).
 
-    /usr/bin/python3 bench/compare_reference_1um.py [OUTDIR]     (default /work/ref1um)
+    /usr/bin/python3 bench/compare_reference_1um.py OUTDIR     (bench/reference_1um.sh's OUTDIR)
 
 Reads OUTDIR/variant~{explicit[-winW][-spdS],implicit[-sfF][-farK][-cold][-pwd][-winW][-spdS]}/d_um~D/seed~*/
 {packing.h5,analysis/} (one size D per OUTDIR; the one explicit folder is the reference): only
@@ -24,6 +24,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "workflow" / "scripts"))
 import tradeofflib as tl  # noqa: E402
+from runpaths import parse_run  # noqa: E402  (the one reader of run paths)
 
 
 
@@ -81,16 +82,18 @@ if len(sys.argv) > 1 and sys.argv[1] == "--runs-csv":
     from_runs_csv(csv_path)
     sys.exit(0)
 
-outdir = Path(sys.argv[1] if len(sys.argv) > 1 else "/work/ref1um")
-if len(sys.argv) > 2 or not outdir.is_dir():
-    sys.exit(f"usage: compare_reference_1um.py [OUTDIR]; {outdir}: no such folder")
+if len(sys.argv) != 2:
+    sys.exit("usage: compare_reference_1um.py OUTDIR | --runs-csv [RUNS.csv]")
+outdir = Path(sys.argv[1])
+if not outdir.is_dir():
+    sys.exit(f"usage: compare_reference_1um.py OUTDIR; {outdir}: no such folder")
 
 analyses, packings, sizes = [], [], set()
 for run in sorted(outdir.glob("variant~*/d_um~*/seed~*")):
     if (run / "packing.h5").is_file() and (run / "analysis" / "summary.csv").is_file():
         analyses.append(str(run / "analysis"))
         packings.append(str(run / "packing.h5"))
-        sizes.add(int(run.parent.name.removeprefix("d_um~")))
+        sizes.add(int(parse_run(run)[1]))
 if not analyses:
     sys.exit(f"compare_reference_1um.py: no finished run under {outdir}/variant~*/d_um~*/seed~*")
 if len(sizes) != 1:

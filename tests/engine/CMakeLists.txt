@@ -65,3 +65,9 @@ set_tests_properties(packing_file_units PROPERTIES TIMEOUT 300)
 add_test(NAME engine_readme_key_table
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/key_table.py $<TARGET_FILE:packsim>
           ${CMAKE_SOURCE_DIR}/engine/README.md)
+
+# scenes/paper.yaml names every key of the key table, with its default where that is not auto.
+add_test(NAME paper_scene_keys
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paper_scene_keys.py $<TARGET_FILE:packsim>
+          ${CMAKE_SOURCE_DIR})
+set_tests_properties(paper_scene_keys PROPERTIES TIMEOUT 60)

@@ -22,3 +22,16 @@ def test_a_path_without_a_run_is_refused():
         runpaths.parse_run("results/s/runs/other/analysis")
     with pytest.raises(ValueError):
         runpaths.parse_run("results/s/runs/d_um~5/seed~1x/analysis")
+
+
+def test_no_other_module_parses_run_paths(root):
+    """Run folders are read back by runpaths alone: no script of the workflow, the figures or
+    the benchmarks takes `d_um~`, `seed~` or `variant~` apart by itself."""
+    import re
+    parsing = re.compile(r"""(removeprefix\(\s*["'](d_um|seed|variant)~|re\.compile\([^)]*(d_um|seed|variant)~)""")
+    offenders = []
+    for folder in ("workflow/scripts", "figures", "bench"):
+        for path in sorted((root / folder).glob("*.py")):
+            if path.name != "runpaths.py" and parsing.search(path.read_text()):
+                offenders.append(str(path.relative_to(root)))
+    assert offenders == []

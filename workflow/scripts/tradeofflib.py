@@ -15,7 +15,6 @@ reference variant's `note`); nothing is estimated in its place.
 """
 import itertools
 import math
-import re
 from pathlib import Path
 
 import numpy as np
@@ -23,15 +22,14 @@ import pandas as pd
 
 import aggregatelib as agg
 from mdlib import fmt, table
-
-VARIANT_RE = re.compile(r"variant~(?P<variant>[^/]+)/")
-
+from runpaths import parse_run
 
 def variant_of(path):
-    m = VARIANT_RE.search(str(path))
-    if not m:
+    """The variant of the run a path lies in (runpaths.parse_run); ValueError if none."""
+    variant = parse_run(path)[0]
+    if variant is None:
         raise ValueError(f"{path}: no variant~<name>/ in the path")
-    return m["variant"]
+    return variant
 
 
 def size_key(d):
