@@ -36,6 +36,9 @@ rule tabulate_table2:
     output:
         csv=f"{RESULTS}/tables/table2.csv",
         md=f"{RESULTS}/tables/table2.md",
+    params:
+        sweep=SWEEP_KEYS,
+        scene_values=sweep_scene_values(),
     log:
         f"{LOGS}/tables/table2.log",
     conda:

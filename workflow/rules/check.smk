@@ -21,6 +21,8 @@ rule compare_reference:
         require_settled=STUDY["reference"]["require_settled"],
         require_all=STUDY["reference"]["require_all"],
         seeds_by_size=reference_seed_counts(),
+        sweep=SWEEP_KEYS,
+        scene_values=sweep_scene_values(),
     log:
         f"{LOGS}/check/compare_reference.log",
     conda:

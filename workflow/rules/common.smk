@@ -1,4 +1,4 @@
-# Helpers shared by all rule files - the study, its grid as a Paramspace, the paths.
+# Helpers shared by all rule files - the study, its grid of runs and their paths (runpaths.py).
 # Functions only (no rules), so the rules stay free of lambdas and string arithmetic.
 import functools
 import os
@@ -8,10 +8,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pandas as pd
 from snakemake.common import Mode
 from snakemake.exceptions import WorkflowError
-from snakemake.utils import Paramspace, validate
+from snakemake.utils import validate
 
 # workflow/scripts is the workflow's Python library (studylib, aggregatelib, runpaths, …): on
 # the path of this process here, and through PYTHONPATH of every job's script (workflow/
@@ -63,29 +62,43 @@ BENCHMARKS = f"{RESULTS}/benchmarks"
 REPORT_DIR = f"paper/generated/{STUDY['name']}"
 
 # The full grid of runs: d_um~<size>/seed~<seed>, or with variants (studies/tradeoff*.yaml)
-# variant~<name>/d_um~<size>/seed~<seed>. A study without variants keeps the old paths, so
-# adding variants to the format reran nothing. A variant may run at some sizes only.
+# variant~<name>/d_um~<size>/seed~<seed>, or with swept scene keys (grid.sweep)
+# <key>~<value>/.../d_um~<size>/seed~<seed>. A study without variants or sweeps keeps the old
+# paths, so adding either to the format reran nothing. A variant may run at some sizes only.
 HAS_VARIANTS = studylib.has_variants(STUDY)
 REFERENCE_VARIANT = studylib.reference_variant(STUDY)  # None without variants
-
-
-def _paramspace(rows):
-    if HAS_VARIANTS:
-        return Paramspace(pd.DataFrame(rows, columns=["variant", "d_um", "seed"]))
-    return Paramspace(pd.DataFrame([r[1:] for r in rows], columns=["d_um", "seed"]))
-
-
-RUNS = _paramspace(studylib.run_grid(STUDY))
+SWEEP_KEYS = studylib.sweep_keys(STUDY)
+# A swept key's wildcard: its dotted name with "__" for the dots (wildcards are identifiers).
+SWEEP_WILDCARDS = {key: key.replace(".", "__") for key in SWEEP_KEYS}
+ALL_RUNS = studylib.runs(STUDY)
+RUN = ("variant~{variant}/" if HAS_VARIANTS else "") + "".join(
+    f"{key}~{{{wc}}}/" for key, wc in SWEEP_WILDCARDS.items()) + "d_um~{d_um}/seed~{seed}"
+RUN_SUBDIRS = [studylib.run_subdir(d, s, v, point) for v, point, d, s in ALL_RUNS]
 # The runs of the reference variant (all runs without variants): Table II, Figs. 2-12, the
 # fits and the check are made from these.
-REFERENCE_RUNS = _paramspace([r for r in studylib.run_grid(STUDY) if r[0] == REFERENCE_VARIANT])
-RUN = RUNS.wildcard_pattern
+REFERENCE_RUN_LIST = [r for r in ALL_RUNS if r[0] == REFERENCE_VARIANT]
+REFERENCE_RUN_SUBDIRS = [studylib.run_subdir(d, s, v, point) for v, point, d, s in REFERENCE_RUN_LIST]
 
 
 wildcard_constraints:
     variant="[A-Za-z0-9_.+-]+",
     d_um="[0-9.]+",
     seed="[0-9]+",
+
+
+workflow.global_wildcard_constraints(**{wc: "[A-Za-z0-9_.+-]+" for wc in SWEEP_WILDCARDS.values()})
+
+
+def sweep_point(wildcards):
+    """The swept (key, value) pairs of one run, the study's values from their spellings."""
+    return tuple((key, studylib.sweep_value(STUDY, key, wildcards[wc])) for key, wc in SWEEP_WILDCARDS.items())
+
+
+def sweep_scene_values():
+    """{key: value} the swept keys have in the study's scene (with overrides) at each size,
+    {size: {...}}: the point the paper's Table II values and the check apply to."""
+    return {studylib.format_size(d): {k: studylib.scene_value(STUDY, k, d) for k in SWEEP_KEYS}
+            for d in STUDY["grid"]["diameters_um"]} if SWEEP_KEYS else {}
 
 
 def tool_sources(*parts):
@@ -109,28 +122,41 @@ PACKSTAT_SOURCES = tool_sources("analysis", "engine")
 def run_file(name):
     """One file per run of the reference variant (all runs without variants):
     e.g. run_file('packing.h5'). What Table II, the figures and the check read."""
-    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=REFERENCE_RUNS.instance_patterns)
+    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=REFERENCE_RUN_SUBDIRS)
 
 
 def variant_run_file(name):
     """One file per run of every variant (the trade-off comparison reads them all)."""
-    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=RUNS.instance_patterns)
+    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=RUN_SUBDIRS)
 
 
 def run_path(d_um, seed, name):
-    """A file of one run of the reference variant."""
-    return f"{RESULTS}/runs/{studylib.run_subdir(d_um, seed, REFERENCE_VARIANT)}/{name}"
+    """A file of one run of the reference variant; in a study with grid.sweep, the run at
+    the scene's own values of the swept keys where there is one, else the first point."""
+    points = [p for v, p, d, s in REFERENCE_RUN_LIST
+              if float(d) == float(d_um) and int(s) == int(seed)] or [()]
+    scene = sweep_scene_values().get(studylib.format_size(d_um), {})
+    at_scene = [p for p in points if all(studylib.same_value(v, scene.get(k)) for k, v in p)]
+    point = (at_scene or points)[0]
+    return f"{RESULTS}/runs/{studylib.run_subdir(d_um, seed, REFERENCE_VARIANT, point)}/{name}"
+
+
+def run_arguments(wildcards):
+    return studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"),
+                                  sweep_point(wildcards))
 
 
 def simulate_sets(wildcards):
-    """packsim --set options of one run: size, seed, the study's overrides, the variant's."""
-    args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
-    return " ".join(f"--set {shlex.quote(a)}" for a in args)
+    """packsim --set options of one run: size, seed, the study's overrides, the variant's,
+    the swept values."""
+    return " ".join(f"--set {shlex.quote(a)}" for a in run_arguments(wildcards))
 
 
 def simulate_label(wildcards):
-    """How a run is named in its progress lines: size, seed (and variant)."""
+    """How a run is named in its progress lines: size, seed (and variant, swept values)."""
     label = f"d = {wildcards.d_um} µm, seed {wildcards.seed}"
+    if SWEEP_KEYS:
+        label = ", ".join(f"{key} = {wildcards[wc]}" for key, wc in SWEEP_WILDCARDS.items()) + ", " + label
     if wildcards.get("variant"):
         label = f"{wildcards.variant}: {label}"
     return shlex.quote(label)
@@ -151,7 +177,7 @@ def simulate_runtime(wildcards, input, attempt):
     missing input file would give: "Cannot parse runtime value".)"""
     if not Path(input.packsim).is_file():
         return attempt * int(config["runtime_max_minutes"])
-    args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
+    args = run_arguments(wildcards)
     try:
         text = _packsim_check(input.packsim, tuple(a for a in args if not a.startswith("run.seed=")))
     except subprocess.CalledProcessError:  # e.g. a key only the rebuilt packsim knows: ask the most
@@ -165,6 +191,7 @@ def slurm_job_name(wildcards, rulename):
     """sbatch options naming a job by rule, study, size and seed (Snakemake 7.21's --slurm
     names every job snakejob_<rule>_<n>; sbatch takes the last --job-name it is given)."""
     variant = f"_{wildcards.variant}" if wildcards.get("variant") else ""
+    variant += "".join(f"_{key.split('.')[-1]}{wildcards[wc]}" for key, wc in SWEEP_WILDCARDS.items())
     step = rulename.replace("_packing", "").replace("_finest", "")
     name = f"--job-name={step}_{STUDY['name']}{variant}_d{wildcards.d_um}um_s{wildcards.seed}"
     return f"{name} {config['slurm_extra']}".strip()
@@ -190,11 +217,14 @@ def reference_sizes():
 
 
 def reference_seed_counts():
-    """{size: number of seeds} of the runs the check reads: a size short of one fails it."""
+    """{size: number of seeds} of the runs the check reads (with grid.sweep: those at the
+    scene's values of the swept keys): a size short of one fails it."""
+    scene = sweep_scene_values()
     counts = {}
-    for _, d_um, _ in studylib.run_grid(STUDY) if not HAS_VARIANTS else [
-            r for r in studylib.run_grid(STUDY) if r[0] == REFERENCE_VARIANT]:
-        counts[float(d_um)] = counts.get(float(d_um), 0) + 1
+    for _, point, d_um, _ in REFERENCE_RUN_LIST:
+        at = scene.get(studylib.format_size(d_um), {})
+        if all(studylib.same_value(v, at.get(k)) for k, v in point):
+            counts[float(d_um)] = counts.get(float(d_um), 0) + 1
     return counts
 
 
@@ -269,10 +299,10 @@ def tradeoff_report_files():
 
 
 def check_required():
-    """The check's passed.txt is asked for unless a study with variants checks nothing
-    against the paper (a trade-off study compares its variants, not the paper; an empty
-    check list in a study without variants still fails, as before)."""
-    return not HAS_VARIANTS or bool(STUDY["reference"]["checks"])
+    """The check's passed.txt is asked for unless a study with variants or swept scene keys
+    checks nothing against the paper (a trade-off study compares its variants, a sweep asks
+    a question of its own; an empty check list in any other study still fails, as before)."""
+    return not (HAS_VARIANTS or SWEEP_KEYS) or bool(STUDY["reference"]["checks"])
 
 
 def final_outputs():
@@ -308,7 +338,7 @@ def check_overrides():
     errors = scenecheck.study_errors(str(packsim), STUDY)
     if errors:
         raise WorkflowError(f"study {config['study']}: packsim check refuses its scene settings "
-                            "(overrides, overrides_by_size, variants):\n  " + "\n  ".join(errors))
+                            "(overrides, overrides_by_size, variants, grid.sweep):\n  " + "\n  ".join(errors))
 
 
 check_overrides()

@@ -11,6 +11,31 @@ dependencies:
   variants: [tradeoff]
   tradeoff: [variants]
 
+definitions:
+  sweep_block:
+    type: object
+    minProperties: 1
+    additionalProperties: false
+    properties:
+      diameters_um:
+        description: the sizes this block sweeps at (default every size of grid.diameters_um)
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+    patternProperties:
+      "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)+$":
+        description: the values of one scene key
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: [number, string, boolean]}
+    not:
+      anyOf:
+        - required: [particles.diameter_m]
+        - required: [run.seed]
+        - required: [run.threads]
+
 properties:
   name:
     type: string
@@ -39,6 +64,19 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {type: integer, minimum: 0}
+      sweep:
+        description: >
+          scene keys (dotted, as for packsim --set) swept beside the sizes and seeds: one
+          block {key: [values], ...} is a full factorial of its keys' values with the sizes
+          (its own `diameters_um`, default grid.diameters_um) and each size's seeds; a list
+          of blocks is the union of their factorials (each naming the same keys), e.g. one
+          route per key through a shared point. Each combination is checked by packsim check
+          before anything is scheduled. Runs go to runs/<key>~<value>/.../d_um~<d>/seed~<s>/.
+        oneOf:
+          - $ref: "#/definitions/sweep_block"
+          - type: array
+            minItems: 1
+            items: {$ref: "#/definitions/sweep_block"}
       seeds_by_size:
         description: >
           seeds for some sizes instead of `seeds`, e.g. fewer seeds at an expensive size:

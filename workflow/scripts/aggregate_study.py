@@ -13,19 +13,29 @@ analyses = list(snakemake.input.analyses)
 packings = list(snakemake.input.packings)
 
 runs = agg.run_table(analyses, packings)
+sweep = agg.sweep_columns(analyses)  # the swept scene keys (grid.sweep), none otherwise
+
+
+def key(path):
+    """A run of this study's reference variant: its folder without the variant."""
+    return agg.run_subdir(*agg.run_of(path), None, list(agg.parse_sweep(path).items()))
+
+
 # Geometric means of the force ratios over the sample (Fig. 12 / Eq. 13 may use them).
+row_keys = [agg.run_subdir(r["d_um"], r["seed"], None, [(k, r[k]) for k in sweep])
+            for _, r in runs.iterrows()]
 for adir in analyses:
-    d_um, seed = agg.run_of(adir)
     path = Path(adir) / "force_ratios.csv"
     ratios = pd.read_csv(path) if path.is_file() else pd.DataFrame()
-    row = (runs["d_um"] == d_um) & (runs["seed"] == seed)
+    row = np.array([k == key(adir) for k in row_keys])
     for q in ("chi_v", "chi_v_prime", "chi_c", "chi_c_prime"):
         vals = ratios[q].to_numpy(float) if q in ratios else np.array([])
         vals = vals[np.isfinite(vals) & (vals > 0)]
         runs.loc[row, f"{q}_geomean"] = float(np.exp(np.log(vals).mean())) if len(vals) else np.nan
 runs.to_csv(snakemake.output.runs, index=False)
-agg.by_size(runs).to_csv(snakemake.output.by_size, index=False)
-print(f"{len(runs)} runs, sizes {sorted(runs['d_um'].unique())}", file=sys.stderr)
+agg.by_size(runs, sweep).to_csv(snakemake.output.by_size, index=False)
+print(f"{len(runs)} runs, sizes {sorted(runs['d_um'].unique())}"
+      + (f", swept {', '.join(sweep)}" if sweep else ""), file=sys.stderr)
 
 agg.curves_by_size(analyses, "rdf.csv", ["r_d"], ["g", "n_within"]).to_csv(snakemake.output.rdf, index=False)
 agg.curves_by_size(analyses, "angles.csv", ["theta_deg"], ["pdf"], fill_value=0.0).to_csv(
@@ -40,9 +50,7 @@ agg.curves_by_size(analyses, "porosity_profile.csv", ["z_d"], ["solid_fraction"]
 # Settings and code version of every run, as the packing files record them.
 provenance = {}
 for packing in packings:
-    d_um, seed = agg.run_of(packing)
     prov, scene = agg.read_provenance(packing)
-    provenance[agg.run_subdir(d_um, seed)] = {"provenance": prov,
-                                                "scene_resolved": scene.get("resolved", "")}
+    provenance[key(packing)] = {"provenance": prov, "scene_resolved": scene.get("resolved", "")}
 with open(snakemake.output.provenance, "w") as fh:
     yaml.safe_dump(provenance, fh, sort_keys=True, allow_unicode=True)

@@ -1,8 +1,11 @@
 """Collecting packstat outputs and packsim provenance over the runs of a study.
 
-Run folders are self-describing (.../d_um~100/seed~2/..., runpaths.py): size and seed are
-read from the path, never from a side table. Per-size statistics are the mean and the sample
-standard deviation (ddof = 1; empty for a single seed) over seeds.
+Run folders are self-describing (.../d_um~100/seed~2/..., runpaths.py): size, seed and the
+values of any swept scene key (material.hamaker_j~6.5e-20/...) are read from the path, never
+from a side table. Per-size statistics are the mean and the sample standard deviation
+(ddof = 1; empty for a single seed) over seeds, per size and point of the sweep: a study with
+grid.sweep gets one column per swept key, named by the key, before d_um; one without gets
+exactly the tables it always had.
 """
 from pathlib import Path
 
@@ -10,7 +13,7 @@ import h5py
 import numpy as np
 import pandas as pd
 
-from runpaths import run_of, run_subdir  # noqa: F401  (the one reader and builder of run paths)
+from runpaths import parse_sweep, run_id, run_of, run_subdir  # noqa: F401  (the one reader and builder of run paths)
 
 PROVENANCE_KEYS = ["version", "git_revision", "compiler", "threads", "wall_time_s", "steps",
                    "simulated_time_s", "time_step_s", "integrator", "stop_reason",
@@ -35,30 +38,48 @@ def read_provenance(packing):
     return prov, scene
 
 
+def sweep_columns(paths):
+    """The swept scene keys of a study's runs, as its paths name them (none: [])."""
+    keys = []
+    for p in paths:
+        keys += [k for k in parse_sweep(p) if k not in keys]
+    return keys
+
+
 def run_table(analysis_dirs, packings):
-    """One row per run: d_um, seed, packstat's summary.csv, and provenance columns."""
-    prov_by_run = {run_of(p): read_provenance(p)[0] for p in packings}
+    """One row per run: the swept keys' values (grid.sweep only), d_um, seed, packstat's
+    summary.csv, and provenance columns."""
+    prov_by_run = {run_id(p): read_provenance(p)[0] for p in packings}
+    keys = sweep_columns(analysis_dirs)
     rows = []
     for adir in analysis_dirs:
         d_um, seed = run_of(adir)
         summary = pd.read_csv(Path(adir) / "summary.csv")
         if len(summary) != 1:
             raise ValueError(f"{adir}/summary.csv: expected one row, found {len(summary)}")
-        row = {"d_um": d_um, "seed": seed, **summary.iloc[0].to_dict()}
-        prov = prov_by_run.get((d_um, seed), {})
+        row = {**parse_sweep(adir), "d_um": d_um, "seed": seed, **summary.iloc[0].to_dict()}
+        prov = prov_by_run.get(run_id(adir), {})
         for key in PROVENANCE_KEYS:
             row[f"prov_{key}"] = prov.get(key)
         rows.append(row)
-    return pd.DataFrame(rows).sort_values(["d_um", "seed"]).reset_index(drop=True)
+    table = pd.DataFrame(rows).sort_values([*keys, "d_um", "seed"]).reset_index(drop=True)
+    table.attrs["sweep"] = keys
+    return table
 
 
-def by_size(runs):
-    """Per-size mean and std over seeds of every numeric packstat column."""
+def by_size(runs, sweep=None):
+    """Per-size (and per swept point) mean and std over seeds of every numeric packstat
+    column. `sweep`: the swept keys (default: runs.attrs['sweep'], none)."""
+    keys = list(runs.attrs.get("sweep", []) if sweep is None else sweep)
     numeric = [c for c in runs.columns
-               if c not in ("d_um", "seed") and not c.startswith("prov_")
+               if c not in ("d_um", "seed", *keys) and not c.startswith("prov_")
                and pd.api.types.is_numeric_dtype(runs[c])]
-    g = runs.groupby("d_um")
-    out = pd.DataFrame({"d_um": sorted(runs["d_um"].unique())}).set_index("d_um")
+    if not keys:
+        g = runs.groupby("d_um")
+        out = pd.DataFrame({"d_um": sorted(runs["d_um"].unique())}).set_index("d_um")
+    else:
+        g = runs.groupby([*keys, "d_um"], sort=True)
+        out = pd.DataFrame(index=g.size().index)
     out["n_seeds"] = g["seed"].count()
     for c in numeric:
         out[f"{c}_mean"] = g[c].mean()
@@ -72,6 +93,7 @@ def curves_by_size(analysis_dirs, filename, keys, values, fill_value=None):
     With fill_value (e.g. 0 for histograms), a bin one seed lacks counts as that value
     rather than dropping out of the mean."""
     frames = []
+    sweep = sweep_columns(analysis_dirs)
     for adir in analysis_dirs:
         path = Path(adir) / filename
         if not path.is_file():
@@ -82,22 +104,38 @@ def curves_by_size(analysis_dirs, filename, keys, values, fill_value=None):
             continue
         df.insert(0, "seed", seed)
         df.insert(0, "d_um", d_um)
+        for i, (k, v) in enumerate(parse_sweep(adir).items()):
+            df.insert(i, k, v)
         frames.append(df)
-    columns = ["d_um", *keys, "n_seeds"] + [f"{v}_{s}" for v in values for s in ("mean", "std")]
+    point = [*sweep, "d_um"]
+    columns = [*point, *keys, "n_seeds"] + [f"{v}_{s}" for v in values for s in ("mean", "std")]
     if not frames:
         return pd.DataFrame(columns=columns)
     df = pd.concat(frames, ignore_index=True)
     if fill_value is not None:
         full = []
-        for d_um, part in df.groupby("d_um"):
+        for at, part in df.groupby(point if sweep else "d_um"):
+            at = at if sweep else (at,)
             index = pd.MultiIndex.from_product(
-                [[d_um], part["seed"].unique(), *[part[k].unique() for k in keys]],
-                names=["d_um", "seed", *keys])
-            full.append(part.set_index(["d_um", "seed", *keys])[values]
+                [*[[a] for a in at], part["seed"].unique(), *[part[k].unique() for k in keys]],
+                names=[*point, "seed", *keys])
+            full.append(part.set_index([*point, "seed", *keys])[values]
                         .reindex(index, fill_value=fill_value).reset_index())
         df = pd.concat(full, ignore_index=True)
-    g = df.groupby(["d_um", *keys])
+    g = df.groupby([*point, *keys])
     out = g[values].agg(["mean", "std"])
     out.columns = [f"{v}_{s}" for v, s in out.columns]
     out["n_seeds"] = g["seed"].nunique()
     return out.reset_index()[columns]
+
+
+def at_scene_values(table, scene_values):
+    """Rows of a per-size table (summary_by_size.csv) whose swept keys have the values of the
+    study's own scene at that size (common.smk's sweep_scene_values: {size: {key: value}}):
+    the rows the paper's Table II and the check apply to. Every row without a sweep."""
+    from studylib import format_size, same_value
+    if not scene_values:
+        return pd.Series(True, index=table.index)
+    return pd.Series([all(same_value(r[k], v) for k, v in scene_values.get(format_size(r["d_um"]), {}).items())
+                      and format_size(r["d_um"]) in scene_values for _, r in table.iterrows()],
+                     index=table.index, dtype=bool)

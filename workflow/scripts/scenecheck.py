@@ -1,7 +1,7 @@
 """A study's scene overrides checked by `packsim check` before any job is scheduled.
 
-Each distinct resolved scene of the study (one per variant and size; seeds differ only in
-run.seed) goes through `packsim check`. packsim stops at the first bad key and names it, so
+Each distinct resolved scene of the study (one per variant, size and point of grid.sweep;
+seeds differ only in run.seed) goes through `packsim check`. packsim stops at the first bad key and names it, so
 that key is taken out and the scene checked again, until it passes or the error names no key
 of the study: every bad key is reported at once, with the runs it affects.
 """
@@ -16,14 +16,17 @@ NAMED_KEY = re.compile(r"(?:--set |scene: )(?P<key>[A-Za-z_][A-Za-z0-9_.]*):")
 
 
 def distinct_scenes(study):
-    """[(where, --set arguments)] for one seed of each variant and size of the study."""
+    """[(where, --set arguments)] for one seed of each variant, size and swept point."""
     seen, out = set(), []
-    for variant, d_um, seed in studylib.run_grid(study):
-        if (variant, d_um) in seen:
+    for variant, point, d_um, seed in studylib.runs(study):
+        key = (variant, d_um, studylib.run_subdir(d_um, 0, None, point))
+        if key in seen:
             continue
-        seen.add((variant, d_um))
+        seen.add(key)
         where = f"{d_um} µm" if variant is None else f"variant {variant} at {d_um} µm"
-        out.append((where, studylib.set_arguments(study, d_um, seed, variant)))
+        if point:
+            where += " with " + ", ".join(f"{k} = {studylib.format_value(v)}" for k, v in point)
+        out.append((where, studylib.set_arguments(study, d_um, seed, variant, point)))
     return out
 
 

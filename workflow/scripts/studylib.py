@@ -4,13 +4,14 @@ A study is checked against workflow/schemas/study.schema.yaml and then for consi
 (sizes named in overrides, figures and checks must be in the grid). Every problem is reported
 as `<key path>: <message>`, all at once, before any job is scheduled.
 """
+import itertools
 import math
 from pathlib import Path
 
 import jsonschema
 import yaml
 
-from runpaths import format_size, run_subdir  # noqa: F401  (re-exported for the rules)
+from runpaths import VALUE_SPELLING, format_size, format_value, run_subdir  # noqa: F401  (re-exported for the rules)
 
 
 class StudyError(Exception):
@@ -37,14 +38,30 @@ def _fill_defaults(instance, schema):
                     _fill_defaults(item, sub.get("items", {}))
 
 
+def _inner_errors(errors):
+    """A `oneOf` error (grid.sweep: a block or a list of blocks) as the errors inside the
+    alternative of the instance's own type: what is wrong, not that nothing matched."""
+    for error in errors:
+        context = list(error.context or [])
+        wrong_type = {e.schema_path[0] for e in context if e.validator == "type" and not e.relative_path}
+        inner = [e for e in context if e.schema_path[0] not in wrong_type]
+        if error.validator == "oneOf" and inner:
+            yield from _inner_errors(inner)
+        else:
+            yield error
+
+
 def schema_errors(study, schema):
     """Messages `key.path: problem` for every schema violation (empty if valid)."""
     validator = jsonschema.Draft7Validator(schema)
     messages = []
-    for error in sorted(validator.iter_errors(study), key=lambda e: list(map(str, e.absolute_path))):
+    for error in sorted(_inner_errors(validator.iter_errors(study)), key=lambda e: list(map(str, e.absolute_path))):
         where = _key_path(error)
         if error.validator == "not":
             what = "must not set particles.diameter_m, run.seed or run.threads (the grid and the profile own them)"
+        elif error.validator == "additionalProperties" and "does not match any of the regexes" in error.message:
+            what = (error.message.split(" does not match")[0] + ": unknown key (a scene key is dotted, "
+                    "e.g. material.hamaker_j)")
         elif error.validator == "additionalProperties":
             what = error.message.replace("Additional properties are not allowed", "unknown key")
         else:
@@ -122,6 +139,63 @@ def consistency_errors(study, root="."):
         if check.get("against") == "coarse_limits" and check["quantity"] != "porosity":
             messages.append(f"reference.checks.{i}.against: coarse_limits applies to porosity only")
     messages += _variant_errors(study, in_grid)
+    messages += _sweep_errors(study, in_grid)
+    return messages
+
+
+def sweep_blocks(study):
+    """grid.sweep as a list of blocks (a single block may be given as a mapping); [] if none."""
+    sweep = study["grid"].get("sweep") or []
+    return [sweep] if isinstance(sweep, dict) else list(sweep)
+
+
+def sweep_keys(study):
+    """The scene keys the study sweeps, in the order of its first block."""
+    blocks = sweep_blocks(study)
+    return [k for k in blocks[0] if k != "diameters_um"] if blocks else []
+
+
+def has_sweep(study):
+    return bool(sweep_keys(study))
+
+
+def _sweep_errors(study, in_grid):
+    """Every block names the same keys, at sizes of the grid, with values a path can spell;
+    a swept key is not also an override (its values come from the sweep alone)."""
+    messages = []
+    blocks = sweep_blocks(study)
+    if blocks and has_variants(study):
+        messages.append("grid.sweep: a study with variants cannot also sweep scene keys")
+    keys = sweep_keys(study)
+    if blocks and not keys:
+        messages.append("grid.sweep.0: names no scene key to sweep")
+    many = isinstance(study["grid"].get("sweep"), list)
+    for i, block in enumerate(blocks):
+        where = f"grid.sweep.{i}" if many else "grid.sweep"
+        have = [k for k in block if k != "diameters_um"]
+        for k in keys:
+            if k not in have:
+                messages.append(f"{where}: lacks {k} (every block names the same swept keys)")
+        for k in have:
+            if k not in keys:
+                messages.append(f"{where}.{k}: not swept by the first block (every block names the same keys)")
+        for j, d in enumerate(block.get("diameters_um", [])):
+            if not in_grid(d):
+                messages.append(f"{where}.diameters_um.{j}: {d} is not in grid.diameters_um")
+        for k in have:
+            spelt = [format_value(v) for v in block[k]]
+            for j, (v, text) in enumerate(zip(block[k], spelt)):
+                if not VALUE_SPELLING.match(text):
+                    messages.append(f"{where}.{k}.{j}: {v!r} cannot be spelt in a run path "
+                                    "(letters, digits and _ . + - only)")
+                elif text in spelt[:j]:
+                    messages.append(f"{where}.{k}.{j}: {v!r} is given twice")
+    for k in keys:
+        if k in study.get("overrides", {}):
+            messages.append(f"overrides.{k}: also swept by grid.sweep (a swept key takes its values from the sweep only)")
+        for i, entry in enumerate(study.get("overrides_by_size", [])):
+            if k in entry["set"]:
+                messages.append(f"overrides_by_size.{i}.set.{k}: also swept by grid.sweep")
     return messages
 
 
@@ -218,6 +292,66 @@ def reference_variant(study):
     return study["tradeoff"]["reference"] if has_variants(study) else None
 
 
+def sweep_points(study, d_um):
+    """The swept values at one size: tuples of (key, value) in sweep_keys order, each point
+    once (blocks sharing a point, e.g. routes through the scene's values, run it once);
+    [()] for a study that sweeps nothing."""
+    keys = sweep_keys(study)
+    if not keys:
+        return [()]
+    points = []
+    for block in sweep_blocks(study):
+        sizes = block.get("diameters_um") or study["grid"]["diameters_um"]
+        if not any(_same_size(d_um, d) for d in sizes):
+            continue
+        for values in itertools.product(*(block[k] for k in keys)):
+            point = tuple(zip(keys, values))
+            if all(_spelt(point) != _spelt(p) for p in points):
+                points.append(point)
+    return points
+
+
+def _spelt(point):
+    return tuple((k, format_value(v)) for k, v in point)
+
+
+def runs(study):
+    """Every run as (variant, sweep point, d_um, seed): wildcard strings for size and seed,
+    the point as (key, value) pairs (() without grid.sweep). Sizes in grid order, then the
+    points, then the seeds."""
+    if has_variants(study):
+        return [(v, (), d, s) for v, d, s in run_grid(study)]
+    return [(None, point, format_size(d), str(s)) for d in study["grid"]["diameters_um"]
+            for point in sweep_points(study, d) for s in seeds_for(study, d)]
+
+
+def sweep_value(study, key, spelling):
+    """The study's value of a swept key from its path spelling (KeyError if none)."""
+    for block in sweep_blocks(study):
+        for v in block.get(key, []):
+            if format_value(v) == spelling:
+                return v
+    raise KeyError(f"{key}~{spelling} is not a value of grid.sweep")
+
+
+def same_value(a, b):
+    """Two scene values alike as packsim reads them (PyYAML reads 1.0e7 as text)."""
+    from runpaths import read_value
+    return a is not None and b is not None and \
+        format_value(read_value(format_value(a))) == format_value(read_value(format_value(b)))
+
+
+def scene_value(study, key, d_um, root="."):
+    """What a swept key would be at a size without the sweep: the study's scene file (with
+    its overrides); None when the scene file does not name it (then packsim's default)."""
+    scene = Path(root) / study["scene"]
+    node = yaml.safe_load(scene.read_text()) if scene.is_file() else {}
+    for part in key.split("."):
+        node = node.get(part) if isinstance(node, dict) else None
+    settings = scene_settings(study, d_um)
+    return settings.get(key, node)
+
+
 def run_grid(study):
     """Rows (variant, d_um, seed) of every run, as wildcard strings (each size its own seeds,
     grid.seeds_by_size); without variants the variant is None and the run folders are d_um~<d>/seed~<s> exactly as before variants."""
@@ -248,10 +382,12 @@ def scene_settings(study, d_um, variant_name=None):
     return settings
 
 
-def set_arguments(study, d_um, seed, variant_name=None):
-    """The packsim --set key=value strings for one run (diameter and seed first)."""
+def set_arguments(study, d_um, seed, variant_name=None, sweep=()):
+    """The packsim --set key=value strings for one run (diameter and seed first, the swept
+    values last)."""
     args = [f"particles.diameter_m={float(d_um) * 1e-6:.6e}", f"run.seed={int(seed)}"]
     args += [f"{k}={yaml_value(v)}" for k, v in scene_settings(study, d_um, variant_name).items()]
+    args += [f"{k}={yaml_value(v)}" for k, v in sweep]
     return args
 
 
