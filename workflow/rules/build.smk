@@ -8,8 +8,9 @@
 # and analysis/ rebuilds both before anything they make is redone); they share build/, so
 # each holds build/.build.lock (flock) while cmake and ninja run. After changing only build
 # settings (CMakeLists.txt, compiler), force it: snakemake -R build_packsim build_packstat.
-BUILD_COMMAND = ("mkdir -p build && flock build/.build.lock sh -c"
-                 " 'cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C build {target}'")
+BUILD_COMMAND = ("(mkdir -p build && flock build/.build.lock sh -c"
+                 " 'cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C build {target}')"
+                 " > {{log}} 2>&1")
 
 
 rule build_packsim:
@@ -22,7 +23,7 @@ rule build_packsim:
     conda:
         "../envs/build.yaml"
     shell:
-        "(" + BUILD_COMMAND.format(target="packsim") + ") > {log} 2>&1"
+        BUILD_COMMAND.format(target="packsim")
 
 
 rule build_packstat:
@@ -35,4 +36,4 @@ rule build_packstat:
     conda:
         "../envs/build.yaml"
     shell:
-        "(" + BUILD_COMMAND.format(target="packstat") + ") > {log} 2>&1"
+        BUILD_COMMAND.format(target="packstat")

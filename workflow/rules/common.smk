@@ -71,8 +71,9 @@ SWEEP_KEYS = studylib.sweep_keys(STUDY)
 # A swept key's wildcard: its dotted name with "__" for the dots (wildcards are identifiers).
 SWEEP_WILDCARDS = {key: key.replace(".", "__") for key in SWEEP_KEYS}
 ALL_RUNS = studylib.runs(STUDY)
-RUN = ("variant~{variant}/" if HAS_VARIANTS else "") + "".join(
-    f"{key}~{{{wc}}}/" for key, wc in SWEEP_WILDCARDS.items()) + "d_um~{d_um}/seed~{seed}"
+_VARIANT_PART = "variant~{variant}/" if HAS_VARIANTS else ""
+_SWEEP_PART = "".join(f"{key}~{{{wc}}}/" for key, wc in SWEEP_WILDCARDS.items())
+RUN = f"{_VARIANT_PART}{_SWEEP_PART}d_um~{{d_um}}/seed~{{seed}}"
 RUN_SUBDIRS = [studylib.run_subdir(d, s, v, point) for v, point, d, s in ALL_RUNS]
 # The runs of the reference variant (all runs without variants): Table II, Figs. 2-12, the
 # fits and the check are made from these.
@@ -156,7 +157,8 @@ def simulate_label(wildcards):
     """How a run is named in its progress lines: size, seed (and variant, swept values)."""
     label = f"d = {wildcards.d_um} µm, seed {wildcards.seed}"
     if SWEEP_KEYS:
-        label = ", ".join(f"{key} = {wildcards[wc]}" for key, wc in SWEEP_WILDCARDS.items()) + ", " + label
+        swept = ", ".join(f"{key} = {wildcards[wc]}" for key, wc in SWEEP_WILDCARDS.items())
+        label = f"{swept}, {label}"
     if wildcards.get("variant"):
         label = f"{wildcards.variant}: {label}"
     return shlex.quote(label)
