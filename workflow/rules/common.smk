@@ -1,6 +1,5 @@
-# Helpers shared by all rule files - the study, its grid as a Paramspace, the paths.
+# Helpers shared by all rule files - the study, its grid of runs and their paths (runpaths.py).
 # Functions only (no rules), so the rules stay free of lambdas and string arithmetic.
-import errno
 import functools
 import os
 import re
@@ -9,10 +8,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pandas as pd
 from snakemake.common import Mode
 from snakemake.exceptions import WorkflowError
-from snakemake.utils import Paramspace, validate
+from snakemake.utils import validate
 
 # workflow/scripts is the workflow's Python library (studylib, aggregatelib, runpaths, …): on
 # the path of this process here, and through PYTHONPATH of every job's script (workflow/
@@ -28,8 +26,10 @@ import studylib  # noqa: E402  (workflow/scripts/studylib.py)
 
 STUDY_SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "study.schema.yaml")
 
-# Workflow-level settings (not science): which study, and where the tools are.
-config.setdefault("study", "studies/quick.yaml")
+# Workflow-level settings (not science): which study, and where the tools are. A plain
+# `snakemake` runs the full reproduction; CI's quick study is --config study=studies/quick.yaml.
+DEFAULT_STUDY = "studies/table2_recommended.yaml"
+config.setdefault("study", DEFAULT_STUDY)
 config.setdefault("packsim", "build/engine/packsim")
 config.setdefault("packstat", "build/analysis/packstat")
 config.setdefault("progress_interval_s", 30)  # seconds between a run's progress lines
@@ -40,6 +40,10 @@ config.setdefault("runtime_ns_per_particle_step", 400)
 config.setdefault("runtime_safety", 2)
 config.setdefault("runtime_min_minutes", 10)
 config.setdefault("runtime_max_minutes", 2880)
+# Extra sbatch options for every submitted job, after its --job-name (profiles/slurm; e.g.
+# --config slurm_extra="--qos=long --constraint=avx2"): a rule's slurm_extra resource would
+# replace the job names instead.
+config.setdefault("slurm_extra", "")
 
 try:
     STUDY = studylib.load_study(config["study"], STUDY_SCHEMA)
@@ -58,23 +62,23 @@ BENCHMARKS = f"{RESULTS}/benchmarks"
 REPORT_DIR = f"paper/generated/{STUDY['name']}"
 
 # The full grid of runs: d_um~<size>/seed~<seed>, or with variants (studies/tradeoff*.yaml)
-# variant~<name>/d_um~<size>/seed~<seed>. A study without variants keeps the old paths, so
-# adding variants to the format reran nothing. A variant may run at some sizes only.
+# variant~<name>/d_um~<size>/seed~<seed>, or with swept scene keys (grid.sweep)
+# <key>~<value>/.../d_um~<size>/seed~<seed>. A study without variants or sweeps keeps the old
+# paths, so adding either to the format reran nothing. A variant may run at some sizes only.
 HAS_VARIANTS = studylib.has_variants(STUDY)
 REFERENCE_VARIANT = studylib.reference_variant(STUDY)  # None without variants
-
-
-def _paramspace(rows):
-    if HAS_VARIANTS:
-        return Paramspace(pd.DataFrame(rows, columns=["variant", "d_um", "seed"]))
-    return Paramspace(pd.DataFrame([r[1:] for r in rows], columns=["d_um", "seed"]))
-
-
-RUNS = _paramspace(studylib.run_grid(STUDY))
+SWEEP_KEYS = studylib.sweep_keys(STUDY)
+# A swept key's wildcard: its dotted name with "__" for the dots (wildcards are identifiers).
+SWEEP_WILDCARDS = {key: key.replace(".", "__") for key in SWEEP_KEYS}
+ALL_RUNS = studylib.runs(STUDY)
+_VARIANT_PART = "variant~{variant}/" if HAS_VARIANTS else ""
+_SWEEP_PART = "".join(f"{key}~{{{wc}}}/" for key, wc in SWEEP_WILDCARDS.items())
+RUN = f"{_VARIANT_PART}{_SWEEP_PART}d_um~{{d_um}}/seed~{{seed}}"
+RUN_SUBDIRS = [studylib.run_subdir(d, s, v, point) for v, point, d, s in ALL_RUNS]
 # The runs of the reference variant (all runs without variants): Table II, Figs. 2-12, the
 # fits and the check are made from these.
-REFERENCE_RUNS = _paramspace([r for r in studylib.run_grid(STUDY) if r[0] == REFERENCE_VARIANT])
-RUN = RUNS.wildcard_pattern
+REFERENCE_RUN_LIST = [r for r in ALL_RUNS if r[0] == REFERENCE_VARIANT]
+REFERENCE_RUN_SUBDIRS = [studylib.run_subdir(d, s, v, point) for v, point, d, s in REFERENCE_RUN_LIST]
 
 
 wildcard_constraints:
@@ -83,47 +87,78 @@ wildcard_constraints:
     seed="[0-9]+",
 
 
-def tool_sources(part):
+workflow.global_wildcard_constraints(**{wc: "[A-Za-z0-9_.+-]+" for wc in SWEEP_WILDCARDS.values()})
+
+
+def sweep_point(wildcards):
+    """The swept (key, value) pairs of one run, the study's values from their spellings."""
+    return tuple((key, studylib.sweep_value(STUDY, key, wildcards[wc])) for key, wc in SWEEP_WILDCARDS.items())
+
+
+def sweep_scene_values():
+    """{key: value} the swept keys have in the study's scene (with overrides) at each size,
+    {size: {...}}: the point the paper's Table II values and the check apply to."""
+    return {studylib.format_size(d): {k: studylib.scene_value(STUDY, k, d) for k in SWEEP_KEYS}
+            for d in STUDY["grid"]["diameters_um"]} if SWEEP_KEYS else {}
+
+
+def tool_sources(*parts):
     """C++ sources a tool is built from: editing one rebuilds the tool (and what it made)."""
     files = []
-    for pattern in ("**/*.cpp", "**/*.hpp", "**/*.h"):
-        files += Path(part).glob(pattern)
+    for part in parts:
+        for pattern in ("**/*.cpp", "**/*.hpp", "**/*.h"):
+            files += Path(part).glob(pattern)
     files += Path("cmake").glob("*.in")
     return sorted(str(f) for f in files)
 
 
-def packstat_build_order():
-    """packstat is built after packsim when both come from build/ (one ninja at a time)."""
-    if PACKSIM == "build/engine/packsim":
-        return ancient("build/engine/packsim")
-    return []
+# packsim is built from engine/; packstat from analysis/ and from engine/ too: it compiles the
+# engine's file seal (analysis/CMakeLists.txt) and reads its headers. An engine edit reruns
+# every simulation, so every analysis is redone then anyway: counting all of engine/ costs
+# nothing and cannot miss a file a later edit of analysis/CMakeLists.txt shares.
+PACKSIM_SOURCES = tool_sources("engine")
+PACKSTAT_SOURCES = tool_sources("analysis", "engine")
 
 
 def run_file(name):
     """One file per run of the reference variant (all runs without variants):
     e.g. run_file('packing.h5'). What Table II, the figures and the check read."""
-    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=REFERENCE_RUNS.instance_patterns)
+    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=REFERENCE_RUN_SUBDIRS)
 
 
 def variant_run_file(name):
     """One file per run of every variant (the trade-off comparison reads them all)."""
-    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=RUNS.instance_patterns)
+    return expand(f"{RESULTS}/runs/{{run}}/{name}", run=RUN_SUBDIRS)
 
 
 def run_path(d_um, seed, name):
-    """A file of one run of the reference variant."""
-    return f"{RESULTS}/runs/{studylib.run_subdir(d_um, seed, REFERENCE_VARIANT)}/{name}"
+    """A file of one run of the reference variant; in a study with grid.sweep, the run at
+    the scene's own values of the swept keys where there is one, else the first point."""
+    points = [p for v, p, d, s in REFERENCE_RUN_LIST
+              if float(d) == float(d_um) and int(s) == int(seed)] or [()]
+    scene = sweep_scene_values().get(studylib.format_size(d_um), {})
+    at_scene = [p for p in points if all(studylib.same_value(v, scene.get(k)) for k, v in p)]
+    point = (at_scene or points)[0]
+    return f"{RESULTS}/runs/{studylib.run_subdir(d_um, seed, REFERENCE_VARIANT, point)}/{name}"
+
+
+def run_arguments(wildcards):
+    return studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"),
+                                  sweep_point(wildcards))
 
 
 def simulate_sets(wildcards):
-    """packsim --set options of one run: size, seed, the study's overrides, the variant's."""
-    args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
-    return " ".join(f"--set {shlex.quote(a)}" for a in args)
+    """packsim --set options of one run: size, seed, the study's overrides, the variant's,
+    the swept values."""
+    return " ".join(f"--set {shlex.quote(a)}" for a in run_arguments(wildcards))
 
 
 def simulate_label(wildcards):
-    """How a run is named in its progress lines: size, seed (and variant)."""
+    """How a run is named in its progress lines: size, seed (and variant, swept values)."""
     label = f"d = {wildcards.d_um} µm, seed {wildcards.seed}"
+    if SWEEP_KEYS:
+        swept = ", ".join(f"{key} = {wildcards[wc]}" for key, wc in SWEEP_WILDCARDS.items())
+        label = f"{swept}, {label}"
     if wildcards.get("variant"):
         label = f"{wildcards.variant}: {label}"
     return shlex.quote(label)
@@ -137,10 +172,14 @@ def _packsim_check(packsim, args):
 
 def simulate_runtime(wildcards, input, attempt):
     """Minutes of wall time for one run on a cluster (SLURM --time), from packsim check of
-    its scene; each further attempt asks for more (a resubmitted run resumes its checkpoint)."""
-    if not Path(input.packsim).is_file():  # not built yet: Snakemake asks again once it is
-        raise FileNotFoundError(errno.ENOENT, "not built yet", input.packsim)
-    args = studylib.set_arguments(STUDY, wildcards.d_um, wildcards.seed, wildcards.get("variant"))
+    its scene; each further attempt asks for more (a resubmitted run resumes its checkpoint).
+    Before packsim is built (a fresh clone, a dry run), the most a run may ask for: Snakemake
+    evaluates resources again when a job is ready to start, by then with packsim built, so
+    only a dry run shows this placeholder. (Snakemake 7.21 cannot schedule the <TBD> that a
+    missing input file would give: "Cannot parse runtime value".)"""
+    if not Path(input.packsim).is_file():
+        return attempt * int(config["runtime_max_minutes"])
+    args = run_arguments(wildcards)
     try:
         text = _packsim_check(input.packsim, tuple(a for a in args if not a.startswith("run.seed=")))
     except subprocess.CalledProcessError:  # e.g. a key only the rebuilt packsim knows: ask the most
@@ -154,8 +193,10 @@ def slurm_job_name(wildcards, rulename):
     """sbatch options naming a job by rule, study, size and seed (Snakemake 7.21's --slurm
     names every job snakejob_<rule>_<n>; sbatch takes the last --job-name it is given)."""
     variant = f"_{wildcards.variant}" if wildcards.get("variant") else ""
+    variant += "".join(f"_{key.split('.')[-1]}{wildcards[wc]}" for key, wc in SWEEP_WILDCARDS.items())
     step = rulename.replace("_packing", "").replace("_finest", "")
-    return f"--job-name={step}_{STUDY['name']}{variant}_d{wildcards.d_um}um_s{wildcards.seed}"
+    name = f"--job-name={step}_{STUDY['name']}{variant}_d{wildcards.d_um}um_s{wildcards.seed}"
+    return f"{name} {config['slurm_extra']}".strip()
 
 
 def packstat_options(wildcards):
@@ -175,6 +216,18 @@ def reference_sizes():
     if not HAS_VARIANTS:
         return list(STUDY["grid"]["diameters_um"])
     return studylib.variant_sizes(STUDY, REFERENCE_VARIANT)
+
+
+def reference_seed_counts():
+    """{size: number of seeds} of the runs the check reads (with grid.sweep: those at the
+    scene's values of the swept keys): a size short of one fails it."""
+    scene = sweep_scene_values()
+    counts = {}
+    for _, point, d_um, _ in REFERENCE_RUN_LIST:
+        at = scene.get(studylib.format_size(d_um), {})
+        if all(studylib.same_value(v, at.get(k)) for k, v in point):
+            counts[float(d_um)] = counts.get(float(d_um), 0) + 1
+    return counts
 
 
 def snapshot_packing():
@@ -273,10 +326,10 @@ def sensitivity_outputs():
 
 
 def check_required():
-    """The check's passed.txt is asked for unless a study with variants checks nothing
-    against the paper (a trade-off study compares its variants, not the paper; an empty
-    check list in a study without variants still fails, as before)."""
-    return not HAS_VARIANTS or bool(STUDY["reference"]["checks"])
+    """The check's passed.txt is asked for unless a study with variants or swept scene keys
+    checks nothing against the paper (a trade-off study compares its variants, a sweep asks
+    a question of its own; an empty check list in any other study still fails, as before)."""
+    return not (HAS_VARIANTS or SWEEP_KEYS) or bool(STUDY["reference"]["checks"])
 
 
 def final_outputs():
@@ -305,14 +358,14 @@ def check_overrides():
               "(each simulation checks its own).", file=sys.stderr)
         return
     if PACKSIM == "build/engine/packsim" and any(
-            Path(s).stat().st_mtime > packsim.stat().st_mtime for s in tool_sources("engine")):
+            Path(s).stat().st_mtime > packsim.stat().st_mtime for s in PACKSIM_SOURCES):
         print(f"Scene overrides not checked before scheduling: {PACKSIM} is older than its "
               "sources and is rebuilt first (each simulation checks its own).", file=sys.stderr)
         return
     errors = scenecheck.study_errors(str(packsim), STUDY)
     if errors:
         raise WorkflowError(f"study {config['study']}: packsim check refuses its scene settings "
-                            "(overrides, overrides_by_size, variants):\n  " + "\n  ".join(errors))
+                            "(overrides, overrides_by_size, variants, grid.sweep):\n  " + "\n  ".join(errors))
 
 
 check_overrides()
