@@ -5,6 +5,7 @@ add_library(packsim_core STATIC
   given_step.cpp
   time_step.cpp
   initial_state.cpp
+  size_distribution.cpp
   neighbour_list.cpp
   far_kernel.cpp
   interactions.cpp

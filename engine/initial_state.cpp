@@ -6,12 +6,25 @@
 #include <random>
 
 #include "random.hpp"
+#include "size_distribution.hpp"
 
 namespace packsim {
 
 double column_height_m(const Scene& s) {
   const double d = s.diameter_m, L = s.width_diameters * d;
-  return static_cast<double>(s.count) * (M_PI / 6.0) * d * d * d / ((1.0 - s.initial_porosity) * L * L);
+  if (s.size_distribution == SizeDistribution::monosized)
+    return static_cast<double>(s.count) * (M_PI / 6.0) * d * d * d / ((1.0 - s.initial_porosity) * L * L);
+  return column_height_m(s, particle_diameters(s));
+}
+
+double column_height_m(const Scene& s, const std::vector<double>& diameters_m) {
+  const double d = s.diameter_m, L = s.width_diameters * d;
+  // Equal spheres (a lognormal of σ_g = 1 too): the monosized formula, to the bit.
+  if (!diameters_m.empty() && std::all_of(diameters_m.begin(), diameters_m.end(), [d](double D) { return D == d; }))
+    return static_cast<double>(diameters_m.size()) * (M_PI / 6.0) * d * d * d / ((1.0 - s.initial_porosity) * L * L);
+  double volume = 0.0;
+  for (double D : diameters_m) volume += (M_PI / 6.0) * D * D * D;
+  return volume / ((1.0 - s.initial_porosity) * L * L);
 }
 
 double earliest_rest_time_s(const Scene& s) {
@@ -24,14 +37,23 @@ double earliest_rest_time_s(const Scene& s) {
 }
 
 Particles initial_column(const Scene& s) {
-  const double d = s.diameter_m, R = 0.5 * d, L = s.width_diameters * d;
-  const double H = column_height_m(s);
-  if (H < d) throw SceneError("scene: initial.porosity: the column is lower than one diameter");
+  // Diameters largest first (particle_diameters): the large spheres find room while the
+  // column is empty. Monosized: d for all, and the arithmetic below is the one the engine has
+  // always used (R + R = d exactly), so the positions of a seed keep their bits.
+  const bool mono = s.size_distribution == SizeDistribution::monosized;
+  const std::vector<double> D = particle_diameters(s);
+  const double d = s.diameter_m, L = s.width_diameters * d;
+  const double d_max = mono ? d : *std::max_element(D.begin(), D.end());
+  const double H = mono ? column_height_m(s) : column_height_m(s, D);
+  if (H < d_max)
+    throw SceneError(std::string("scene: initial.porosity: the column is lower than one ") +
+                     (mono ? "diameter" : "largest diameter"));
   const auto n = static_cast<std::size_t>(s.count);
 
-  // A uniform grid of cells of side >= d makes each check look at 27 cells only.
-  const int nxy = std::max(1, static_cast<int>(std::floor(L / d)));
-  const int nz = std::max(1, static_cast<int>(std::floor(H / d)));
+  // A uniform grid of cells of side >= the largest diameter makes each check look at 27
+  // cells only.
+  const int nxy = std::max(1, static_cast<int>(std::floor(L / d_max)));
+  const int nz = std::max(1, static_cast<int>(std::floor(H / d_max)));
   const double cxy = L / nxy, cz = H / nz;
   std::vector<std::vector<std::int32_t>> cells(static_cast<std::size_t>(nxy) * nxy * nz);
   auto cell_of = [&](int ix, int iy, int iz) -> std::vector<std::int32_t>& {
@@ -46,6 +68,7 @@ Particles initial_column(const Scene& s) {
     if (++tries > max_tries)
       throw SceneError("scene: initial.porosity: could not insert " + std::to_string(n) +
                        " non-overlapping spheres (placed " + std::to_string(p.size()) + ")");
+    const double R = 0.5 * D[p.size()];
     const Vec3 x(uniform01(rng) * L, uniform01(rng) * L, R + uniform01(rng) * (H - 2.0 * R));
     const int ix = std::min(nxy - 1, static_cast<int>(x.x() / cxy));
     const int iy = std::min(nxy - 1, static_cast<int>(x.y() / cxy));
@@ -61,7 +84,8 @@ Particles initial_column(const Scene& s) {
             Vec3 r = x - p.position[k];
             r.x() -= L * std::round(r.x() / L);  // minimum image in x and y
             r.y() -= L * std::round(r.y() / L);
-            if (r.squaredNorm() < d * d) {
+            const double touch = R + p.radius[k];
+            if (r.squaredNorm() < touch * touch) {
               free = false;
               break;
             }

@@ -27,6 +27,7 @@
 #include "resources.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
+#include "size_distribution.hpp"
 #include "stability.hpp"
 
 namespace {
@@ -251,7 +252,8 @@ int command_check(const Args& a) {
   std::cout << "# resolved scene\n" << packsim::scene_to_yaml(scene) << "---\n# time-step limits (s)\n"
             << packsim::limits_to_yaml(limits) << "neighbour_reach_m: "
             << packsim::format_double(packsim::neighbour_reach_m(scene)) << "\n"
-            << "earliest_rest_time_s: " << packsim::format_double(packsim::earliest_rest_time_s(scene)) << "\n";
+            << "earliest_rest_time_s: " << packsim::format_double(packsim::earliest_rest_time_s(scene)) << "\n"
+            << packsim::size_distribution_yaml(scene);
   return 0;
 }
 

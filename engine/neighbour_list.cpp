@@ -92,6 +92,14 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
   std::vector<NearCandidate> near;
   std::vector<FarCandidate> far;
   const double reach2 = reach * reach;
+  // Unequal sizes: a pair is listed within its own reach, R_a + R_b + (reach − 2 R_max): the
+  // cut-off and the skin beyond its own contact distance. The cells stay sized from the
+  // largest sphere; without this a small sphere would list every small one within the large
+  // spheres' reach (at a size ratio of 10, ~100 times the far pairs it needs).
+  double r_max = 0.0;
+  for (std::size_t k = 0; k < n; ++k) r_max = std::max(r_max, p.radius[k]);
+  const bool equal_radii = std::all_of(p.radius.begin(), p.radius.end(), [r_max](double r) { return r == r_max; });
+  const double reach_margin = reach - 2.0 * r_max;
   for (std::size_t a = 0; a < n; ++a) {
     const Vec3& xa = p.position[a];
     const std::size_t c = static_cast<std::size_t>(cell_of[a]);
@@ -114,7 +122,12 @@ void rebuild_pair_list(PairList& list, Particles& p, double L, double reach, dou
             const double dx = r.x() + shx, dy = r.y() + shy, dz = r.z();
             const double d2 = dx * dx + dy * dy + dz * dz;
             if (!(d2 < reach2)) continue;
-            const double touch = p.radius[a] + p.radius[b] + skin;
+            const double rab = p.radius[a] + p.radius[b];
+            if (!equal_radii) {
+              const double own = rab + reach_margin;
+              if (!(d2 < own * own)) continue;
+            }
+            const double touch = rab + skin;
             if (d2 < touch * touch) {
               if (b > static_cast<std::int32_t>(a)) near.push_back({b, shx, shy});
             } else if (list_far) {

@@ -2,7 +2,8 @@
 //
 // Pairs whose minimum-image centre distance is below the reach
 //   reach = 2R + vdW cut-off + skin
-// are listed, in two parts decided at the build:
+// (unequal sizes: below their own R_i + R_j + vdW cut-off + skin, the cells sized from the
+// largest sphere's reach) are listed, in two parts decided at the build:
 //  - near pairs, distance < R_i + R_j + skin: the pairs that may touch before the next build.
 //    Listed once (i < j), sorted by (i, j), with the contact history and the per-pair outputs
 //    of the pair kernel; every law acts on them.

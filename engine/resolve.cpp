@@ -6,18 +6,36 @@
 #include <limits>
 
 #include "forces/van_der_waals.hpp"
+#include "size_distribution.hpp"
 
 namespace packsim {
 
 double neighbour_reach_m(const Scene& s) {
   const double cutoff = s.particle.van_der_waals ? s.vdw_cutoff_gap_m.value_or(0.0) : 0.0;
-  return s.diameter_m + cutoff + s.skin_diameters * s.diameter_m;
+  return largest_diameter_m(s) + cutoff + s.skin_diameters * s.diameter_m;
 }
+
+double rest_diameter_m(const Scene& s) { return smallest_diameter_m(s); }
+
+namespace {
+// The gap (m) at which Eq. 8 between radii ri, rj falls to force_n (bisection, as
+// VanDerWaals::gap_where_pair_force_is does for equal spheres).
+double gap_where_force_is(const VanDerWaals& vdw, double ri, double rj, double force_n) {
+  double lo = vdw.min_separation_m, hi = vdw.min_separation_m;
+  if (vdw.pair_magnitude(ri, rj, lo) <= force_n) return lo;
+  while (vdw.pair_magnitude(ri, rj, hi) > force_n) hi *= 2.0;
+  for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (vdw.pair_magnitude(ri, rj, mid) > force_n ? lo : hi) = mid;
+  }
+  return hi;
+}
+}  // namespace
 
 void check_rest_window(const Scene& s) {
   // In a shorter window a sphere falling freely from rest, ½ g w², moves less than the
   // displacement tolerance: a column that has not begun to fall would count as at rest.
-  const double tol_m = s.displacement_tolerance_diameters * s.diameter_m;
+  const double tol_m = s.displacement_tolerance_diameters * rest_diameter_m(s);
   const double fall_s = std::sqrt(2.0 * tol_m / s.gravity_m_s2);
   const double steps_s = 10.0 * *s.time_step_s;  // and a displacement needs steps to build up
   const double lower = std::max(fall_s, steps_s);
@@ -29,14 +47,18 @@ void check_rest_window(const Scene& s) {
 }
 
 TimeStepLimits resolve_scene(Scene& s) {
-  const double d = s.diameter_m, R = 0.5 * d;
+  check_size_distribution(s);
+  const double d = s.diameter_m, R = 0.5 * smallest_diameter_m(s), R_max = 0.5 * largest_diameter_m(s);
   const double weight = 4.0 / 3.0 * M_PI * R * R * R * s.material.density_kg_m3 * s.gravity_m_s2;
   if (!s.vdw_cutoff_gap_m) {
     // The gap at which the equal-sphere force of Eq. 8 falls to tol × m g (the floor uses
-    // the same gap; see engine/README.md).
+    // the same gap; see engine/README.md). Unequal sizes: the force between the smallest and
+    // the largest sphere against the smallest one's weight, the largest ratio of any pair.
     const VanDerWaals vdw{s.material.hamaker_j, s.material.min_separation_m, 0.0};
-    s.vdw_cutoff_gap_m = s.material.hamaker_j > 0.0
-        ? vdw.gap_where_pair_force_is(R, s.vdw_cutoff_force_tolerance * weight) : 0.0;
+    const double force = s.vdw_cutoff_force_tolerance * weight;
+    s.vdw_cutoff_gap_m = !(s.material.hamaker_j > 0.0) ? 0.0
+                         : R == R_max ? vdw.gap_where_pair_force_is(R, force)
+                                      : gap_where_force_is(vdw, R, R_max, force);
   }
   if (s.scheme == IntegratorScheme::implicit_dashpot && s.dashpot_solver == DashpotSolver::conjugate_gradient && s.dashpot_clip)
     throw SceneError("scene: integrator.dashpot_solver: conjugate_gradient cannot keep F_n >= 0 "
@@ -49,8 +71,9 @@ TimeStepLimits resolve_scene(Scene& s) {
     throw SceneError("scene: box.width_diameters: the box (" + format_double(s.width_diameters) +
                      " d) must be wider than twice the neighbour reach (" +
                      format_double(reach / d) +
-                     " d = d + van_der_waals.cutoff_gap_m + neighbour.skin_diameters)");
-  if (!s.window_s) s.window_s = s.window_sqrt_d_over_g * std::sqrt(d / s.gravity_m_s2);
+                     " d = " + (R == R_max ? "d" : "the largest diameter") +
+                     " + van_der_waals.cutoff_gap_m + neighbour.skin_diameters)");
+  if (!s.window_s) s.window_s = s.window_sqrt_d_over_g * std::sqrt(rest_diameter_m(s) / s.gravity_m_s2);
   if (!s.timeseries_interval_s) s.timeseries_interval_s = *s.window_s / 20.0;
   TimeStepLimits limits = time_step_limits(s);
   if (!s.time_step_s) s.time_step_s = limits.automatic_s;

@@ -8,8 +8,13 @@
 
 namespace packsim {
 
-// Neighbour reach: 2R + (vdW cut-off if particle vdW is on) + skin, m.
+// Neighbour reach: the largest diameter + (vdW cut-off if particle vdW is on) + skin, m.
 double neighbour_reach_m(const Scene& scene);
+
+// The diameter of the rest criterion (end.displacement_tolerance_diameters, end.speed_tolerance,
+// end.window_sqrt_d_over_g), m: the smallest the size distribution gives (d if monosized), so
+// that the tolerances bound every particle's motion relative to its own diameter.
+double rest_diameter_m(const Scene& scene);
 
 // Fills van_der_waals.cutoff_gap_m, time_step.value_s, end.window_s and
 // output.timeseries_interval_s where they are auto; checks the box against the reach.

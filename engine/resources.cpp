@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "resolve.hpp"
+#include "size_distribution.hpp"
 
 namespace packsim {
 namespace {
@@ -37,8 +38,12 @@ ResourceEstimate estimate_resources(const Scene& s) {
   // Listed pairs per particle: half the neighbours within the reach at the densest packing
   // of spheres (solid fraction π/√18 = 0.74): 4 φ (reach/d)³. 3.9 for 1000 µm (measured on a
   // settled bed: 4.0), 67 for 1 µm with its 1.7 d van der Waals cut-off.
+  // Unequal sizes: the same count with d³ → ⟨D³⟩ (number density 6 φ/(π ⟨D³⟩)) and every
+  // pair at the largest reach, an upper bound.
   const double rd = neighbour_reach_m(s) / s.diameter_m;
-  e.pairs_per_particle = 4.0 * 0.7405 * rd * rd * rd;
+  e.pairs_per_particle = s.size_distribution == SizeDistribution::monosized
+      ? 4.0 * 0.7405 * rd * rd * rd
+      : 4.0 * 0.7405 * std::pow(neighbour_reach_m(s), 3) / distribution_summary(s).mean_cube_m3;
   const double interval = s.timeseries_interval_s.value_or(0.0);
   const double every = dt > 0.0 ? std::max(1.0, std::round(interval / dt)) : 1.0;
   e.timeseries_samples = e.steps / every + 2.0;

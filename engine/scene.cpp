@@ -229,6 +229,27 @@ Field enum_choice(const char* path, Get get, std::vector<std::pair<std::string, 
           join_options(options)};
 }
 
+// A list of reals, each in `range`, at least one.
+template <class Get>
+Field real_list(const char* path, Get get, Range range) {
+  return {path,
+          [get, range](Scene& s, const YAML::Node& n, const std::string& p) {
+            if (!n.IsSequence()) fail(p, "expected a list of numbers, got " + scalar_text(n));
+            if (n.size() == 0) fail(p, "the list is empty");
+            auto& list = get(s);
+            list.clear();
+            for (std::size_t k = 0; k < n.size(); ++k)
+              list.push_back(read_real(n[k], p + "[" + std::to_string(k) + "]", range));
+          },
+          [get](const Scene& s) {
+            YAML::Node list(YAML::NodeType::Sequence);
+            for (double v : get(const_cast<Scene&>(s))) list.push_back(real_node(v));
+            list.SetStyle(YAML::EmitterStyle::Flow);
+            return list;
+          },
+          "list, each " + range.text()};
+}
+
 #define PACKSIM_REF(expr) [](Scene& s) -> decltype(auto) { return (s.expr); }
 
 const std::vector<Field>& fields() {
@@ -254,6 +275,31 @@ const std::vector<Field>& fields() {
                     "m", "d"));
     f.push_back(doc(integer("particles.count", PACKSIM_REF(count), 1, 1e7),
                     "", "N"));
+    f.push_back(doc(enum_choice<SizeDistribution>("particles.size_distribution", PACKSIM_REF(size_distribution),
+                                              {{"monosized", SizeDistribution::monosized},
+                                               {"lognormal", SizeDistribution::lognormal},
+                                               {"discrete", SizeDistribution::discrete}}),
+                    "", "*added*: every diameter d; a lognormal of median d; or the list "
+                    "`particles.discrete.*` (\"Size distributions\")"));
+    f.push_back(doc(real("particles.lognormal.geometric_std", PACKSIM_REF(lognormal_geometric_std), at_least(1.0, 10.0)),
+                    "", "*added*, lognormal only: σ_g = exp(standard deviation of ln D); 1 = monosized"));
+    f.push_back(doc({"particles.lognormal.truncation_std",
+                     [](Scene& s, const YAML::Node& n, const std::string& p) {
+                       const double t = read_real(n, p, {-kInf, 10.0, false, true});
+                       if (!(t > 0.0))
+                         fail(p, "a truncation at " + n.Scalar() + " standard deviations leaves no sizes "
+                                 "but the median; must be in (0, 10] (or particles.size_distribution: monosized)");
+                       s.lognormal_truncation_std = t;
+                     },
+                     [](const Scene& s) { return real_node(s.lognormal_truncation_std); }},
+                    "", "*added*, lognormal only: sizes are drawn within d σ_g^(±t)", "(0, 10]"));
+    f.push_back(doc(real_list("particles.discrete.diameter_ratios", PACKSIM_REF(discrete_diameter_ratios),
+                              positive(1e3)),
+                    "d", "*added*, discrete only: the diameters D_k / d, all different"));
+    f.push_back(doc(real_list("particles.discrete.number_fractions", PACKSIM_REF(discrete_number_fractions),
+                              at_least(0.0, 1.0)),
+                    "", "*added*, discrete only: the number fraction of each diameter, summing to 1; "
+                    "each class gets round(f_k N) particles (largest remainders)"));
     f.push_back(doc(real("box.width_diameters", PACKSIM_REF(width_diameters), {0.0, 1e4, false, true}),
                     "d", "L = width × d, periodic in x and y; must exceed twice the neighbour reach"));
     f.push_back(doc(boolean("box.floor", PACKSIM_REF(floor)),

@@ -37,6 +37,10 @@ enum class TangentialLaw { partial_slip, linear_spring };
 // forces.normal_law: Eq. 5 (Hertz + dashpot) or a linear spring-dashpot (linear_normal.hpp).
 enum class NormalLaw { hertz, linear };
 
+// particles.size_distribution: every particle of diameter d, a truncated lognormal of median
+// d, or a list of diameters (in d) with their number fractions (size_distribution.hpp).
+enum class SizeDistribution { monosized, lognormal, discrete };
+
 // integrator.scheme: explicit (the paper's) | implicit_dashpot (dashpot_implicit.hpp).
 enum class IntegratorScheme { explicit_dashpot, implicit_dashpot };
 // integrator.contact_velocity: the velocity the dashpot sees (integrator.hpp).
@@ -46,8 +50,14 @@ enum class DashpotSolver { gauss_seidel, conjugate_gradient };
 
 struct Scene {
   Material material;                   // material.* (Table I)
-  double diameter_m = 1.0e-3;          // particles.diameter_m, d
+  double diameter_m = 1.0e-3;          // particles.diameter_m, d (the lognormal's median, the
+                                       // unit of the discrete list; the d of every *_diameters key)
   std::int64_t count = 1024;           // particles.count, N
+  SizeDistribution size_distribution = SizeDistribution::monosized;  // particles.size_distribution
+  double lognormal_geometric_std = 1.5;      // particles.lognormal.geometric_std, σ_g = exp(std of ln D)
+  double lognormal_truncation_std = 2.0;     // particles.lognormal.truncation_std: |ln(D/d)| ≤ t ln σ_g
+  std::vector<double> discrete_diameter_ratios{1.0};  // particles.discrete.diameter_ratios, D_k/d
+  std::vector<double> discrete_number_fractions{1.0}; // particles.discrete.number_fractions, f_k
   double width_diameters = 10.0;       // box.width_diameters: L = width * d
   bool floor = true;                   // box.floor: flat floor at z = 0
   double initial_porosity = 0.94;      // initial.porosity

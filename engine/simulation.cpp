@@ -214,7 +214,8 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
                            const std::function<void(const Simulation&)>& at_boundary) {
   using clock = std::chrono::steady_clock;
   const auto wall0 = clock::now();
-  const double d = scene_.diameter_m, g = scene_.gravity_m_s2;
+  // The rest criterion's diameter: the smallest of the size distribution (d if monosized).
+  const double d = rest_diameter_m(scene_), g = scene_.gravity_m_s2;
   const double disp_tol = scene_.displacement_tolerance_diameters * d;
   const double speed_tol = scene_.speed_tolerance * std::sqrt(g * d);
   const auto per = [this](double interval) {

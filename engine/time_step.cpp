@@ -11,23 +11,28 @@
 #include "forces/tangential_partial_slip.hpp"
 #include "forces/van_der_waals.hpp"
 #include "initial_state.hpp"
+#include "size_distribution.hpp"
 
 namespace packsim {
 
 namespace {
 
-// The limits of one kind of design contact: two equal spheres (R̄ = R/2, m* = m/2) or a
-// sphere on the floor (R̄ = R, m* = m), with the laws that kind has switched on.
-TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floor) {
+// The limits of one kind of design contact: two spheres of radii ri, rj (equal: R̄ = R/2,
+// m* = m/2) or a sphere of radius ri on the floor (R̄ = R, m* = m), with the laws that kind
+// has switched on.
+TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floor, double ri, double rj) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   const Material& mat = s.material;
   const double E = mat.contact_modulus_pa();
-  const double R = 0.5 * s.diameter_m, Rbar = floor ? R : 0.5 * R;
-  const double m = 4.0 / 3.0 * M_PI * R * R * R * mat.density_kg_m3, mstar = floor ? m : 0.5 * m;
+  const bool equal = floor || ri == rj;
+  const double R = ri, Rbar = floor ? R : equal ? 0.5 * R : ri * rj / (ri + rj);
+  const double m = 4.0 / 3.0 * M_PI * R * R * R * mat.density_kg_m3;
+  const double mj = 4.0 / 3.0 * M_PI * rj * rj * rj * mat.density_kg_m3;
+  const double mstar = floor ? m : equal ? 0.5 * m : m * mj / (m + mj);
   const HertzDashpot hertz{E, mat.normal_damping_s, false};
   const VanDerWaals vdw{mat.hamaker_j, mat.min_separation_m, inf};
   const bool vdw_on = on.van_der_waals && mat.hamaker_j > 0.0;
-  const auto fv = [&](double h) { return floor ? vdw.floor_magnitude(R, h) : vdw.pair_magnitude(R, R, h); };
+  const auto fv = [&](double h) { return floor ? vdw.floor_magnitude(R, h) : vdw.pair_magnitude(ri, rj, h); };
 
   TimeStepLimits l;
   // Expected impact speed: free fall over the initial column height plus the speed gained
@@ -74,10 +79,19 @@ TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floo
 
 TimeStepLimits time_step_limits(const Scene& s) {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  // The pair contact is reported; a floor contact can only lower a limit (min of both).
-  TimeStepLimits l = contact_limits(s, s.particle, false);
+  // The pair contact of the smallest spheres is reported; the smallest against the largest
+  // (unequal sizes) and the floor contact can only lower a limit (min of all).
+  const double r_min = 0.5 * smallest_diameter_m(s), r_max = 0.5 * largest_diameter_m(s);
+  TimeStepLimits l = contact_limits(s, s.particle, false, r_min, r_min);
+  if (r_max != r_min) {
+    const TimeStepLimits u = contact_limits(s, s.particle, false, r_min, r_max);
+    l.dashpot_s = std::min(l.dashpot_s, u.dashpot_s);
+    l.normal_elastic_s = std::min(l.normal_elastic_s, u.normal_elastic_s);
+    l.tangential_elastic_s = std::min(l.tangential_elastic_s, u.tangential_elastic_s);
+    l.vdw_well_s = std::min(l.vdw_well_s, u.vdw_well_s);
+  }
   if (s.floor) {
-    const TimeStepLimits f = contact_limits(s, s.floor_forces, true);
+    const TimeStepLimits f = contact_limits(s, s.floor_forces, true, r_min, r_min);
     const bool pair_has_contact = s.particle.normal || s.particle.van_der_waals;
     if (!pair_has_contact) {
       l = f;

@@ -6,9 +6,10 @@
 
 namespace packsim {
 
-// All limits for the "design" contact of two equal spheres (R̄ = R/2, m* = m/2); each limit
-// is lowered to the floor contact's (R̄ = R, m* = m) where that is smaller, and the floor is
-// the design contact when particles do not touch each other. Infinity marks a limit whose
+// All limits for the "design" contact of two equal spheres (R̄ = R/2, m* = m/2) of the
+// smallest diameter the size distribution gives; each limit is lowered to that of the smallest
+// sphere against the largest and to the floor contact's (R̄ = R, m* = m) where that is smaller,
+// and the floor is the design contact when particles do not touch each other. Infinity marks a limit whose
 // force law is off. Formulas: engine/README.md, time_step.cpp.
 struct TimeStepLimits {
   double impact_speed_m_s = 0.0;     // expected impact speed, √(2 g H0 + 2 W_v/m*)

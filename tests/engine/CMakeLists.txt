@@ -36,6 +36,9 @@ packsim_test(test_force_tangential)
 packsim_test(test_force_vdw)
 packsim_test(test_force_rolling)
 packsim_test(test_force_friction_load)  # forces.friction_load, the |F_n| of Eqs. 6–7
+# Size distributions: unequal spheres through the engine, the scene keys and the initial column.
+packsim_test(test_unequal_spheres)
+packsim_test(test_scene_sizes)
 
 list(TRANSFORM PACKSIM_ENGINE_TESTS APPEND .cpp OUTPUT_VARIABLE _sources)
 add_executable(packsim_engine_tests ${_sources} test_support.cpp)

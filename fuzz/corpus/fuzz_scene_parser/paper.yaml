@@ -16,6 +16,13 @@ material:
 particles:
   diameter_m: 1.0e-3           # d, 1e-6 .. 1e-3 in the paper
   count: 1024                  # N
+  size_distribution: monosized # monosized | lognormal (median d) | discrete (diameters in d)
+  lognormal:                   # used with size_distribution: lognormal
+    geometric_std: 1.5         # sigma_g = exp(std of ln D)
+    truncation_std: 2.0        # sizes within d sigma_g^(+-t)
+  discrete:                    # used with size_distribution: discrete
+    diameter_ratios: [1.0]     # D_k / d
+    number_fractions: [1.0]    # f_k, summing to 1
 
 box:
   width_diameters: 10.0        # square cross-section L = width * d, periodic in x and y
