@@ -11,6 +11,7 @@ add_library(packstat_core
   src/rdf.cpp
   src/angles.cpp
   src/coordination.cpp
+  src/size_classes.cpp
   src/force_ratios.cpp
   src/contact_network.cpp
   src/analyse.cpp

@@ -10,6 +10,7 @@
 #include "hdf5_write.hpp"
 #include "output.hpp"
 #include "pending_file.hpp"
+#include "size_distribution.hpp"
 
 namespace packsim {
 namespace {
@@ -86,6 +87,7 @@ void write_all(hid_t file, const RunRecord& r) {
   hid_t gsc = create_group(file, "scene");
   write_attr(gsc, "given", s.given_yaml);
   write_attr(gsc, "resolved", scene_to_yaml(s));
+  write_attr(gsc, "size_distribution", size_distribution_yaml(s));
   H5Gclose(gsc);
 
   const RunSummary& sum = *r.summary;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "packstat/errors.hpp"
@@ -83,9 +84,22 @@ Analysis analyse(const Packing& input, const Options& o) {
   ro.dr = o.rdf_dr_d;
   ro.r_max = o.rdf_max_d;
   ro.edge_correction = o.rdf_edge_correction;
-  ro.domain_lo = 0.5;  // the lowest centre height of a mean sphere on the floor
+  // Equal spheres: the lowest centre height of a sphere on the floor is 1/2, the number
+  // density 6 (1 − ε)/π d⁻³. Unequal: the smallest radius, and ⟨D³⟩ (in d³) for the mean
+  // sphere volume (π/6) ⟨D³⟩.
+  const bool equal = std::all_of(p.radius.begin(), p.radius.end(), [&](double r) { return r == p.radius[0]; });
+  double mean_cube = 1.0, r_min = 0.5;
+  if (!equal) {
+    mean_cube = 0.0;
+    for (double r : p.radius) mean_cube += 8.0 * r * r * r;
+    mean_cube /= static_cast<double>(p.size());
+    r_min = *std::min_element(p.radius.begin(), p.radius.end());
+  }
+  a.rdf_mean_cube = mean_cube;
+  ro.domain_lo = r_min;
   ro.domain_hi = a.surface.z;
-  a.rdf = radial_distribution(p, a.sample, 6.0 * (1.0 - a.porosity) / kPi, ro);
+  a.rdf = radial_distribution(p, a.sample, equal ? 6.0 * (1.0 - a.porosity) / kPi
+                                                 : 6.0 * (1.0 - a.porosity) / (kPi * mean_cube), ro);
 
   a.angles = contact_angles(p, a.sample, o.contact_separation);
 
@@ -113,7 +127,48 @@ Analysis analyse(const Packing& input, const Options& o) {
       a.sensitivity.push_back(row);
     }
   }
+
+  a.size_classes = size_classes(p, a.sample, counts[contact_k]);
+  std::vector<double> all(p.size()), in_sample;
+  for (std::size_t i = 0; i < p.size(); ++i) all[i] = 2.0 * p.radius[i];
+  for (int i : a.sample) in_sample.push_back(2.0 * p.radius[i]);
+  if (const auto scene = requested_size_stats(p.size_distribution_yaml, p.length_unit_m)) a.sizes.push_back(*scene);
+  a.sizes.push_back(size_stats("packing", all));
+  a.sizes.push_back(size_stats("sample", in_sample));
   return a;
+}
+
+std::optional<SizeStats> requested_size_stats(const std::string& yaml, double unit_m) {
+  // The block packsim writes: "  requested:" then "    key: value" lines (size_distribution.cpp).
+  std::istringstream in(yaml);
+  std::string line;
+  bool inside = false, found = false;
+  SizeStats s;
+  s.population = "scene";
+  s.d10 = s.d90 = std::nan("");
+  while (std::getline(in, line)) {
+    if (line == "  requested:") {
+      inside = found = true;
+      continue;
+    }
+    if (!inside) continue;
+    if (line.rfind("    ", 0) != 0) break;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    const std::string key = line.substr(4, colon - 4);
+    char* end = nullptr;
+    const double v = std::strtod(line.c_str() + colon + 1, &end);
+    if (end == line.c_str() + colon + 1 || !std::isfinite(v)) continue;
+    const double in_d = std::isfinite(unit_m) && unit_m > 0.0 ? v / unit_m : std::nan("");
+    if (key == "min_m") s.d_min = in_d;
+    else if (key == "max_m") s.d_max = in_d;
+    else if (key == "median_m") s.d50 = in_d;
+    else if (key == "number_mean_m") s.number_mean = in_d;
+    else if (key == "sauter_mean_m") s.sauter_mean = in_d;
+    else if (key == "geometric_std") s.geometric_std = v;
+  }
+  if (!found) return std::nullopt;
+  return s;
 }
 
 }  // namespace packstat

@@ -242,6 +242,8 @@ Packing read_hdf5_packing(const std::string& path, bool read_forces) {
   for (std::size_t i = 0; i < n; ++i)
     p.position[i] = Vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2] - floor_z);
 
+  if (r.has_attribute("/scene", "size_distribution"))
+    p.size_distribution_yaml = r.string_attribute("/scene", "size_distribution");
   if (read_forces) {
     ForceSums f;
     const auto N = static_cast<long long>(n);

@@ -122,6 +122,25 @@ void write_all(const Analysis& a, const fs::path& dir) {
         << csv_number(e.xi.z()) << "," << csv_number(e.xj.x()) << "," << csv_number(e.xj.y())
         << "," << csv_number(e.xj.z()) << "\n";
   });
+  write_file(dir / "size_classes.csv", [&](std::ostream& o) {
+    o << "class,diameter_lo_d,diameter_hi_d,diameter_mean_d,n_packing,n_sample,coordination_mean\n";
+    for (std::size_t k = 0; k < a.size_classes.size(); ++k) {
+      const SizeClass& c = a.size_classes[k];
+      o << k << "," << csv_number(c.diameter_lo) << "," << csv_number(c.diameter_hi) << ","
+        << csv_number(c.diameter_mean) << "," << c.n_packing << "," << c.n_sample << ","
+        << csv_number(c.coordination_mean) << "\n";
+    }
+  });
+  write_file(dir / "size_distribution.csv", [&](std::ostream& o) {
+    o << "population,n,d_min_d,d10_d,d50_d,d90_d,d_max_d,number_mean_d,sauter_mean_d,geometric_std\n";
+    for (const SizeStats& z : a.sizes) {
+      o << z.population << ",";
+      if (z.population != "scene") o << z.n;
+      o << "," << csv_number(z.d_min) << "," << csv_number(z.d10) << "," << csv_number(z.d50) << ","
+        << csv_number(z.d90) << "," << csv_number(z.d_max) << "," << csv_number(z.number_mean) << ","
+        << csv_number(z.sauter_mean) << "," << csv_number(z.geometric_std) << "\n";
+    }
+  });
   write_file(dir / "sample_sensitivity.csv", [&](std::ostream& o) {
     o << "sample,floor_margin_d,surface_margin_d,n_sample,porosity,coordination_mean\n";
     for (const auto& r : a.sensitivity)
@@ -137,7 +156,8 @@ namespace {
 
 const char* const kTables[] = {"summary.csv", "porosity_profile.csv", "rdf.csv", "angles.csv",
                                "coordination.csv", "force_ratios.csv", "force_ratio_pdf.csv",
-                               "contact_network.csv", "sample_sensitivity.csv"};
+                               "contact_network.csv", "sample_sensitivity.csv", "size_classes.csv",
+                               "size_distribution.csv"};
 
 fs::path without_trailing_slash(const std::string& s) {
   fs::path p(s);

@@ -5,7 +5,8 @@ add_executable(packstat_tests
   test_rdf_ideal_gas.cpp
   test_force_ratios.cpp
   test_cli.cpp
-  test_hostile_input.cpp)
+  test_hostile_input.cpp
+  test_size_classes.cpp)
 target_link_libraries(packstat_tests PRIVATE packstat_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(packstat_tests PRIVATE
   PACKSTAT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,5 +1,6 @@
 // The full analysis of one packing: every measure of SPEC §3 with the options of the CLI.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "packstat/profile.hpp"
 #include "packstat/rdf.hpp"
 #include "packstat/sample.hpp"
+#include "packstat/size_classes.hpp"
 
 namespace packstat {
 
@@ -61,10 +63,16 @@ struct Analysis {
   SampleRegion network_region;     // the central sphere
   std::vector<ContactEdge> network;
   std::vector<SensitivityRow> sensitivity;
+  std::vector<SizeClass> size_classes;  // N̄ per size class (at the contact separation)
+  std::vector<SizeStats> sizes;         // packing, sample, and the scene's where the file has it
+  double rdf_mean_cube = 1.0;           // ⟨D³⟩ in d³: ρ₀ = 6 (1 − ε)/(π ⟨D³⟩)
 };
 
 // Checks the options (InputError naming the option), scales the packing to d units and runs
 // every measure. InputError if the sample is empty.
+// The scene's requested size distribution from packsim's YAML (/scene@size_distribution), in
+// units of unit_m; nothing if the text holds no "requested:" block.
+std::optional<SizeStats> requested_size_stats(const std::string& yaml, double unit_m);
 Analysis analyse(const Packing& packing, const Options& options);
 void check_options(const Options& o);
 

@@ -34,6 +34,9 @@ struct Packing {
   // Metres per length unit of `position` (1 for the engine's file, 1/d after in_diameter_units
   // of it); NaN when unknown (a text packing in "any consistent unit").
   double length_unit_m = std::numeric_limits<double>::quiet_NaN();
+  // The scene's size distribution as packsim wrote it (/scene@size_distribution, YAML; empty
+  // when the file has none): what the packing was drawn from (size_classes.hpp).
+  std::string size_distribution_yaml;
 
   std::size_t size() const { return position.size(); }
 };
