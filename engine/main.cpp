@@ -32,7 +32,7 @@
 
 namespace {
 
-const char* kHelp = R"(packsim - DEM settling of monosized spheres (Yang, Zou & Yu, PRE 62, 3900, 2000)
+const char* kHelp = R"(packsim - DEM settling of spheres, monosized or of a size distribution (Yang, Zou & Yu, PRE 62, 3900, 2000)
 
 usage:
   packsim --help
@@ -45,7 +45,8 @@ run     settle the scene; write OUT.h5 (docs/interfaces.md, every number with it
         the ParaView files beside it (OUT.pvd: the snapshots and the final OUT.vtp as a time
         series, with OUT_box.vtp), each under a temporary name first. Progress on stderr
         every run.progress_interval_wall_s, a summary line on stdout.
-check   validate the scene, print it resolved (autos filled in) and the time-step limits.
+check   validate the scene, print it resolved (autos filled in), the time-step limits and the
+        size distribution (requested, and as drawn for the seed).
 keys    print every scene key with its unit, default, values and meaning (a Markdown table;
         engine/README.md's is this output).
 bench   run the scene for N steps (default: to its end) and print ns per particle-step;
