@@ -15,20 +15,20 @@
 #   step is 4 times shorter than the monosized one.
 # Speed settings as studies/table2_recommended.yaml (the implicit dashpot at safety factor 0.4
 # at 5 and 20 µm, the paper's explicit scheme at 1000 µm, the at-rest window of 1 sqrt(d/g)).
-# Three seeds: 3 sizes x 4 widths x 3 seeds = 36 runs.
+# Two seeds: 3 sizes x 4 widths x 2 seeds = 24 runs (a third seed costs about 15 core-minutes).
 # packstat's size_classes.csv gives N̄ per size class (quintiles by number for a lognormal),
 # size_distribution.csv the requested, packed and sampled size distributions.
 name: size_distribution
 description: >
   Porosity and mean coordination (overall and per size class) of lognormal powders of
   geometric standard deviation 1.0, 1.2, 1.5 and 2.0 (truncated at 2 standard deviations) at
-  5, 20 and 1000 µm median diameter, N = 1024, three seeds, in table2_recommended's speed
+  5, 20 and 1000 µm median diameter, N = 1024, two seeds, in table2_recommended's speed
   settings; sigma_g = 1.0 is the monosized packing.
 scene: scenes/paper.yaml
 
 grid:
   diameters_um: [5, 20, 1000]
-  seeds: [1, 2, 3]
+  seeds: [1, 2]
   sweep:
     particles.lognormal.geometric_std: [1.0, 1.2, 1.5, 2.0]
 
