@@ -22,6 +22,7 @@ add_library(packsim_core STATIC
   file_integrity.cpp
   pending_file.cpp
   output_lock.cpp
+  output_set.cpp
   hdf5_write.cpp
   resources.cpp
   output_hdf5.cpp

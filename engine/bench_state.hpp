@@ -16,10 +16,35 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <string>
 
 #include "particles.hpp"
+#include "scene.hpp"
 
 namespace packsim {
+
+// The packing must give a state of this scene: finite positions, radii positive and finite,
+// and scaled to the scene's diameter (above) none larger than the scene's spheres, which set
+// the neighbour list's reach (a larger one would be missed by the list, and one larger than
+// the box overlaps its own images). Throws SceneError naming the file and the particle.
+inline void check_bench_source(const Particles& from, double diameter_m, const std::string& path) {
+  const std::size_t n = from.size();
+  if (n == 0) throw SceneError(path + ": --from: the packing holds no particles");
+  double mean_d = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!from.position[i].allFinite() || !from.velocity[i].allFinite() || !from.angular_velocity[i].allFinite())
+      throw SceneError(path + ": --from: particle " + std::to_string(i) + " has a non-finite position or velocity");
+    if (!(from.radius[i] > 0.0 && std::isfinite(from.radius[i])))
+      throw SceneError(path + ": --from: particle " + std::to_string(i) + " has a radius that is not finite and > 0");
+    mean_d += 2.0 * from.radius[i] / static_cast<double>(n);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (2.0 * from.radius[i] / mean_d > 1.0 + 1e-9)
+      throw SceneError(path + ": --from: particle " + std::to_string(i) + " has radius " +
+                       format_double(from.radius[i]) + " m, " + format_double(2.0 * from.radius[i] / mean_d) +
+                       " times the packing's mean diameter; scaled to the scene's d = " + format_double(diameter_m) +
+                       " m it would be larger than the scene's spheres (bench needs a packing of the scene's size)");
+}
 
 inline Particles bench_state(const Particles& from, double diameter_m, double density_kg_m3, int tile) {
   const std::size_t n = from.size();

@@ -171,6 +171,8 @@ void write_checkpoint(const std::string& path, const Simulation& sim) {
 }
 
 Simulation read_checkpoint(const std::string& path, const Scene& scene) {
+  if (const std::string what = finepack::not_a_regular_file(path); !what.empty())
+    throw SceneError(path + ": " + what + "; a checkpoint is a regular file packsim wrote (remove it to start over)");
   // Every byte checked before HDF5 parses any (it can crash or hang on a damaged file).
   try {
     if (finepack::verify_sealed(path) != finepack::Seal::sealed)

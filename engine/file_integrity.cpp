@@ -11,7 +11,12 @@
 // found such a pair).
 #include "file_integrity.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -116,11 +121,31 @@ std::vector<char> with_header(const std::string& text, std::size_t userblock, co
   return out;
 }
 
+// The file's bytes as its size says: a regular file only, so the read ends (a device such as
+// /dev/zero would fill the memory), and never more than it had when opened.
 std::vector<char> read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IntegrityError("cannot be read");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw IntegrityError("cannot be read");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw IntegrityError("cannot be read: " + std::string(std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw IntegrityError("is not a regular file");
+  }
+  std::vector<char> bytes(static_cast<std::size_t>(st.st_size));
+  std::size_t got = 0;
+  while (got < bytes.size()) {
+    const ssize_t r = ::read(fd, bytes.data() + got, bytes.size() - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw IntegrityError("cannot be read: " + std::string(std::strerror(err)));
+    }
+    if (r == 0) break;  // shrunk since the fstat: the size check below calls it truncated
+    got += static_cast<std::size_t>(r);
+  }
+  ::close(fd);
+  bytes.resize(got);
   return bytes;
 }
 
@@ -205,6 +230,17 @@ Seal verify_sealed(const std::string& path) {
   }
   damaged(bad.empty() ? "the HDF5 metadata or attributes, outside every dataset's data"
                       : "the data of dataset " + bad);
+}
+
+std::string not_a_regular_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return errno == ENOENT ? "does not exist" : "cannot be read: " + std::string(std::strerror(errno));
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISDIR(st.st_mode)) return "is a folder, not a file";
+  if (S_ISCHR(st.st_mode)) return "is a character device, not a regular file";
+  if (S_ISBLK(st.st_mode)) return "is a block device, not a regular file";
+  if (S_ISFIFO(st.st_mode)) return "is a FIFO, not a regular file";
+  return "is not a regular file";
 }
 
 void reseal_file(const std::string& path) {

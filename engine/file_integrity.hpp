@@ -41,6 +41,11 @@ enum class Seal { sealed, unsealed };
 // "truncated or extended"); callers add the file's name and "damaged".
 Seal verify_sealed(const std::string& path);
 
+// "" if `path` (followed through symbolic links) is a regular file, else what it is ("is a
+// folder", "is a character device", "does not exist", ...): the readers refuse anything but
+// a regular file before they open it (a device such as /dev/zero never ends, a FIFO blocks).
+std::string not_a_regular_file(const std::string& path);
+
 // Rewrites the header of a sealed file after it was changed through HDF5 (tests that edit a
 // file on purpose use it to reach the checks behind the seal). Throws std::runtime_error.
 void reseal_file(const std::string& path);

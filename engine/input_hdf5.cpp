@@ -31,6 +31,8 @@ std::vector<double> read_doubles(hid_t file, const std::string& path, const char
 }  // namespace
 
 Particles read_particles_hdf5(const std::string& path, double density_kg_m3) {
+  if (const std::string what = finepack::not_a_regular_file(path); !what.empty())
+    throw SceneError(path + ": " + what + " (--from needs a packing file)");
   try {
     finepack::verify_sealed(path);  // before HDF5 parses it; an unsealed file (another writer) is read as is
   } catch (const finepack::IntegrityError& e) {

@@ -22,6 +22,7 @@
 #include "initial_state.hpp"
 #include "output.hpp"
 #include "output_lock.hpp"
+#include "output_set.hpp"
 #include "pending_file.hpp"
 #include "resolve.hpp"
 #include "resources.hpp"
@@ -89,6 +90,20 @@ long long parse_count(const std::string& flag, const char* text, long long lo, l
   return v;
 }
 
+// A scene is a short regular file: a device (/dev/zero) would be read without end, a FIFO
+// would block. A missing file is load_scene's to report.
+void check_scene_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return;
+  if (!S_ISREG(st.st_mode))
+    throw packsim::SceneError(path + ": is " + (S_ISDIR(st.st_mode) ? "a folder" : S_ISCHR(st.st_mode) ? "a character device"
+                                                : S_ISFIFO(st.st_mode) ? "a FIFO" : "not a regular file") +
+                              ", not a scene file (a scene is a YAML file)");
+  constexpr off_t kMaxSceneBytes = off_t{16} << 20;
+  if (st.st_size > kMaxSceneBytes)
+    throw packsim::SceneError(path + ": " + std::to_string(st.st_size) + " bytes, more than a scene file's 16 MiB");
+}
+
 Args parse_args(int argc, char** argv) {
   Args a;
   if (argc < 2) throw packsim::SceneError("no command given (packsim --help)");
@@ -113,6 +128,7 @@ Args parse_args(int argc, char** argv) {
     else throw packsim::SceneError(s + ": unexpected argument (packsim --help)");
   }
   if (a.scene.empty()) throw packsim::SceneError(a.command + ": no scene file given");
+  check_scene_file(a.scene);
   return a;
 }
 
@@ -177,9 +193,16 @@ int command_run(const Args& a, const std::string& command_line) {
   warn_about_the_step(scene, limits);
   packsim::check_resources(scene);  // before anything is allocated or written
   const std::string ckpt = packsim::checkpoint_path_for(a.output);
-  const packsim::OutputLock lock(a.output);  // for the whole run: one writer per output
+  // What the run would replace, before the lock file is made beside it; again with the lock
+  // held, when a concurrent writer of another output has taken its own.
+  packsim::check_output_files(a.output, scene.snapshot_times_s.size());
+  const packsim::OutputLock lock(a.output);  // for the whole run: one writer per output stem
+  packsim::check_output_files(a.output, scene.snapshot_times_s.size());
   for (const std::string& gone : packsim::remove_leftovers(a.output, ckpt))
     if (!a.quiet) std::fprintf(stderr, "packsim: removed %s, left by a writer that did not finish\n", gone.c_str());
+  // The snapshots of the output as it is now: those this run does not write are removed once
+  // its own files are in place.
+  const std::vector<std::string> earlier_snapshots = packsim::pvd_listing(packsim::pvd_path_for(a.output));
   const bool resuming = a.resume && ::access(ckpt.c_str(), F_OK) == 0;
   if (a.resume && !resuming && !a.quiet)
     std::fprintf(stderr, "packsim: --resume: no checkpoint %s, starting from the beginning\n", ckpt.c_str());
@@ -214,11 +237,16 @@ int command_run(const Args& a, const std::string& command_line) {
     // says the run is complete.
     packsim::PendingFile h5(a.output, packsim::packing_hdf5_bytes(record));
     std::vector<std::unique_ptr<packsim::PendingFile>> paraview;
+    std::vector<std::string> written;
     for (const packsim::ParaViewFile& f :
-         packsim::paraview_files(a.output, sim, scene.width_diameters * scene.diameter_m))
+         packsim::paraview_files(a.output, sim, scene.width_diameters * scene.diameter_m)) {
       paraview.push_back(std::make_unique<packsim::PendingFile>(f.path, f.bytes));
+      written.push_back(f.path);
+    }
     for (auto& f : paraview) f->commit();
     h5.commit();
+    for (const std::string& gone : packsim::remove_stale_snapshots(a.output, earlier_snapshots, written))
+      if (!a.quiet) std::fprintf(stderr, "packsim: removed %s, a snapshot of the earlier run of this output\n", gone.c_str());
   }
   std::remove(ckpt.c_str());  // the output is complete: the checkpoint has served
   std::printf("packsim: %s after %lld steps, %.6g s simulated, %.3f s wall, %.4g particle-steps/s "
@@ -262,9 +290,14 @@ int command_bench(const Args& a) {
   warn_about_the_step(scene, packsim::resolve_scene(scene));
   if (a.steps > 0) scene.max_time_s = static_cast<double>(a.steps) * *scene.time_step_s;
   if (a.tile > 1 && a.from.empty()) throw packsim::SceneError("--tile: needs --from PACKING.h5");
+  packsim::Particles from;
+  if (!a.from.empty()) {
+    from = packsim::read_particles_hdf5(a.from, scene.material.density_kg_m3);
+    packsim::check_bench_source(from, scene.diameter_m, a.from);
+  }
   packsim::Simulation sim(scene, a.from.empty() ? packsim::initial_column(scene)
-                                                : packsim::bench_state(packsim::read_particles_hdf5(a.from, scene.material.density_kg_m3),
-                                                                       scene.diameter_m, scene.material.density_kg_m3, a.tile));
+                                                : packsim::bench_state(from, scene.diameter_m,
+                                                                       scene.material.density_kg_m3, a.tile));
   const packsim::RunSummary s = sim.run();
   const double n = static_cast<double>(sim.particles().size());
   std::printf("bench: N = %zu, d = %g m, threads = %d, dt = %.4g s, %lld steps (%s), %.3f s wall, "
@@ -288,7 +321,32 @@ int command_bench(const Args& a) {
 
 }  // namespace
 
+namespace {
+
+// The summary lines are the run's record for a caller: a stdout that cannot take them (a
+// full disk, /dev/full, a closed pipe) is a failure, not a success with the lines lost.
+int with_stdout_checked(int status) {
+  std::cout.flush();
+  const bool lost = std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout;
+  if (!lost) return status;
+  std::fprintf(stderr, "packsim: failure: cannot write to the standard output: %s\n",
+               errno ? std::strerror(errno) : "write error");
+  return status == 0 ? 1 : status;
+}
+
+int run_command(int argc, char** argv);
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // SIGPIPE would end the process silently on a closed stdout; the write's EPIPE is reported.
+  std::signal(SIGPIPE, SIG_IGN);
+  return with_stdout_checked(run_command(argc, argv));
+}
+
+namespace {
+
+int run_command(int argc, char** argv) {
   // A file-size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
   // instead of killing the process with the earlier output's temporary files left behind.
   std::signal(SIGXFSZ, SIG_IGN);
@@ -320,3 +378,5 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+}  // namespace

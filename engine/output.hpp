@@ -45,6 +45,8 @@ std::vector<ParaViewFile> paraview_files(const std::string& h5_path, const Simul
 // Throws SceneError naming the file or dataset.
 Particles read_particles_hdf5(const std::string& path, double density_kg_m3);
 
+// "OUT.h5" → "OUT" (the output stem; any other name: itself).
+std::string output_stem(const std::string& h5_path);
 // "OUT.h5" → "OUT.vtp" (any other name: name + ".vtp"); likewise OUT.pvd, OUT_box.vtp and
 // OUT_NNNN.vtp (snapshot k).
 std::string vtp_path_for(const std::string& h5_path);

@@ -90,26 +90,26 @@ VtpPiece particle_piece(const std::vector<Vec3>& position, const std::vector<dou
   return piece;
 }
 
-std::string stem_of(const std::string& h5) {
-  if (h5.size() > 3 && h5.compare(h5.size() - 3, 3, ".h5") == 0) return h5.substr(0, h5.size() - 3);
-  return h5;
-}
-
 std::string file_name_of(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 }  // namespace
 
-std::string vtp_path_for(const std::string& h5) { return stem_of(h5) + ".vtp"; }
-std::string pvd_path_for(const std::string& h5) { return stem_of(h5) + ".pvd"; }
-std::string box_vtp_path_for(const std::string& h5) { return stem_of(h5) + "_box.vtp"; }
+std::string output_stem(const std::string& h5) {
+  if (h5.size() > 3 && h5.compare(h5.size() - 3, 3, ".h5") == 0) return h5.substr(0, h5.size() - 3);
+  return h5;
+}
+
+std::string vtp_path_for(const std::string& h5) { return output_stem(h5) + ".vtp"; }
+std::string pvd_path_for(const std::string& h5) { return output_stem(h5) + ".pvd"; }
+std::string box_vtp_path_for(const std::string& h5) { return output_stem(h5) + "_box.vtp"; }
 std::string snapshot_vtp_path_for(const std::string& h5, std::size_t k) {
   char tail[32];
   std::snprintf(tail, sizeof tail, "_%04zu.vtp", k);
-  return stem_of(h5) + tail;
+  return output_stem(h5) + tail;
 }
 
 bool is_paraview_file_of(const std::string& h5, const std::string& name) {
-  const std::string stem = file_name_of(stem_of(h5));
+  const std::string stem = file_name_of(output_stem(h5));
   if (name == stem + ".vtp" || name == stem + ".pvd" || name == stem + "_box.vtp") return true;
   // stem_NNNN.vtp
   if (name.size() != stem.size() + 9 || name.compare(0, stem.size(), stem) != 0) return false;

@@ -2,6 +2,7 @@
 #include "pending_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -32,7 +33,11 @@ PendingFile::PendingFile(std::string path, const char* bytes, std::size_t size)
     throw std::runtime_error(path_ + ": cannot " + what + " " + tmp_ + ": " + std::strerror(err) +
                              " (" + path_ + " is left as it was)");
   };
-  const int fd = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // A new file of our own: a regular one of this name is a leftover of ours (this PID); a
+  // FIFO, device or link there is not ours to open (a FIFO would block the open).
+  struct stat st {};
+  if (::lstat(tmp_.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::unlink(tmp_.c_str());
+  const int fd = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) {
     const int err = errno;
     throw std::runtime_error(path_ + ": cannot create " + tmp_ + ": " + std::strerror(err) + " (" + path_ +

@@ -71,6 +71,8 @@ Packing read_packing(const std::string& path, bool read_forces) {
   if (::stat(path.c_str(), &st) != 0)
     throw InputError(path + ": no such file");
   if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a packing file");
+  // A device or FIFO would be read without end (/dev/zero) or block (a FIFO without writer).
+  if (!S_ISREG(st.st_mode)) throw InputError(path + ": is not a regular file (a device, FIFO or socket), not a packing file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open (permission?)");
   char sig[8] = {0};

@@ -141,7 +141,8 @@ const char* const kTables[] = {"summary.csv", "porosity_profile.csv", "rdf.csv",
 
 fs::path without_trailing_slash(const std::string& s) {
   fs::path p(s);
-  while (!p.empty() && !p.has_filename()) p = p.parent_path();  // "dir/"
+  // "dir/" → "dir"; "/" and "//" stay the root (its parent is itself).
+  while (!p.empty() && !p.has_filename() && p.parent_path() != p) p = p.parent_path();
   return p;
 }
 
@@ -166,6 +167,8 @@ void check_replaceable(const fs::path& outdir) {
 void check_output_folder(const std::string& outdir_in, const std::string& input) {
   const fs::path outdir = without_trailing_slash(outdir_in);
   if (outdir.empty()) throw InputError("-o: empty folder name");
+  if (outdir == outdir.root_path())
+    throw InputError("-o " + outdir_in + ": is the root folder; give a folder for the tables, e.g. -o tables");
   std::error_code ec;
   const fs::path out = fs::weakly_canonical(fs::absolute(outdir), ec);
   const fs::path in = fs::weakly_canonical(fs::absolute(input), ec);

@@ -35,7 +35,10 @@ done
 rm -f o.*
 "$packsim" run "$scene" -o o.h5 "${small[@]}" >/dev/null
 rm o.h5  # the ParaView files are now without their .h5, as after a kill between the renames
-echo junk > o_0007.vtp  # a snapshot of an earlier run with more snapshots
+# A snapshot the orphan o.pvd lists (as after a run with more snapshots): ours, removed; one
+# it does not list is not known to be ours, and is kept.
+echo junk > o_0007.vtp && echo mine > o_0008.vtp
+sed -i 's|</Collection>|<DataSet timestep="0.5" part="0" file="o_0007.vtp"/>\n</Collection>|' o.pvd
 temporaries=(o.h5.tmp-999999 o.vtp.tmp-999999 o.pvd.tmp-999999 o_0000.vtp.tmp-999999 o_box.vtp.tmp-999999
              o.h5.ckpt.tmp-999999 o.h5.ckpt.tmp)
 for f in "${temporaries[@]}"; do echo junk > "$f"; done
@@ -46,6 +49,7 @@ for f in "${temporaries[@]}" o.vtp o.pvd o_box.vtp o_0007.vtp; do
   why="$f still there: $(ls)"; check "leftover-$f-removed" test ! -e "$f"
 done
 check "not-ours-kept" test -e o.h5.tmp-notapid
+check "unlisted-snapshot-name-kept" grep -q mine o_0008.vtp
 kill -9 $pid; wait $pid 2>/dev/null
 why="$(ls)"; check "lock-of-killed-writer-does-not-block" test "$(status_of "$packsim" run "$scene" -o o.h5 "${small[@]}")" = 0
 finish
