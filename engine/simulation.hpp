@@ -95,6 +95,9 @@ class Simulation {
 
   double time_s() const { return static_cast<double>(steps_) * dt_; }
   std::int64_t steps() const { return steps_; }
+  // The energy guard's bound at the start, J (simulation.cpp: initial kinetic and potential
+  // energy plus van der Waals wells).
+  double energy_bound_j() const { return energy_bound_j_; }
   double time_step_s() const { return dt_; }
   int threads() const { return threads_; }
   Particles& particles() { return p_; }

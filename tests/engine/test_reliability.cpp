@@ -5,6 +5,8 @@
 // without the normal force, or from overlapping initial positions, says so.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 
 #include <cmath>
 #include <cstring>
@@ -192,7 +194,7 @@ TEST(DamagedCheckpoint, ImpossibleStatesBehindAValidSealAreRefused) {
       {"/particles/mass", [](auto& v) { v[4] *= 1.0 + 1e-15; }, "/particles/mass: row 4 does not match"},
       {"/particles/inv_mass", [](auto& v) { v[9] *= 2.0; }, "/particles/inv_mass: row 9"},
       {"/particles/inv_inertia", [](auto& v) { v[1] *= 0.5; }, "/particles/inv_inertia: row 1"},
-      {"/particles/radius", [](auto& v) { v[3] *= 1.01; }, "/particles/mass: row 3 does not match"},
+      {"/particles/radius", [](auto& v) { v[3] *= 1.01; }, "/particles/radius: row 3 is"},
       {"/particles/position", [](auto& v) { v[3 * 5] += 1.0; }, "/particles/position: row 5"},
       {"/particles/position", [](auto& v) { v[3 * 6 + 2] = -1.0; }, "/particles/position: row 6"},
       {"/pairs/history", [nan](auto& v) { v[0] = nan; }, "/pairs/history: row 0 is not finite"},
@@ -213,6 +215,94 @@ TEST(DamagedCheckpoint, ImpossibleStatesBehindAValidSealAreRefused) {
   write_bytes(work, c.bytes);
   finepack::reseal_file(work);
   EXPECT_EQ(read_checkpoint(work, scene()).state_hash(), c.hash);
+}
+
+void edit_ints(const std::string& path, const char* dataset, const std::function<void(std::vector<std::int32_t>&)>& f) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(file, dataset, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  std::vector<std::int32_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  H5Dread(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  EXPECT_GT(v.size(), 2u) << dataset;
+  if (v.size() > 2) f(v);
+  H5Dwrite(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(file);
+  finepack::reseal_file(path);
+}
+
+// Careful edits, each consistent with the checks above (a moved centre with its list
+// reference, a radius with its mass, 1/m and 1/I): still no run of this scene reaches them.
+TEST(DamagedCheckpoint, ConsistentlyEditedImpossibleStatesAreRefused) {
+  const Valid c = make_valid("consistent.ckpt");
+  const Scene s = scene();
+  const double L = s.width_diameters * s.diameter_m;
+  const std::string work = ::testing::TempDir() + "/consistent-edit.ckpt";
+  const auto expect_refused = [&](const std::string& what, const std::string& expect) {
+    const std::string m = refusal(work);
+    EXPECT_NE(m.find(work + ": damaged checkpoint: "), std::string::npos) << what << ": " << m;
+    EXPECT_NE(m.find(expect), std::string::npos) << what << ": " << m;
+  };
+  const auto move_up = [&](int i, const std::function<double(double)>& z) {
+    write_bytes(work, c.bytes);
+    for (const char* set : {"/particles/position", "/pairs/reference_position"})
+      edit_doubles(work, set, [&](auto& v) { v[3 * i + 2] = z(v[3 * i + 2]); });
+  };
+  move_up(5, [](double z) { return z + 1.0; });
+  expect_refused("1 m above the column", "/particles/position: row 5 lies at z = 1.00");
+  move_up(5, [](double) { return 1e200; });
+  expect_refused("z = 1e200 m", "/particles/position: row 5 lies at z = 1");
+  {  // a radius 1 % larger, with the mass, 1/m and 1/I the engine gives it
+    write_bytes(work, c.bytes);
+    Particles one;
+    double r = 0.0;
+    edit_doubles(work, "/particles/radius", [&](auto& v) { r = v[3] *= 1.01; });
+    one.add(Vec3::Zero(), r, s.material.density_kg_m3);
+    edit_doubles(work, "/particles/mass", [&](auto& v) { v[3] = one.mass[0]; });
+    edit_doubles(work, "/particles/inv_mass", [&](auto& v) { v[3] = one.inv_mass[0]; });
+    edit_doubles(work, "/particles/inv_inertia", [&](auto& v) { v[3] = one.inv_inertia[0]; });
+    expect_refused("radius with its mass", "/particles/radius: row 3 is");
+  }
+  for (const double shift : {0.37 * L, std::nan(""), 2.0 * L}) {
+    write_bytes(work, c.bytes);
+    edit_doubles(work, "/pairs/shift_x", [&](auto& v) { v[0] = shift; });
+    expect_refused("shift " + std::to_string(shift), "/pairs/shift_x: row 0 is not -L, 0 or L");
+  }
+  write_bytes(work, c.bytes);
+  edit_doubles(work, "/pairs/shift_y", [&](auto& v) { v[1] = -0.5 * L; });
+  expect_refused("shift_y", "/pairs/shift_y: row 1 is not -L, 0 or L");
+  // A pair entry moved to another pair (in range: the loader's range check passes it).
+  write_bytes(work, c.bytes);
+  edit_ints(work, "/pairs/entry", [](auto& v) { v[1] = v[1] == 0 ? 1 : v[1] - 1; });
+  expect_refused("entry moved", "/pairs/entry: row 1");
+  write_bytes(work, c.bytes);
+  edit_ints(work, "/pairs/entry", [](auto& v) { std::swap(v[0], v[1]); });
+  expect_refused("entries swapped", "/pairs/entry: row");
+}
+
+// A checkpoint path that is not a regular file: refused at once (an endless device behind a
+// link filled the memory; a folder threw basic_filebuf::underflow).
+TEST(DamagedCheckpoint, APathThatIsNotARegularFileIsRefused) {
+  const std::string dir = ::testing::TempDir() + "/ckpt-folder.ckpt";
+  fs::remove_all(dir);
+  fs::create_directory(dir);
+  EXPECT_NE(refusal(dir).find("is a folder"), std::string::npos) << refusal(dir);
+  const std::string fifo = ::testing::TempDir() + "/ckpt-fifo", link = ::testing::TempDir() + "/ckpt-link.ckpt";
+  fs::remove(fifo);
+  fs::remove(link);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  fs::create_symlink(fifo, link);
+  EXPECT_NE(refusal(link).find("is a FIFO"), std::string::npos) << refusal(link);
+  if (::geteuid() == 0) {  // a zero device of our own (never the system's)
+    const std::string zero = ::testing::TempDir() + "/ckpt-zero", zlink = ::testing::TempDir() + "/ckpt-zlink.ckpt";
+    fs::remove(zero);
+    fs::remove(zlink);
+    ASSERT_EQ(::mknod(zero.c_str(), S_IFCHR | 0644, makedev(1, 5)), 0);
+    fs::create_symlink(zero, zlink);
+    EXPECT_NE(refusal(zlink).find("is a character device"), std::string::npos) << refusal(zlink);
+    fs::remove(zero);
+  }
 }
 
 TEST(DamagedCheckpoint, AnUnsealedCheckpointIsRefused) {
