@@ -155,6 +155,14 @@ std::vector<char> read_all(const std::string& path) {
 
 }  // namespace
 
+std::size_t max_sealed_datasets(std::size_t longest_name) {
+  // "dataset <offset> <bytes> <16 hex> <name>\n" with 20-digit numbers, and room for the
+  // magic, userblock, image and header lines.
+  const std::size_t line = 8 + 20 + 1 + 20 + 1 + 16 + 1 + longest_name + 1;
+  constexpr std::size_t fixed = 256;
+  return (kMaxHeader - 1 - fixed) / line;
+}
+
 std::vector<char> sealed_hdf5(const std::function<void(hid_t)>& fill) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   static int serial = 0;  // the core driver's files are named, though never on disk

@@ -32,6 +32,11 @@ class IntegrityError : public std::runtime_error {
 // std::runtime_error if HDF5 fails.
 std::vector<char> sealed_hdf5(const std::function<void(hid_t file)>& fill);
 
+// The most datasets whose lines fit the largest integrity header (1 MiB) when no dataset's
+// full name is longer than `longest_name` characters: sealed_hdf5 fails beyond it, so a
+// writer checks its count before the work that would fill the file.
+std::size_t max_sealed_datasets(std::size_t longest_name);
+
 enum class Seal { sealed, unsealed };
 
 // Checks `path` before it is opened with HDF5. Returns Seal::sealed if the header and every

@@ -192,6 +192,7 @@ int command_run(const Args& a, const std::string& command_line) {
   const packsim::TimeStepLimits limits = packsim::resolve_scene(scene);
   warn_about_the_step(scene, limits);
   packsim::check_resources(scene);  // before anything is allocated or written
+  packsim::check_output_capacity(scene.snapshot_times_s.size());
   const std::string ckpt = packsim::checkpoint_path_for(a.output);
   // What the run would replace, before the lock file is made beside it; again with the lock
   // held, when a concurrent writer of another output has taken its own.
@@ -276,6 +277,7 @@ int command_check(const Args& a) {
   if (a.threads > 0) scene.threads = a.threads;
   const packsim::TimeStepLimits limits = packsim::resolve_scene(scene);
   warn_about_the_step(scene, limits);
+  packsim::check_output_capacity(scene.snapshot_times_s.size());  // what run would refuse
   std::cout << "# resolved scene\n" << packsim::scene_to_yaml(scene) << "---\n# time-step limits (s)\n"
             << packsim::limits_to_yaml(limits) << "neighbour_reach_m: "
             << packsim::format_double(packsim::neighbour_reach_m(scene)) << "\n"

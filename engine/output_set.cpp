@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "checkpoint.hpp"
+#include "file_integrity.hpp"
 #include "output.hpp"
 #include "output_lock.hpp"
 #include "pending_file.hpp"
@@ -116,6 +117,23 @@ std::vector<std::string> output_file_names(const std::string& output, std::size_
   for (std::size_t k = 0; k < std::min<std::size_t>(snapshot_count, 10000); ++k)
     names.push_back(snapshot_vtp_path_for(output, k));
   return names;
+}
+
+std::size_t max_snapshots() {
+  // The checkpoint has the more datasets besides its snapshots (checkpoint.cpp's layout: 12
+  // particle, 17 pair, 4 time-series, floor, far force, 2 warm-start, window start: 38; 48
+  // leaves room); its longest name is a snapshot's, "/snapshots/NNNN/position" (24).
+  constexpr std::size_t kOtherDatasets = 48, kLongestName = 24;
+  const std::size_t by_header = (finepack::max_sealed_datasets(kLongestName) - kOtherDatasets) / 2;
+  return std::min<std::size_t>(by_header, 10000);  // NNNN
+}
+
+void check_output_capacity(std::size_t snapshot_count) {
+  if (snapshot_count > max_snapshots())
+    throw SceneError("scene: output.snapshot_times_s: " + std::to_string(snapshot_count) +
+                     " snapshot times, more than the output can hold (at most " + std::to_string(max_snapshots()) +
+                     ": each is two datasets of the packing and of the checkpoint, whose integrity header has "
+                     "a line for each); take fewer");
 }
 
 std::vector<std::string> pvd_listing(const std::string& pvd_path) {

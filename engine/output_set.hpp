@@ -26,6 +26,14 @@ std::vector<std::string> output_file_names(const std::string& output, std::size_
 // The checks above. Throws SceneError naming the file and the reason.
 void check_output_files(const std::string& output, std::size_t snapshot_count);
 
+// What the output files can hold: each snapshot adds two datasets to the packing and to the
+// checkpoint, whose integrity header (file_integrity.hpp) has room for so many; the
+// snapshots' names have four digits. Throws SceneError naming output.snapshot_times_s and
+// the most it may hold, before anything runs (packsim check and run).
+void check_output_capacity(std::size_t snapshot_count);
+// The most snapshots check_output_capacity passes.
+std::size_t max_snapshots();
+
 // The file names (no folder) that a .pvd lists as file="...", read up to 16 MiB from a
 // regular file; empty if it is absent or not one. Names with a '/' are left out.
 std::vector<std::string> pvd_listing(const std::string& pvd_path);

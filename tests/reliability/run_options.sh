@@ -36,6 +36,17 @@ expect "normal-force-off" 3 "forces.particle.normal is false" \
   "$packsim" run scene.yaml -o off.h5 --set particles.count=64 --set forces.particle.normal=false --quiet
 check "normal-force-off-no-wrong-remedy" bash -c "! grep -q 'time step is too large' err"
 
+# More snapshot times than the output can hold: refused by check and at the start of run
+# (it failed after the work, writing the packing; a SIGTERM's checkpoint was lost).
+times=$(/usr/bin/python3 -c "print('[' + ', '.join(str(1e-6 * (k + 1)) for k in range(9000)) + ']')")
+expect "9000-snapshots-check" 2 "output.snapshot_times_s: 9000 snapshot times, more than the output can hold" \
+  "$packsim" check scene.yaml --set "output.snapshot_times_s=$times"
+t0=$SECONDS
+expect "9000-snapshots-run" 2 "output.snapshot_times_s: 9000 snapshot times" \
+  "$packsim" run scene.yaml -o many.h5 --set particles.count=64 --set "output.snapshot_times_s=$times" --quiet
+why="$((SECONDS - t0)) s"; check "9000-snapshots-refused-at-start" test $((SECONDS - t0)) -le 5
+check "9000-snapshots-nothing-written" test ! -e many.h5 -a ! -e many.vtp -a ! -e many.lock
+
 # A given step twice a printed limit: warned, naming the limit; half of it: no warning.
 cp scene.before scene.yaml
 explicit=(--set integrator.scheme=explicit)
