@@ -16,7 +16,7 @@ struct ResourceEstimate {
   double steps = 0.0;               // end.max_time_s / dt, the most the run can take
   double pairs_per_particle = 0.0;  // listed pairs in the densest packing, see resources.cpp
   double timeseries_samples = 0.0;
-  double memory_bytes = 0.0;        // peak, roughly (the largest arrays and their copies)
+  double memory_bytes = 0.0;        // peak resident set, a fit of measured ones (resources.cpp)
 };
 
 // For a resolved scene.
@@ -24,9 +24,18 @@ ResourceEstimate estimate_resources(const Scene& scene);
 
 // Physical memory of this machine (sysconf), bytes; 0 if unknown.
 double physical_memory_bytes();
+// What a new process may use: the least of the physical memory, /proc/meminfo's
+// MemAvailable and a cgroup's memory.max; bytes, 0 if unknown.
+double available_memory_bytes();
+
+// The program itself (code, libraries, HDF5's and OpenMP's set-up), outside memory_bytes.
+inline constexpr double kFixedBytes = 18.0 * 1024 * 1024;
+// The share of the available memory a run may plan to use: the rest is headroom for the
+// allocator's fragmentation, the page cache and the spread of the fit (resources.cpp).
+inline constexpr double kUsableFraction = 0.9;
 
 // Throws SceneError with the estimate unless scene.allow_huge: steps above kMaxSteps, or
-// memory above `ram_bytes` (skipped when ram_bytes is 0).
-void check_resources(const Scene& scene, double ram_bytes = physical_memory_bytes());
+// memory_bytes + kFixedBytes above kUsableFraction × `ram_bytes` (skipped when 0).
+void check_resources(const Scene& scene, double ram_bytes = available_memory_bytes());
 
 }  // namespace packsim

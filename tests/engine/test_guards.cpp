@@ -1,11 +1,18 @@
-// Conservation through the periodic wrap, and the instability guard.
+// Conservation through the periodic wrap, the instability guard and the resource guard.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "initial_state.hpp"
 #include "random.hpp"
+#include "resolve.hpp"
+#include "resources.hpp"
 #include "stability.hpp"
 #include "test_support.hpp"
 
@@ -66,6 +73,63 @@ TEST(Guards, TooLargeTimeStepIsCaught) {
     EXPECT_NE(std::string(e.what()).find("time_step.value_s"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("time_step.safety_factor"), std::string::npos) << e.what();
   }
+}
+
+// ---- the resource guard ----
+
+// 10⁷ spheres of 1 mm: the estimate of 16.5 GB passed on a 23 GB machine and the run died of
+// std::bad_alloc; measured peaks put it above what such a machine has.
+TEST(ResourceGuard, TenMillionSpheresAreRefusedOnA23GBMachine) {
+  Scene s = parse_scene("particles: {count: 10000000}\n");
+  resolve_scene(s);
+  const ResourceEstimate e = estimate_resources(s);
+  EXPECT_GT(e.memory_bytes, 23e9);
+  for (const double ram : {23e9, 23.0 * (1ull << 30)}) {
+    try {
+      check_resources(s, ram);
+      ADD_FAILURE() << "not refused against " << ram << " B";
+    } catch (const SceneError& err) {
+      EXPECT_NE(std::string(err.what()).find("scene: particles.count: the run would need about"), std::string::npos)
+          << err.what();
+    }
+  }
+  Scene million = parse_scene("particles: {count: 1000000}\n");  // 2.6 GB: runs there
+  resolve_scene(million);
+  EXPECT_NO_THROW(check_resources(million, 23e9));
+}
+
+// Peak resident set of `packsim run` (getrusage of the child), bytes.
+double peak_rss_of_run(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage use {};
+  ::wait4(pid, &status, 0, &use);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "packsim run failed: " << status;
+  return 1024.0 * static_cast<double>(use.ru_maxrss);
+}
+
+// The estimate is a bound of a real run's peak (64 000 spheres, the column and its writing:
+// 82 MB measured), and not an absurd one (within 3x: the estimate is for the settled bed).
+TEST(ResourceGuard, TheEstimateBoundsAMeasuredPeak) {
+  const std::string out = ::testing::TempDir() + "/rss.h5";
+  const std::vector<std::string> sets = {"particles.count=64000", "end.max_time_s=1.0e-5"};
+  std::vector<std::string> args = {PACKSIM_EXE, "run", std::string(PACKSIM_SOURCE_DIR) + "/scenes/paper.yaml", "-o", out,
+                                   "--quiet"};
+  for (const std::string& k : sets) args.insert(args.end(), {"--set", k});
+  const double peak = peak_rss_of_run(args);
+  Scene s = parse_scene("particles: {count: 64000}\nend: {max_time_s: 1.0e-5}\n");
+  resolve_scene(s);
+  const double estimate = estimate_resources(s).memory_bytes + kFixedBytes;
+  EXPECT_GE(estimate, peak);
+  EXPECT_LE(estimate, 3.0 * peak);
+  std::printf("peak %.1f MB, estimate %.1f MB\n", peak / 1e6, estimate / 1e6);
 }
 
 }  // namespace

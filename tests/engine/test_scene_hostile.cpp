@@ -216,13 +216,14 @@ TEST(SceneHostile, ResourceGuardRefusesAbsurdRunsWithAnEstimate) {
   m = message_of("end: {max_time_s: 5.0e4}\noutput: {timeseries_interval_s: 1.0e-12}\n");
   EXPECT_NE(m.find("scene: output.timeseries_interval_s: the run would need about"), std::string::npos) << m;
   EXPECT_NE(m.find("TiB of memory"), std::string::npos) << m;
-  // N = 1e7 at 1 µm (67 listed pairs per particle, ≈ 200 GiB) against 16 GiB of memory.
+  // N = 1e7 at 1 µm (67 listed pairs per particle, ≈ 64 GB by the fit of measured peaks)
+  // against 16 GiB of memory.
   ++g_cases;
   Scene s = parse_scene("particles: {count: 10000000, diameter_m: 1.0e-6}\nend: {max_time_s: 0.01}\n");
   resolve_scene(s);
   const ResourceEstimate e = estimate_resources(s);
   EXPECT_NEAR(e.pairs_per_particle, 67.0, 2.0);
-  EXPECT_GT(e.memory_bytes, 1e11);
+  EXPECT_GT(e.memory_bytes, 3e10);
   try {
     check_resources(s, 16.0 * (1ull << 30));
     ADD_FAILURE() << "not refused";
