@@ -224,18 +224,34 @@ Seal verify_sealed(const std::string& path) {
   if (userblock <= end || userblock > f.size()) damaged("the integrity header");
   for (std::size_t k = end; k < userblock; ++k)
     if (f[k] != '\0') damaged("the integrity header's padding");
-  if (f.size() != userblock + image_bytes)
-    throw IntegrityError("truncated or extended: " + std::to_string(f.size()) + " bytes, " +
-                         std::to_string(userblock + image_bytes) + " written");
-  if (hex(sum_of(f.data() + userblock, image_bytes)) == image_sum) return Seal::sealed;
+  const bool same_size = f.size() == userblock + image_bytes;
+  if (same_size && hex(sum_of(f.data() + userblock, image_bytes)) == image_sum) return Seal::sealed;
   // Which dataset? The damaged data is named; else it is in HDF5's own structures.
   std::string bad;
+  std::size_t datasets = 0;
   std::uint64_t offset = 0, bytes = 0;
   std::string sum, name;
   while (in >> word >> offset >> bytes >> sum && std::getline(in >> std::ws, name)) {
-    if (word != "dataset" || offset < userblock || offset > f.size() || bytes > f.size() - offset) break;
+    if (word != "dataset" || offset < userblock || offset > f.size() || bytes > f.size() - offset) {
+      bad += (bad.empty() ? "" : ", ") + (word == "dataset" ? name : std::string("(a dataset line)"));
+      continue;
+    }
+    ++datasets;
     if (hex(sum_of(f.data() + offset, bytes)) != sum) bad += (bad.empty() ? "" : ", ") + name;
   }
+  // Longer than written, its HDF5 structures changed (not only bytes appended), and every
+  // dataset's data as written: what HDF5 does when an attribute or object is added.
+  if (bad.empty() && datasets > 0 && f.size() > userblock + image_bytes &&
+      hex(sum_of(f.data() + userblock, image_bytes)) != image_sum)
+    throw ModifiedError("changed after packsim wrote it (" + std::to_string(f.size()) + " bytes, " +
+                        std::to_string(userblock + image_bytes) +
+                        " written, the HDF5 structures changed and the data of its " + std::to_string(datasets) +
+                        " datasets as written): as when an attribute or object is added through HDF5, e.g. "
+                        "with h5py");
+  if (!same_size)
+    throw IntegrityError("truncated or extended: " + std::to_string(f.size()) + " bytes, " +
+                         std::to_string(userblock + image_bytes) + " written" +
+                         (bad.empty() ? "" : "; the data of dataset " + bad + " changed"));
   damaged(bad.empty() ? "the HDF5 metadata or attributes, outside every dataset's data"
                       : "the data of dataset " + bad);
 }

@@ -27,6 +27,15 @@ class IntegrityError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The seal no longer matches, but the header is intact, the file is longer than written
+// with its HDF5 part changed (not only bytes appended), and the data of every dataset packsim
+// wrote is where it was and as it was: the file was changed through HDF5 after it was
+// written (an attribute or object added, as h5py does when a user annotates a packing).
+class ModifiedError : public IntegrityError {
+ public:
+  using IntegrityError::IntegrityError;
+};
+
 // The sealed bytes of an HDF5 file built in memory by `fill` (which creates groups, datasets
 // and attributes in the file it is given; it must not close the file). Throws
 // std::runtime_error if HDF5 fails.
@@ -43,7 +52,9 @@ enum class Seal { sealed, unsealed };
 // checksum agree, Seal::unsealed if the file does not begin with the header's first line
 // (nor with something within 4 bytes of it): a plain HDF5 file, or not HDF5 at all. Throws IntegrityError with a message naming the damaged part ("the data of dataset
 // /particles/mass", "the integrity header", "the HDF5 metadata or attributes, ...", or
-// "truncated or extended"); callers add the file's name and "damaged".
+// "truncated or extended"); callers add the file's name and "damaged". A file changed through
+// HDF5 with its datasets' data intact throws ModifiedError instead ("changed after packsim
+// wrote it ..."), which a caller may accept knowingly (packstat --accept-modified).
 Seal verify_sealed(const std::string& path);
 
 // "" if `path` (followed through symbolic links) is a regular file, else what it is ("is a

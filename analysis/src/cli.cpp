@@ -40,6 +40,9 @@ analysis options (lengths in mean diameters d):
                                (default 1.001,1.002,1.005,1.01,1.02,1.05)
   --contact-separation C       contacts: centre distance < C (r_i + r_j) (default 1.005)
   --no-forces                  do not read the force datasets (structure only)
+  --accept-modified            analyse a packing changed through HDF5 after packsim wrote it
+                               (e.g. an attribute added with h5py), its datasets' data as
+                               written; without it such a file is refused
   --no-rdf-edge-correction     normalise g(r) by full shells even where they leave the bed
   --quiet                      no summary on stdout
 
@@ -116,7 +119,7 @@ int run_analysis(const std::vector<std::string>& argv, std::ostream& out, std::o
   Args args{argv};
   Options o;
   std::string input, outdir;
-  bool quiet = false;
+  bool quiet = false, accept_modified = false;
   while (!args.done()) {
     const std::string a = args.next();
     if (a == "-o" || a == "--output") {
@@ -140,6 +143,8 @@ int run_analysis(const std::vector<std::string>& argv, std::ostream& out, std::o
       o.rdf_edge_correction = false;
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--accept-modified") {
+      accept_modified = true;
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option " + a + " (see packstat --help)");
     } else if (input.empty()) {
@@ -152,7 +157,7 @@ int run_analysis(const std::vector<std::string>& argv, std::ostream& out, std::o
   if (outdir.empty()) throw InputError("no output folder given: -o OUTDIR");
   check_options(o);  // before reading a possibly large file
   check_output_folder(outdir, input);
-  const Packing p = read_packing(input, o.forces);
+  const Packing p = read_packing(input, o.forces, accept_modified);
   const auto dot = input.rfind('.');
   const std::string ext = dot == std::string::npos ? "" : input.substr(dot);
   check_plausible(p, input, ext == ".h5" || ext == ".hdf5"

@@ -190,7 +190,7 @@ struct Reader {
 
 }  // namespace
 
-Packing read_hdf5_packing(const std::string& path, bool read_forces) {
+Packing read_hdf5_packing(const std::string& path, bool read_forces, bool accept_modified) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our messages, not the HDF5 error stack
   {
     std::FILE* f = std::fopen(path.c_str(), "rb");
@@ -199,6 +199,10 @@ Packing read_hdf5_packing(const std::string& path, bool read_forces) {
   }
   try {
     finepack::verify_sealed(path);  // every byte, before HDF5 parses any; unsealed files pass
+  } catch (const finepack::ModifiedError& e) {
+    if (!accept_modified)
+      throw InputError(path + ": " + e.what() + "; packstat analyses a packing as packsim wrote it: to analyse "
+                       "this one as it is now, pass --accept-modified");
   } catch (const finepack::IntegrityError& e) {
     throw InputError(path + ": damaged file: " + e.what());
   }

@@ -66,7 +66,7 @@ void write_text_packing(const Packing& p, const std::string& path, const std::st
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
-Packing read_packing(const std::string& path, bool read_forces) {
+Packing read_packing(const std::string& path, bool read_forces, bool accept_modified) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0)
     throw InputError(path + ": no such file");
@@ -83,7 +83,7 @@ Packing read_packing(const std::string& path, bool read_forces) {
                                                    std::equal(sig, sig + 8, "finepack"));
   const auto dot = path.rfind('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-  if (hdf5_signature || ext == ".h5" || ext == ".hdf5") return read_hdf5_packing(path, read_forces);
+  if (hdf5_signature || ext == ".h5" || ext == ".hdf5") return read_hdf5_packing(path, read_forces, accept_modified);
   return read_text_packing(path);
 }
 
