@@ -13,6 +13,7 @@ add_library(packsim_core STATIC
   dashpot_implicit.cpp
   dashpot_cg.cpp
   simulation.cpp
+  stability.cpp
   checkpoint.cpp
   simulation_state.cpp
   particles_state.cpp

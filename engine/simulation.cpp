@@ -18,18 +18,9 @@
 namespace packsim {
 namespace {
 
-// The likely cause of an overlap beyond the guard or a non-finite position, and its remedy.
-// `first_step`: the state before it was the initial one.
-std::string remedy(const Scene& s, bool first_step) {
-  if (!s.particle.normal || (s.floor && !s.floor_forces.normal))
-    return std::string("forces.") + (!s.particle.normal ? "particle" : "floor") +
-           ".normal is false: nothing keeps the spheres apart, so overlaps grow until the guard "
-           "(time_step.max_overlap_fraction) stops the run; switch the normal force on";
-  if (first_step)
-    return "the initial positions already overlap (or the first step moved a sphere by that much); "
-           "check the initial state, else set a smaller time_step.value_s or time_step.safety_factor";
-  return "the time step is too large; set a smaller time_step.value_s or time_step.safety_factor";
-}
+// The likely cause of an overlap beyond the guard or a non-finite position, and its remedy
+// (stability.hpp). `first_step`: the state before it was the initial one.
+std::string remedy(const Scene& s, bool first_step) { return instability_remedy(s, first_step); }
 
 std::string num(double v) {
   char b[32];
@@ -198,10 +189,19 @@ Vec3 Simulation::unwrapped_position(std::size_t i) const {
 void Simulation::check_energy(double ke) const {
   if (!std::isfinite(ke))
     throw InstabilityError("non-finite kinetic energy at t = " + num(time_s()) + " s: " + remedy(scene_, steps_ == 1));
-  if (ke > 1.5 * energy_bound_j_ + std::numeric_limits<double>::min())
+  if (ke <= 1.5 * energy_bound_j_ + std::numeric_limits<double>::min()) return;
+  // Without a floor nothing stops the fall at z = R: what the spheres have fallen below it
+  // is energy gravity supplied too (computed only here, past the bound).
+  double fallen_j = 0.0;
+  if (!scene_.floor && scene_.gravity)
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      fallen_j += p_.mass[i] * scene_.gravity_m_s2 * std::max(0.0, p_.radius[i] - p_.position[i].z());
+  const double bound = energy_bound_j_ + fallen_j;
+  if (ke > 1.5 * bound + std::numeric_limits<double>::min())
     throw InstabilityError("kinetic energy " + num(ke) + " J at t = " + num(time_s()) +
-                           " s exceeds what gravity and van der Waals can supply (" +
-                           num(energy_bound_j_) + " J): " + remedy(scene_, steps_ == 1));
+                           " s exceeds what gravity and van der Waals can supply (" + num(bound) + " J" +
+                           (fallen_j > 0.0 ? ", the fall below the column's start included" : "") +
+                           "): " + remedy(scene_, steps_ == 1));
 }
 
 void Simulation::sample() {

@@ -75,6 +75,88 @@ TEST(Guards, TooLargeTimeStepIsCaught) {
   }
 }
 
+// ---- the verdict of an instability stop, at the extremes ----
+
+// The message of the stop within `steps` steps of run() from `p`, or "(no stop: REASON)".
+std::string stop_message(const Scene& s, const Particles& p) {
+  try {
+    Simulation sim(s, p);
+    return "(no stop: " + sim.run().stop_reason + ")";
+  } catch (const InstabilityError& e) {
+    return e.what();
+  }
+}
+
+void expect_physical(const std::string& m, const char* cause) {
+  EXPECT_NE(m.find("the overlap is physical, not the time step's"), std::string::npos) << m;
+  EXPECT_NE(m.find(cause), std::string::npos) << m;
+  EXPECT_NE(m.find("use a stiffer material (material.youngs_modulus_pa)"), std::string::npos) << m;
+  EXPECT_EQ(m.find("time step is too large"), std::string::npos) << m;
+}
+
+// 64 spheres of the paper's soft material (Y = 1e7 Pa): a fall onto the floor at 10 m/s
+// (1 m spheres over a 5.6 m column; 1 mm ones at g = 10⁴ m/s²) or a 100 m/s start presses
+// them by 0.5 R to 5 R by Hertz's law: beyond the guard and Hertz's validity, whatever the step.
+Scene extreme(const std::vector<Override>& sets) {
+  std::vector<Override> all = {{"particles.count", "64"}, {"run.progress_interval_wall_s", "1000.0"}};
+  all.insert(all.end(), sets.begin(), sets.end());
+  return testing::resolved_scene("", all);
+}
+
+TEST(StopVerdict, OneMetreSpheresOverlapPhysically) {
+  const Scene s = extreme({{"particles.diameter_m", "1.0"}, {"end.max_time_s", "2.0"}});
+  expect_physical(stop_message(s, initial_column(s)), "an impact of a sphere on the floor at 10.5 m/s");
+}
+
+TEST(StopVerdict, TenThousandGOverlapsPhysically) {
+  const Scene s = extreme({{"forces.gravity_m_s2", "1.0e4"}, {"end.max_time_s", "0.01"}});
+  expect_physical(stop_message(s, initial_column(s)), "an impact of a sphere on the floor at 10.6 m/s");
+  // A smaller step stops at the same physical overlap, at the same time to 0.1 %.
+  const Scene finer = extreme({{"forces.gravity_m_s2", "1.0e4"}, {"end.max_time_s", "0.01"},
+                               {"time_step.value_s", "5.0e-8"}});
+  expect_physical(stop_message(finer, initial_column(finer)), "an impact");
+}
+
+TEST(StopVerdict, AHundredMetresPerSecondStartOverlapsPhysically) {
+  const Scene s = extreme({{"initial.random_speed_m_s", "100.0"}, {"end.max_time_s", "1.0e-3"}});
+  expect_physical(stop_message(s, initial_column(s)), "initial.random_speed_m_s = 100 m/s");
+}
+
+// 0.5 µm spheres with H_a × 100, or h_min = 0.1 nm: van der Waals at h_min (1.35e-7 N)
+// holds two of them pressed by 0.56 R at equilibrium (Hertz: ξ = (3F/(2 E √R̄))^{2/3}). A
+// run creeps there over many microseconds (10⁷ steps of 2.4e-13 s: too long for a test), so
+// the verdict such a stop gets is checked on the scene itself, with the estimate's numbers.
+TEST(StopVerdict, StrongVanDerWaalsAtHalfAMicronOverlapsPhysically) {
+  for (const Override& k : {Override{"material.hamaker_j", "6.5e-18"}, Override{"material.min_separation_m", "1.0e-10"}}) {
+    SCOPED_TRACE(k.first);
+    const Scene s = extreme({{"particles.diameter_m", "5.0e-7"}, {"box.width_diameters", "20.0"}, {"end.max_time_s", "1.0e-6"}, k});
+    const PhysicalOverlap phys = physical_overlap(s);
+    EXPECT_GT(phys.fraction, 0.56) << phys.cause;  // the floor's contact, deeper than a pair's
+    expect_physical(instability_remedy(s, false), "van der Waals at h_min");
+  }
+  // The paper's 0.5 µm scene: 0.026 R, not physical: a stop there is the step's.
+  const Scene paper = extreme({{"particles.diameter_m", "5.0e-7"}, {"box.width_diameters", "20.0"}, {"end.max_time_s", "1.0e-6"}});
+  EXPECT_LT(physical_overlap(paper).fraction, 0.05);
+  EXPECT_NE(instability_remedy(paper, false).find("the time step is too large"), std::string::npos);
+}
+
+// The step itself: a given 1e-4 s for 1 mm spheres (the automatic one is 5.5e-7 s).
+TEST(StopVerdict, ATooLargeStepIsNamedWithTheLimit) {
+  const Scene s = extreme({{"time_step.value_s", "1.0e-4"}, {"end.max_time_s", "0.3"}});
+  const std::string m = stop_message(s, initial_column(s));
+  EXPECT_NE(m.find("the time step is too large: dt = 0.0001 s (time_step.value_s, against the automatic"),
+            std::string::npos) << m;
+  EXPECT_NE(m.find("set by vdw_well"), std::string::npos) << m;
+  EXPECT_EQ(m.find("physical, not"), std::string::npos) << m;
+}
+
+// No floor: the spheres fall freely, gaining more than their fall to z = R; that is gravity's
+// energy, no instability.
+TEST(StopVerdict, WithoutAFloorAFreeFallIsNoInstability) {
+  const Scene s = extreme({{"box.floor", "false"}, {"end.max_time_s", "0.1"}});
+  EXPECT_EQ(stop_message(s, initial_column(s)), "(no stop: max_time)");
+}
+
 // ---- the resource guard ----
 
 // 10⁷ spheres of 1 mm: the estimate of 16.5 GB passed on a 23 GB machine and the run died of
