@@ -63,10 +63,14 @@ file or dataset; also a damaged checkpoint, and another packsim writing the same
 3 numerical instability (the message names the cause); 4 interrupted by SIGINT or SIGTERM,
 checkpoint written (resume with --resume); 1 other failure, e.g. an output that cannot be
 written (a full disk): OUT.h5, the ParaView files and OUT.h5.ckpt are then left as they were.
-run holds an exclusive lock on OUT.h5.lock (with its PID) for the whole run, writes
-OUT.h5.ckpt every run.checkpoint_interval_wall_s and on SIGINT/SIGTERM, and removes it once
-OUT.h5 is complete. Files are written under OUT...tmp-<pid> and renamed when whole; a run
-removes such files left by a writer that died, and ParaView files left without their .h5.
+run holds an exclusive lock on OUT.lock (with its PID; one per output stem: -o OUT and
+-o OUT.h5 share it) for the whole run, writes OUT.h5.ckpt every
+run.checkpoint_interval_wall_s and on SIGINT/SIGTERM, and removes it once OUT.h5 is
+complete. Files are written under OUT...tmp-<pid> and renamed when whole; a run removes
+such files left by a writer that died, ParaView files left without their .h5, and the
+snapshots of an earlier run of OUT that it did not write. It refuses, before simulating, an
+output name that exists and is not a regular file (a device, FIFO, folder or link) and one
+that belongs to another output beside it (docs/interfaces.md).
 Scene keys, units, defaults and meanings: packsim keys (the table of engine/README.md).
 )";
 
