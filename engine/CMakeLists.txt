@@ -14,6 +14,7 @@ add_library(packsim_core STATIC
   dashpot_implicit.cpp
   dashpot_cg.cpp
   simulation.cpp
+  stability.cpp
   checkpoint.cpp
   simulation_state.cpp
   particles_state.cpp
@@ -23,6 +24,7 @@ add_library(packsim_core STATIC
   file_integrity.cpp
   pending_file.cpp
   output_lock.cpp
+  output_set.cpp
   hdf5_write.cpp
   resources.cpp
   output_hdf5.cpp

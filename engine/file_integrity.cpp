@@ -11,7 +11,12 @@
 // found such a pair).
 #include "file_integrity.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -116,11 +121,31 @@ std::vector<char> with_header(const std::string& text, std::size_t userblock, co
   return out;
 }
 
+// The file's bytes as its size says: a regular file only, so the read ends (a device such as
+// /dev/zero would fill the memory), and never more than it had when opened.
 std::vector<char> read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IntegrityError("cannot be read");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw IntegrityError("cannot be read");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw IntegrityError("cannot be read: " + std::string(std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw IntegrityError("is not a regular file");
+  }
+  std::vector<char> bytes(static_cast<std::size_t>(st.st_size));
+  std::size_t got = 0;
+  while (got < bytes.size()) {
+    const ssize_t r = ::read(fd, bytes.data() + got, bytes.size() - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw IntegrityError("cannot be read: " + std::string(std::strerror(err)));
+    }
+    if (r == 0) break;  // shrunk since the fstat: the size check below calls it truncated
+    got += static_cast<std::size_t>(r);
+  }
+  ::close(fd);
+  bytes.resize(got);
   return bytes;
 }
 
@@ -129,6 +154,14 @@ std::vector<char> read_all(const std::string& path) {
 }
 
 }  // namespace
+
+std::size_t max_sealed_datasets(std::size_t longest_name) {
+  // "dataset <offset> <bytes> <16 hex> <name>\n" with 20-digit numbers, and room for the
+  // magic, userblock, image and header lines.
+  const std::size_t line = 8 + 20 + 1 + 20 + 1 + 16 + 1 + longest_name + 1;
+  constexpr std::size_t fixed = 256;
+  return (kMaxHeader - 1 - fixed) / line;
+}
 
 std::vector<char> sealed_hdf5(const std::function<void(hid_t)>& fill) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
@@ -191,20 +224,47 @@ Seal verify_sealed(const std::string& path) {
   if (userblock <= end || userblock > f.size()) damaged("the integrity header");
   for (std::size_t k = end; k < userblock; ++k)
     if (f[k] != '\0') damaged("the integrity header's padding");
-  if (f.size() != userblock + image_bytes)
-    throw IntegrityError("truncated or extended: " + std::to_string(f.size()) + " bytes, " +
-                         std::to_string(userblock + image_bytes) + " written");
-  if (hex(sum_of(f.data() + userblock, image_bytes)) == image_sum) return Seal::sealed;
+  const bool same_size = f.size() == userblock + image_bytes;
+  if (same_size && hex(sum_of(f.data() + userblock, image_bytes)) == image_sum) return Seal::sealed;
   // Which dataset? The damaged data is named; else it is in HDF5's own structures.
   std::string bad;
+  std::size_t datasets = 0;
   std::uint64_t offset = 0, bytes = 0;
   std::string sum, name;
   while (in >> word >> offset >> bytes >> sum && std::getline(in >> std::ws, name)) {
-    if (word != "dataset" || offset < userblock || offset > f.size() || bytes > f.size() - offset) break;
+    if (word != "dataset" || offset < userblock || offset > f.size() || bytes > f.size() - offset) {
+      bad += (bad.empty() ? "" : ", ") + (word == "dataset" ? name : std::string("(a dataset line)"));
+      continue;
+    }
+    ++datasets;
     if (hex(sum_of(f.data() + offset, bytes)) != sum) bad += (bad.empty() ? "" : ", ") + name;
   }
+  // Longer than written, its HDF5 structures changed (not only bytes appended), and every
+  // dataset's data as written: what HDF5 does when an attribute or object is added.
+  if (bad.empty() && datasets > 0 && f.size() > userblock + image_bytes &&
+      hex(sum_of(f.data() + userblock, image_bytes)) != image_sum)
+    throw ModifiedError("changed after packsim wrote it (" + std::to_string(f.size()) + " bytes, " +
+                        std::to_string(userblock + image_bytes) +
+                        " written, the HDF5 structures changed and the data of its " + std::to_string(datasets) +
+                        " datasets as written): as when an attribute or object is added through HDF5, e.g. "
+                        "with h5py");
+  if (!same_size)
+    throw IntegrityError("truncated or extended: " + std::to_string(f.size()) + " bytes, " +
+                         std::to_string(userblock + image_bytes) + " written" +
+                         (bad.empty() ? "" : "; the data of dataset " + bad + " changed"));
   damaged(bad.empty() ? "the HDF5 metadata or attributes, outside every dataset's data"
                       : "the data of dataset " + bad);
+}
+
+std::string not_a_regular_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return errno == ENOENT ? "does not exist" : "cannot be read: " + std::string(std::strerror(errno));
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISDIR(st.st_mode)) return "is a folder, not a file";
+  if (S_ISCHR(st.st_mode)) return "is a character device, not a regular file";
+  if (S_ISBLK(st.st_mode)) return "is a block device, not a regular file";
+  if (S_ISFIFO(st.st_mode)) return "is a FIFO, not a regular file";
+  return "is not a regular file";
 }
 
 void reseal_file(const std::string& path) {

@@ -66,11 +66,13 @@ void write_text_packing(const Packing& p, const std::string& path, const std::st
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
-Packing read_packing(const std::string& path, bool read_forces) {
+Packing read_packing(const std::string& path, bool read_forces, bool accept_modified) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0)
     throw InputError(path + ": no such file");
   if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a packing file");
+  // A device or FIFO would be read without end (/dev/zero) or block (a FIFO without writer).
+  if (!S_ISREG(st.st_mode)) throw InputError(path + ": is not a regular file (a device, FIFO or socket), not a packing file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open (permission?)");
   char sig[8] = {0};
@@ -81,7 +83,7 @@ Packing read_packing(const std::string& path, bool read_forces) {
                                                    std::equal(sig, sig + 8, "finepack"));
   const auto dot = path.rfind('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-  if (hdf5_signature || ext == ".h5" || ext == ".hdf5") return read_hdf5_packing(path, read_forces);
+  if (hdf5_signature || ext == ".h5" || ext == ".hdf5") return read_hdf5_packing(path, read_forces, accept_modified);
   return read_text_packing(path);
 }
 
