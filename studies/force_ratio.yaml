@@ -72,7 +72,7 @@ analysis:
   critical_separations: [1.005]
 
 figures:
-  wanted: []
+  wanted: [fig_force_ratio]   # and the report's force-ratio section (results/force_ratio/collapse.md)
   force_ratio_statistic: mean
 
 reference:

@@ -78,3 +78,27 @@ rule fit_eq13:
         "../envs/python.yaml"
     script:
         "../scripts/fit_eq13.py"
+
+
+# The force-ratio study (figures.wanted has fig_force_ratio): do the routes at a fixed size
+# fall on the size route's curve of porosity and N̄ against the force ratio?
+localrules:
+    force_ratio_collapse,
+
+
+rule force_ratio_collapse:
+    input:
+        by_size=f"{RESULTS}/aggregate/summary_by_size.csv",
+        paper="paper/reference/eq13.csv",
+    output:
+        csv=f"{RESULTS}/force_ratio/collapse.csv",
+        md=f"{RESULTS}/force_ratio/collapse.md",
+    params:
+        scene_values=sweep_scene_values(),
+        statistic=STUDY["figures"]["force_ratio_statistic"],
+    log:
+        f"{LOGS}/force_ratio/collapse.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/force_ratio_collapse.py"

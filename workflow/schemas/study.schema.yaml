@@ -245,6 +245,12 @@ properties:
     default: {}
     properties:
       wanted:
+        description: >
+          the figures to draw (figures.smk's FIGURES). fig_force_ratio (a study sweeping
+          material.hamaker_j and material.density_kg_m3 beside the sizes) and
+          fig_size_distribution (one sweeping particles.lognormal.geometric_std) each bring
+          their study's report section: the routes against the size route at the same force
+          ratio; ε and N̄ per width and size class against the monosized packing
         type: array
         uniqueItems: true
         items:
@@ -252,7 +258,7 @@ properties:
           enum: [fig02_snapshots, fig03_contact_network, fig04_porosity_vs_size, fig05_rdf,
                  fig06_angles, fig07_n_within, fig08_coordination,
                  fig09_coordination_vs_porosity, fig10_vdw_ratio_pdf, fig11_contact_ratio_pdf,
-                 fig12_porosity_vs_force_ratio]
+                 fig12_porosity_vs_force_ratio, fig_force_ratio, fig_size_distribution]
         default: [fig02_snapshots, fig03_contact_network, fig04_porosity_vs_size, fig05_rdf,
                   fig06_angles, fig07_n_within, fig08_coordination,
                   fig09_coordination_vs_porosity, fig10_vdw_ratio_pdf, fig11_contact_ratio_pdf,

@@ -47,14 +47,21 @@ def figures_part(inp, out):
     Path(out.figures).mkdir(parents=True, exist_ok=True)
     here = Path(out.report).parent
     captions = {Path(c).stem: caption_text(c) for c in inp.captions}
+    in_sections = {str(getattr(inp, name, None)) for name, _, _ in STUDY_SECTIONS}
     parts = []
     for png in inp.figures:
+        if str(png) in in_sections:  # shown with its section
+            continue
         name = Path(png).stem
         caption = captions.get(name, name)
         shutil.copy2(png, Path(out.figures) / Path(png).name)
         rel = os.path.relpath(Path(out.figures) / Path(png).name, here)
         parts.append(f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
-    return "\n".join(parts) if parts else "No figures were requested by this study.\n"
+    if parts:
+        return "\n".join(parts)
+    if inp.figures:
+        return "Every figure of this study is shown with its section above.\n"
+    return "No figures were requested by this study.\n"
 
 
 def section_with_figure(out, title, md, png, caption):
@@ -65,6 +72,31 @@ def section_with_figure(out, title, md, png, caption):
     rel = os.path.relpath(Path(out.figures) / Path(png).name, Path(out.report).parent)
     return (f"## {title}\n\n" + open(md).read() + "\n"
             f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
+
+
+# The studies of swept keys' sections (report.smk's STUDY_SECTIONS): input names of the
+# Markdown part and of the figure, and the heading; the caption is the figure's own.
+STUDY_SECTIONS = (
+    ("force_ratio_png", "force_ratio_md",
+     "Force ratio: do the routes of size, Hamaker constant and density collapse?"),
+    ("size_distribution_png", "size_distribution_md",
+     "Size distribution: what polydispersity does to a cohesive and a coarse packing"),
+)
+
+
+def optional_part(inp, out):
+    """The optional sections in the template's {{tradeoff}} slot: speed against accuracy and
+    sensitivity for a study with variants, the sections of the studies of swept keys for one
+    whose figures.wanted names their figures; nothing otherwise (report.smk's report_inputs)."""
+    text = tradeoff_part(inp, out)
+    captions = {Path(c).stem: caption_text(c) for c in inp.captions}
+    for png, md, title in STUDY_SECTIONS:
+        if getattr(inp, md, None) is None:
+            continue
+        png = getattr(inp, png)
+        text += ("\n" if text else "") + section_with_figure(
+            out, title, getattr(inp, md), png, captions.get(Path(png).stem, Path(png).stem))
+    return text
 
 
 def tradeoff_part(inp, out):
@@ -135,9 +167,10 @@ def settings_part(inp):
     text += table(["version", "git revision", "compiler", "integrator", "runs"],
                   [[*k, n] for k, n in runs.groupby(cols, dropna=False).size().items()])
     text += "\nRuns:\n\n"
-    text += table(["d (µm)", "seed", "stop reason", "simulated time (s)", "time step (s)", "steps",
-                   "threads", "wall time (s)", "state hash"],
-                  [[fmt(r["d_um"]), r["seed"], r["prov_stop_reason"], fmt(r["prov_simulated_time_s"]),
+    sweep = list(runs.columns[:list(runs.columns).index("d_um")])  # aggregatelib.run_table's swept keys
+    text += table([*[f"`{k}`" for k in sweep], "d (µm)", "seed", "stop reason", "simulated time (s)",
+                   "time step (s)", "steps", "threads", "wall time (s)", "state hash"],
+                  [[*[fmt(r[k], 4) for k in sweep], fmt(r["d_um"]), r["seed"], r["prov_stop_reason"], fmt(r["prov_simulated_time_s"]),
                     fmt(r["prov_time_step_s"]), fmt(r["prov_steps"], 6), fmt(r["prov_threads"]),
                     fmt(r["prov_wall_time_s"]), f"`{r['prov_state_hash']}`"] for _, r in runs.iterrows()])
     scenes = {run: flatten(yaml.safe_load(p.get("scene_resolved") or "{}") or {})
@@ -162,11 +195,11 @@ def render(inp, out, params):
         "table2": open(inp.table2).read(),
         "fits": fits_part(inp),
         "figures": figures_part(inp, out),
-        "tradeoff": tradeoff_part(inp, out),
+        "tradeoff": optional_part(inp, out),
         "settings": settings_part(inp),
     }
     text = open(inp.template).read()
-    if not parts["tradeoff"]:  # a study without variants: no trade-off section at all
+    if not parts["tradeoff"]:  # a study without optional sections: not even an empty line
         text = text.replace("{{tradeoff}}\n\n", "")
     for key, value in parts.items():
         text = text.replace("{{" + key + "}}", value.strip() if "\n" not in value else value.rstrip())
