@@ -94,7 +94,10 @@ def test_every_figure_has_a_caption_and_the_report_uses_it(tmp_path):
     for name in names:
         caption = ROOT / "workflow/report" / f"{name}.rst"
         assert caption.is_file(), name
-        assert rr.caption_text(caption).startswith(f"Fig. {int(name[3:5])}. "), name
+        if name[3:5].isdigit():  # the paper's figures by its numbers; the studies' own by name
+            assert rr.caption_text(caption).startswith(f"Fig. {int(name[3:5])}. "), name
+        else:
+            assert len(rr.caption_text(caption)) > 40, name
     png = tmp_path / "fig04_porosity_vs_size.png"
     png.write_bytes(b"png")
     out = SimpleNamespace(figures=str(tmp_path / "report/figures"), report=str(tmp_path / "report/report.md"))
