@@ -49,6 +49,19 @@ def _get(tree, dotted, default=None):
     return tree
 
 
+def sizes(scene, n, seed):
+    """Diameters over the scene's d: ones (monosized), or a lognormal of median 1 truncated at
+    truncation_std, from their own stream (a monosized packing draws nothing)."""
+    if _get(scene, "particles.size_distribution", "monosized") != "lognormal":
+        return np.ones(n)
+    s = math.log(float(_get(scene, "particles.lognormal.geometric_std", 1.0)))
+    cut = float(_get(scene, "particles.lognormal.truncation_std", 2.0))
+    if s == 0:
+        return np.ones(n)
+    z = np.random.default_rng(seed + 104729).standard_normal(4 * n)
+    return np.exp(s * z[np.abs(z) <= cut][:n])
+
+
 def write_packing(out, scene, threads=1, command_line="fake"):
     """A packing HDF5 file per docs/interfaces.md §2 (synthetic contents)."""
     d = float(_get(scene, "particles.diameter_m", 1e-3))
@@ -63,7 +76,7 @@ def write_packing(out, scene, threads=1, command_line="fake"):
     height = n * (math.pi / 6) * d ** 3 / ((1 - eps) * L * L)
     pos = np.column_stack([rng.uniform(0, L, n), rng.uniform(0, L, n),
                            rng.uniform(d / 2, height, n)])
-    radius = np.full(n, d / 2)
+    radius = np.full(n, d / 2) * sizes(scene, n, seed)
     weight = (4 / 3) * math.pi * (d / 2) ** 3 * rho * 9.81 * np.ones(n)
     # van der Waals over weight at contact ~ 2e5 (d / 1 µm)^-2 (SPEC §5), lognormal spread.
     scale = 2.1e5 * d_um ** -2
@@ -200,6 +213,7 @@ def write_analysis(outdir, packing, seps, contact_sep, margins=(2.0, 2.0)):
                   "chi_c": f["particles/contact_force_net"][...] / w,
                   "chi_c_prime": f["particles/contact_force_sum"][...] / w}
         seed = int(f["provenance"].attrs["state_hash"], 16)
+        scene_distribution = yaml.safe_load(f["scene"].attrs["resolved"]).get("particles", {})
         width_d = float(f["box"].attrs["length_x"]) / (2 * float(r.mean()))
     d = 2 * float(r.mean())
     surface = float(pos[:, 2].max() / d)
@@ -251,6 +265,7 @@ def write_analysis(outdir, packing, seps, contact_sep, margins=(2.0, 2.0)):
             for cnum in range(0, 13):
                 cnt = int((k == cnum).sum())
                 fh.write(f"{c:g},{cnum},{cnt},{cnt / len(k):.6g}\n")
+    write_size_tables(tmp, r, int(0.7 * n), cn, scene_distribution)
     with open(tmp / "force_ratios.csv", "w") as fh:
         fh.write("id,chi_v,chi_v_prime,chi_c,chi_c_prime\n")
         for i in range(n):
@@ -279,6 +294,43 @@ def write_analysis(outdir, packing, seps, contact_sep, margins=(2.0, 2.0)):
     if out.exists():
         shutil.rmtree(out)
     os.replace(tmp, out)
+
+
+def write_size_tables(out, r, n_sample, cn, particles):
+    """size_classes.csv and size_distribution.csv as packstat writes them (analysis/README.md):
+    one class per diameter up to 8, else quintiles by number; N̄ of a class made up to grow
+    with its diameter; lengths in the packing's mean diameter."""
+    D = 2 * r / (2 * r.mean())
+    distinct = np.unique(D)
+    order = np.argsort(D, kind="stable")
+    cls = np.empty(len(D), int)
+    if len(distinct) <= 8:
+        cls = np.searchsorted(distinct, D)
+    else:
+        cls[order] = np.arange(len(D)) * 5 // len(D)
+    sample = np.zeros(len(D), bool)
+    sample[:n_sample] = True
+    with open(out / "size_classes.csv", "w") as fh:
+        fh.write("class,diameter_lo_d,diameter_hi_d,diameter_mean_d,n_packing,n_sample,coordination_mean\n")
+        for k in range(cls.max() + 1):
+            m = cls == k
+            fh.write(f"{k},{D[m].min():.10g},{D[m].max():.10g},{D[m].mean():.10g},{m.sum()},"
+                     f"{(m & sample).sum()},{cn * D[m].mean():.10g}\n")
+
+    def stats(name, x):
+        x = np.sort(x)
+        q = [x[max(0, math.ceil(f * len(x)) - 1)] for f in (0.1, 0.5, 0.9)]
+        return (f"{name},{len(x)},{x[0]:.10g},{q[0]:.10g},{q[1]:.10g},{q[2]:.10g},{x[-1]:.10g},"
+                f"{x.mean():.10g},{(x ** 3).mean() / (x ** 2).mean():.10g},"
+                f"{math.exp(np.log(x).std()):.10g}\n")
+    with open(out / "size_distribution.csv", "w") as fh:
+        fh.write("population,n,d_min_d,d10_d,d50_d,d90_d,d_max_d,number_mean_d,sauter_mean_d,geometric_std\n")
+        if particles.get("size_distribution") == "lognormal":
+            sg = float(particles.get("lognormal", {}).get("geometric_std", 1.0))
+            t = float(particles.get("lognormal", {}).get("truncation_std", 2.0))
+            median = float(particles["diameter_m"]) / (2 * r.mean())
+            fh.write(f"scene,,{median * sg ** -t:.10g},,{median:.10g},,{median * sg ** t:.10g},,,{sg:.10g}\n")
+        fh.write(stats("packing", D) + stats("sample", D[sample]))
 
 
 def packstat(argv):

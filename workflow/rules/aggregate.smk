@@ -20,6 +20,8 @@ rule aggregate_study:
         coordination=f"{RESULTS}/aggregate/coordination_by_size.csv",
         force_ratio_pdf=f"{RESULTS}/aggregate/force_ratio_pdf_by_size.csv",
         profile=f"{RESULTS}/aggregate/porosity_profile_by_size.csv",
+        size_classes=f"{RESULTS}/aggregate/size_classes_by_size.csv",
+        size_distribution=f"{RESULTS}/aggregate/size_distribution_by_size.csv",
         provenance=f"{RESULTS}/aggregate/provenance.yaml",
     log:
         f"{LOGS}/aggregate/aggregate_study.log",

@@ -8,12 +8,18 @@ import yaml
 
 import aggregatelib as agg
 
+SIZE_CLASS_VALUES = ["diameter_lo_d", "diameter_hi_d", "diameter_mean_d", "n_packing", "n_sample",
+                     "coordination_mean"]
+SIZE_DISTRIBUTION_VALUES = ["n", "d_min_d", "d10_d", "d50_d", "d90_d", "d_max_d", "number_mean_d",
+                            "sauter_mean_d", "geometric_std"]
+
 sys.stderr = open(snakemake.log[0], "w")
 analyses = list(snakemake.input.analyses)
 packings = list(snakemake.input.packings)
 
 runs = agg.run_table(analyses, packings)
 sweep = agg.sweep_columns(analyses)  # the swept scene keys (grid.sweep), none otherwise
+runs = agg.with_size_classes(runs, analyses)  # per-class N̄ of polydisperse packings
 
 
 def key(path):
@@ -46,6 +52,12 @@ agg.curves_by_size(analyses, "force_ratio_pdf.csv", ["quantity", "log10_chi"], [
                    fill_value=0.0).to_csv(snakemake.output.force_ratio_pdf, index=False)
 agg.curves_by_size(analyses, "porosity_profile.csv", ["z_d"], ["solid_fraction"]).to_csv(
     snakemake.output.profile, index=False)
+# The size classes (their N̄ and diameter ranges) and the particle-size distributions of the
+# scene, the packing and the sample, in the packing's mean diameter (packstat).
+agg.curves_by_size(analyses, "size_classes.csv", ["class"], SIZE_CLASS_VALUES).to_csv(
+    snakemake.output.size_classes, index=False)
+agg.curves_by_size(analyses, "size_distribution.csv", ["population"], SIZE_DISTRIBUTION_VALUES).to_csv(
+    snakemake.output.size_distribution, index=False)
 
 # Settings and code version of every run, as the packing files record them.
 provenance = {}

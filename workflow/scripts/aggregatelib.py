@@ -139,3 +139,39 @@ def at_scene_values(table, scene_values):
     return pd.Series([all(same_value(r[k], v) for k, v in scene_values.get(format_size(r["d_um"]), {}).items())
                       and format_size(r["d_um"]) in scene_values for _, r in table.iterrows()],
                      index=table.index, dtype=bool)
+
+
+# packstat's size_classes.csv: the measures of a class that become per-run columns
+# <measure>_class_<k> (k = 0 for the smallest diameters), and so per-point seed means.
+CLASS_MEASURES = ("coordination_mean", "diameter_mean_d", "n_sample")
+
+
+def with_size_classes(runs, analysis_dirs):
+    """The per-run table with each size class's N̄, mean diameter (in the packing's mean
+    diameter) and sample count as columns <measure>_class_<k>, where some run of the study has
+    more than one class (a polydisperse packing); a run with one class (monosized) gets none
+    (empty). A study whose runs all have one class, or no size_classes.csv, gets `runs` as it
+    was: its tables stay byte for byte what they were."""
+    classes = {}
+    for adir in analysis_dirs:
+        path = Path(adir) / "size_classes.csv"
+        if path.is_file():
+            table = pd.read_csv(path)
+            if len(table) > 1:
+                classes[run_subdir(*run_of(adir), None, list(parse_sweep(adir).items()))] = table
+    if not classes:
+        return runs
+    sweep = list(runs.attrs.get("sweep", []))
+    ids = [run_subdir(r["d_um"], r["seed"], None, [(k, r[k]) for k in sweep]) for _, r in runs.iterrows()]
+    n = max(int(t["class"].max()) + 1 for t in classes.values())
+    out = runs.copy()
+    for k in range(n):
+        for m in CLASS_MEASURES:
+            values = []
+            for i in ids:
+                t = classes.get(i)
+                row = t[t["class"] == k] if t is not None else t
+                values.append(float(row[m].iloc[0]) if row is not None and len(row) else np.nan)
+            out[f"{m}_class_{k}"] = values
+    out.attrs = dict(runs.attrs)
+    return out
