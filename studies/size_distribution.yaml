@@ -57,7 +57,7 @@ analysis:
   critical_separations: [1.001, 1.002, 1.005, 1.01, 1.02, 1.05]   # packstat's default sweep
 
 figures:
-  wanted: []
+  wanted: [fig_size_distribution]   # and the report's size-distribution section
 
 reference:
   checks: []

@@ -104,3 +104,24 @@ rule force_ratio_collapse:
         "../envs/python.yaml"
     script:
         "../scripts/force_ratio_collapse.py"
+
+
+# The size-distribution study (figures.wanted has fig_size_distribution): each width against
+# the monosized packing, overall and per size class, and the sizes packed beside those asked.
+localrules:
+    size_distribution_report,
+
+
+rule size_distribution_report:
+    input:
+        by_size=f"{RESULTS}/aggregate/summary_by_size.csv",
+        size_classes=f"{RESULTS}/aggregate/size_classes_by_size.csv",
+        size_distribution=f"{RESULTS}/aggregate/size_distribution_by_size.csv",
+    output:
+        md=f"{RESULTS}/size_distribution/size_distribution.md",
+    log:
+        f"{LOGS}/size_distribution/report.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/size_distribution_report.py"
