@@ -276,10 +276,24 @@ def figure_settings(wildcards):
     return FIGURES[wildcards.figure].get("settings", {})
 
 
+# The sections of the studies of swept keys, each with its figure (shown there, not again under
+# Figures): the force-ratio finding where figures.wanted has fig_force_ratio, the size
+# distribution's where it has fig_size_distribution (rules in aggregate.smk).
+STUDY_SECTIONS = {
+    "fig_force_ratio": {"force_ratio_md": f"{RESULTS}/force_ratio/collapse.md",
+                        "force_ratio_png": f"{RESULTS}/figures/fig_force_ratio.png"},
+    "fig_size_distribution": {"size_distribution_md": f"{RESULTS}/size_distribution/size_distribution.md",
+                              "size_distribution_png": f"{RESULTS}/figures/fig_size_distribution.png"},
+}
+
+
 def report_sections(wildcards):
     """The report's optional sections' inputs by name: the trade-off's Markdown and figure for
-    a study with variants, the sensitivity's too for a study with `sensitivity`; none otherwise."""
+    a study with variants, the sensitivity's too for a study with `sensitivity`; a study of
+    swept keys' own (STUDY_SECTIONS) where its figures.wanted names their figure; none otherwise."""
     parts = {}
+    for figure in wanted_figures():
+        parts.update(STUDY_SECTIONS.get(figure, {}))
     if HAS_VARIANTS:
         parts.update(tradeoff_md=f"{RESULTS}/tradeoff/tradeoff.md",
                      tradeoff_png=f"{RESULTS}/figures/fig_tradeoff.png")

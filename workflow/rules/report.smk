@@ -5,25 +5,6 @@
 report: "../report/workflow.rst"
 
 
-# The sections of the studies of swept keys, each with its figure (shown there, not again under
-# Figures): the force-ratio finding where figures.wanted has fig_force_ratio; the size
-# distribution's where it has fig_size_distribution.
-STUDY_SECTIONS = {
-    "fig_force_ratio": {"force_ratio_md": f"{RESULTS}/force_ratio/collapse.md",
-                        "force_ratio_png": f"{RESULTS}/figures/fig_force_ratio.png"},
-    "fig_size_distribution": {"size_distribution_md": f"{RESULTS}/size_distribution/size_distribution.md",
-                              "size_distribution_png": f"{RESULTS}/figures/fig_size_distribution.png"},
-}
-
-
-def report_inputs(wildcards):
-    """The optional sections' inputs by name (report_sections' and STUDY_SECTIONS')."""
-    parts = report_sections(wildcards)
-    for figure in wanted_figures():
-        parts.update(STUDY_SECTIONS.get(figure, {}))
-    return parts
-
-
 # Light rules: on a cluster they run on the submitting host.
 localrules:
     render_report,
@@ -31,7 +12,7 @@ localrules:
 
 rule render_report:
     input:
-        unpack(report_inputs),
+        unpack(report_sections),
         template="paper/report.md.in",
         study=config["study"],
         table2=f"{RESULTS}/tables/table2.md",
