@@ -74,7 +74,7 @@ def section_with_figure(out, title, md, png, caption):
             f"![{caption}]({rel})\n\n*{caption}* (PDF: `{Path(png).with_suffix('.pdf')}`)\n")
 
 
-# The studies of swept keys' sections (report.smk's STUDY_SECTIONS): input names of the
+# The studies of swept keys' sections (common.smk's STUDY_SECTIONS): input names of the
 # Markdown part and of the figure, and the heading; the caption is the figure's own.
 STUDY_SECTIONS = (
     ("force_ratio_png", "force_ratio_md",
@@ -87,7 +87,7 @@ STUDY_SECTIONS = (
 def optional_part(inp, out):
     """The optional sections in the template's {{tradeoff}} slot: speed against accuracy and
     sensitivity for a study with variants, the sections of the studies of swept keys for one
-    whose figures.wanted names their figures; nothing otherwise (report.smk's report_inputs)."""
+    whose figures.wanted names their figures; nothing otherwise (common.smk's report_sections)."""
     text = tradeoff_part(inp, out)
     captions = {Path(c).stem: caption_text(c) for c in inp.captions}
     for png, md, title in STUDY_SECTIONS:
@@ -101,7 +101,7 @@ def optional_part(inp, out):
 
 def tradeoff_part(inp, out):
     """The speed/accuracy section, then the sensitivity section where the study has one;
-    nothing for a study without variants (report.smk's report_sections)."""
+    nothing for a study without variants (common.smk's report_sections)."""
     if getattr(inp, "tradeoff_md", None) is None:
         return ""
     text = section_with_figure(
@@ -170,8 +170,8 @@ def settings_part(inp):
     sweep = list(runs.columns[:list(runs.columns).index("d_um")])  # aggregatelib.run_table's swept keys
     text += table([*[f"`{k}`" for k in sweep], "d (µm)", "seed", "stop reason", "simulated time (s)",
                    "time step (s)", "steps", "threads", "wall time (s)", "state hash"],
-                  [[*[fmt(r[k], 4) for k in sweep], fmt(r["d_um"]), r["seed"], r["prov_stop_reason"], fmt(r["prov_simulated_time_s"]),
-                    fmt(r["prov_time_step_s"]), fmt(r["prov_steps"], 6), fmt(r["prov_threads"]),
+                  [[*[fmt(r[k], 6) for k in sweep], fmt(r["d_um"]), r["seed"], r["prov_stop_reason"],
+                    fmt(r["prov_simulated_time_s"]), fmt(r["prov_time_step_s"]), fmt(r["prov_steps"], 6), fmt(r["prov_threads"]),
                     fmt(r["prov_wall_time_s"]), f"`{r['prov_state_hash']}`"] for _, r in runs.iterrows()])
     scenes = {run: flatten(yaml.safe_load(p.get("scene_resolved") or "{}") or {})
               for run, p in prov.items()}
