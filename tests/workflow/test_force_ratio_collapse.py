@@ -74,6 +74,7 @@ def test_routes_that_collapse_give_collapse():
     text = frl.report(result, SCENE, "mean", agg["n_seeds"])
     assert "Verdict (χ_v (Eq. 11)): ε: collapse" in text
     assert "| Hamaker constant | 100 | Hamaker constant 6.5e-21 J (× 0.1) |" in text
+    assert "With two seeds at some points a seed std rests on one degree of freedom" in text
 
 
 def test_routes_that_leave_the_size_route_are_flagged_where_they_do():

@@ -80,6 +80,7 @@ def test_the_section_states_the_numbers_and_shows_the_size_distributions():
     assert ("- At σ_g = 2, the change from the monosized packing at a fine size minus that at "
             "1000 µm: ε at 5 µm 0 ± 0.004 (0 σ); N̄ at 5 µm 0 ± 0.04 (0 σ).") in text
     assert "| 5 | 2 | 0 | 0.3–0.6 | 0.45 | 140 | 2 ± 0.04 | -1 ± 0.04 (-22 σ) |" in text
+    assert "degree of freedom" not in text  # four seeds
     psd = text.split("Particle-size distribution")[1]
     rows = [line for line in psd.split("\n") if line.startswith("| 5 | 2 |")]
     assert [r.split(" | ")[2] for r in rows] == ["scene", "packing", "sample"]

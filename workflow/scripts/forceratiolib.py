@@ -14,7 +14,7 @@ import pandas as pd
 from scipy.interpolate import CubicSpline, PchipInterpolator
 
 import fitlib
-from mdlib import fmt, table
+from mdlib import few_seeds_note, fmt, table
 
 SIZE = "d_um"
 SEEDS = "n_seeds"
@@ -219,7 +219,8 @@ def report(result, scene_values, statistic, n_seeds):
             f"spline| at that ratio) in quadrature, z = difference / error. Verdict per point: on "
             f"the curve |z| ≤ {ON:g}, marginal ≤ {MARGINAL:g}, off beyond; points outside the size "
             f"route's range of ratios get none. The ratio's own seed spread is not in the error. "
-            f"The paper's Eq. 13 (β < 0) at each point's ratio is listed beside it.\n")
+            f"The paper's Eq. 13 (β < 0) at each point's ratio is listed beside it.")
+    text += few_seeds_note(seeds) + "\n"
     for quantity, label in RATIOS:
         text += f"\n### Against {label}\n\n" + statement(result, quantity, label) + "\n"
         if (result.get("ratio", pd.Series(dtype=str)) == quantity).any():

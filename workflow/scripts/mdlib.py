@@ -21,6 +21,16 @@ def fmt(value, digits=3, std=None):
     return text
 
 
+def few_seeds_note(seeds):
+    """A caution for standard errors from two seeds (seeds: the seed counts of a table's
+    points); '' where every point has three or more (or one: no std, no z at all)."""
+    if 2 not in set(seeds):
+        return ""
+    return (" With two seeds at some points a seed std rests on one degree of freedom: it can "
+            "come out far too small or too large, so one z of a few is weak evidence either way; "
+            "a pattern over many points is not.")
+
+
 def table(header, rows):
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]

@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from mdlib import fmt, table
+from mdlib import few_seeds_note, fmt, table
 
 SIZE = "d_um"                                      # the lognormal's median diameter
 SEEDS = "n_seeds"
@@ -199,7 +199,8 @@ def report(agg, classes, dist):
             "median size. Errors are standard errors of seed means (std/√n, n = "
             f"{', '.join(map(str, seeds))} seeds); a difference's error is both in quadrature, "
             "z = difference / error. Diameters of the size tables are in the packing's own mean "
-            "diameter 2⟨r⟩ (packstat), which exceeds the median at σ_g > 1.\n\n")
+            "diameter 2⟨r⟩ (packstat), which exceeds the median at σ_g > 1.")
+    text += few_seeds_note(seeds) + "\n\n"
     text += statement(result, per_class) + "\nPorosity and mean coordination number per width:\n\n"
     text += overall_table(result)
     if not per_class.empty:
