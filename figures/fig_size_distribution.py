@@ -1,7 +1,8 @@
 """The size-distribution study's figure: porosity (left) and mean coordination number N̄ (right)
 against the lognormal's geometric standard deviation σ_g (1: monosized), one series a median
-size, seed means ± 1 seed std. On the right, N̄ of each size class where the table has it
-(dashed, lighter), so that the small particles' fewer contacts show beside the overall mean.
+size, seed means ± 1 seed std. On the right, N̄ of the smallest and the largest size class
+where the table has them (dashed, lighter), so that the small particles' fewer contacts show
+beside the overall mean.
 
 Input: the study's aggregate table, one row a median size and point of the sweep
 (aggregatelib.by_size with grid.sweep: one column per swept scene key, named by its dotted key).
@@ -37,8 +38,12 @@ def widths(table):
 
 
 def classes(table):
-    """[(class label, mean column)] of the per-class N̄ the table holds, in column order."""
-    return [(m["label"], col) for col in table.columns if (m := CLASS_COORDINATION.match(col))]
+    """[(class label, mean column)] of the smallest and the largest size class whose N̄ the
+    table holds (the first and the last in column order, the aggregate's class 0 up): the
+    classes between would crowd the panel, and their N̄ lies between (the report's table
+    lists them all)."""
+    found = [(m["label"], col) for col in table.columns if (m := CLASS_COORDINATION.match(col))]
+    return found if len(found) <= 2 else [found[0], found[-1]]
 
 
 def figure(table):

@@ -60,3 +60,13 @@ def test_without_class_columns_only_the_overall_mean():
     _, nax = figtest.panels(fig)
     assert sorted(series(nax)) == ["1000 µm median", "20 µm median", "5 µm median"]
     assert "dashed" not in nax.get_legend().get_title().get_text()
+
+
+def test_of_five_classes_the_smallest_and_the_largest_are_drawn():
+    t = table(with_classes=False)
+    for k in range(5):
+        t[f"coordination_mean_class_{k}_mean"] = np.where(t["d_um"] > 0, 2.0 + k, np.nan)
+        t[f"coordination_mean_class_{k}_std"] = 0.1
+    fig = figtest.load("fig_size_distribution").figure(t)
+    _, nax = figtest.panels(fig)
+    assert {k for k in series(nax) if k.startswith("5 µm, class")} == {"5 µm, class 0", "5 µm, class 4"}
