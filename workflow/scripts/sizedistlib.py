@@ -207,7 +207,7 @@ def report(agg, classes, dist):
         text += ("\nN̄ per size class (packstat: quintiles by number over the packing, class 0 "
                  "the smallest; N̄ over each class's sample members, contacts with any class), "
                  "against the monosized packing's N̄:\n\n" + class_table(per_class))
-    text += ("\nParticle-size distribution: the scene's as requested (its truncation bounds, "
-             "median and σ_g), the packing's and the sample's (nearest-rank quantiles, seed "
-             "means):\n\n" + psd_table(dist))
+    text += ("\nParticle-size distribution: the scene's as requested (the truncated "
+             "distribution's bounds, median, Sauter mean and σ_g), the packing's and the "
+             "sample's (nearest-rank quantiles), seed means:\n\n" + psd_table(dist))
     return text
