@@ -20,6 +20,8 @@ rule aggregate_study:
         coordination=f"{RESULTS}/aggregate/coordination_by_size.csv",
         force_ratio_pdf=f"{RESULTS}/aggregate/force_ratio_pdf_by_size.csv",
         profile=f"{RESULTS}/aggregate/porosity_profile_by_size.csv",
+        size_classes=f"{RESULTS}/aggregate/size_classes_by_size.csv",
+        size_distribution=f"{RESULTS}/aggregate/size_distribution_by_size.csv",
         provenance=f"{RESULTS}/aggregate/provenance.yaml",
     log:
         f"{LOGS}/aggregate/aggregate_study.log",
@@ -78,3 +80,48 @@ rule fit_eq13:
         "../envs/python.yaml"
     script:
         "../scripts/fit_eq13.py"
+
+
+# The force-ratio study (figures.wanted has fig_force_ratio): do the routes at a fixed size
+# fall on the size route's curve of porosity and N̄ against the force ratio?
+localrules:
+    force_ratio_collapse,
+
+
+rule force_ratio_collapse:
+    input:
+        by_size=f"{RESULTS}/aggregate/summary_by_size.csv",
+        paper="paper/reference/eq13.csv",
+    output:
+        csv=f"{RESULTS}/force_ratio/collapse.csv",
+        md=f"{RESULTS}/force_ratio/collapse.md",
+    params:
+        scene_values=sweep_scene_values(),
+        statistic=STUDY["figures"]["force_ratio_statistic"],
+    log:
+        f"{LOGS}/force_ratio/collapse.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/force_ratio_collapse.py"
+
+
+# The size-distribution study (figures.wanted has fig_size_distribution): each width against
+# the monosized packing, overall and per size class, and the sizes packed beside those asked.
+localrules:
+    size_distribution_report,
+
+
+rule size_distribution_report:
+    input:
+        by_size=f"{RESULTS}/aggregate/summary_by_size.csv",
+        size_classes=f"{RESULTS}/aggregate/size_classes_by_size.csv",
+        size_distribution=f"{RESULTS}/aggregate/size_distribution_by_size.csv",
+    output:
+        md=f"{RESULTS}/size_distribution/size_distribution.md",
+    log:
+        f"{LOGS}/size_distribution/report.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/size_distribution_report.py"
