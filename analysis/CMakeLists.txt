@@ -1,4 +1,4 @@
-# packstat: the structural and force analysis of a packing (SPEC §3, docs/interfaces.md §4).
+# packstat: the structural and force analysis of a packing (docs/model.md, "Measures", docs/interfaces.md §4).
 # packstat_core holds every measure (one file each) and the CLI; `packstat` is a thin main.
 add_library(packstat_core
   src/packing.cpp

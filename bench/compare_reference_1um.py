@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue 5's 1 µm target, measured: the implicit dashpot against the explicit (paper-faithful)
+"""The stable scheme's error at 1 µm, measured: the implicit dashpot against the explicit (paper-faithful)
 reference on the scene of bench/reference_1um.sh, with the trade-off study's own definitions
 (workflow/scripts/tradeofflib.py: differences of seed means, within = |Δ| <= 0.01 in porosity
 and 0.1 in mean coordination and <= the reference's seed std; steps speed-up).

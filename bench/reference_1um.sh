@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper-faithful (explicit) 1 µm packing, the reference issue 5's 1 µm target is measured
+# The paper-faithful (explicit) 1 µm packing, the reference the stable scheme's 1 µm error is measured
 # against, and its implicit counterpart on the same scene: resumable, one run per call.
 #
 #   bench/reference_1um.sh MODE SEED [OUTDIR]
@@ -8,7 +8,7 @@
 #         reference, on a scene of COUNT spheres in a BOX_D d box (keep COUNT / BOX_D^2 at
 #         the paper's 1024 / 100, e.g. D_UM=2 COUNT=207 BOX_D=4.5)
 #
-# implicit: the 1 µm setting of issue 5 (below); options, each changing one key of it:
+# implicit: the recommended 1 µm setting (below); options, each changing one key of it:
 #   sfF   time-step safety factor F (e.g. implicit-sf0.05);
 #   farK  far pairs' van der Waals re-evaluated every K >= 2 steps
 #         (van_der_waals.far_update_interval_steps = K);
@@ -41,8 +41,8 @@
 # unit floor area, 1024 / (10 d)^2, hence its column height and bed depth; 6 d is the
 # narrowest box wider than twice the neighbour reach, 2.83 d at 1 µm). The explicit step is
 # 2.5e-11 s: the paper's 1e-10 s and 5e-11 s are unstable in our 1 µm beds (engine/README.md,
-# issue 5's notes), 2.5e-11 s ran a settled bed cleanly. The implicit counterpart is
-# issue 5's setting at 1 µm (implicit dashpot, conjugate gradients, factor 0.2);
+# docs/measurements.md §2.1), 2.5e-11 s ran a settled bed cleanly. The implicit counterpart is
+# the first recommended setting at 1 µm (implicit dashpot, conjugate gradients, factor 0.2);
 # table2_recommended's today is implicit-sf0.4-pwd-win1. At another size (D_UM) the same
 # scene is scaled: COUNT spheres in a BOX_D d box, and the scene's explicit step. Then packstat reads the packing with table2_recommended's analysis settings.
 # Compare the two modes: bench/compare_reference_1um.py [OUTDIR].

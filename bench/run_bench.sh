@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# packsim benchmark (issue 2): ns per particle-step for the 1000 µm scene without van der Waals
+# packsim benchmark (bench/README.md): ns per particle-step for the 1000 µm scene without van der Waals
 # and the 1 µm scene with it, N = 1024 and 8192, 1 and 2 threads, plus LIGGGHTS on the coarse
 # scene in the same run and the wall-time ratios. Definitions: bench/README.md.
 #

@@ -1,7 +1,7 @@
 // The starting state of `packsim bench --from PACKING.h5 [--tile K]` (bench/README.md).
 //
 // A benchmark needs a representative state of the scene being timed, which for the fine
-// scenes the paper's explicit scheme cannot produce by settling them (SPEC §5: 1e-10 s
+// scenes the paper's explicit scheme cannot produce by settling them (docs/model.md, "Scales": 1e-10 s
 // steps; the implicit dashpot can, bench/README.md). So the particles of a packing file
 // are adapted to the scene:
 // - scaled: if the packing's mean diameter differs from the scene's, positions are scaled

@@ -4,7 +4,7 @@
 // Why: with γ_n fixed in seconds the dashpot of a fine contact is stiff. For one contact,
 // m* du/dt = −c u + f (u = relative normal velocity, f the other forces), λ = c dt/m*; an
 // explicit step is stable only for λ < 1 (λ < 1/n_c with n_c contacts), which forced the
-// paper's 1e-10 s at 1 µm (SPEC §5). Backward Euler on the damping term alone, with f frozen
+// paper's 1e-10 s at 1 µm (docs/model.md, "Scales"). Backward Euler on the damping term alone, with f frozen
 // over the step, is unconditionally stable:
 //
 //     m* (u⁺ − u)/dt = f − c u⁺   ⇒   u⁺ = (u + dt f/m*)/(1 + λ) = û/(1 + λ),

@@ -11,7 +11,7 @@
 //        v(t+dt) = v(t+dt/2) + dt/2 F(t+dt)/m        ω(t+dt) = B(ω(t+dt/2) + dt/2 T(t+dt)/I, dt/2 M_r(t+dt)/I)
 //
 // Why v*: the dashpot and the tangential increment need the velocity at t+dt, where the
-// positions are. v(t+dt/2) lags half a step (SPEC §7: spurious sticking); v* = v(t) + dt a(t)
+// positions are. v(t+dt/2) lags half a step (docs/model.md, "Lessons from other DEM codes": spurious sticking); v* = v(t) + dt a(t)
 // is its first-order prediction (c = 1, integrator.contact_velocity: predicted). With c = 0
 // (half_step) the contact sees v(t+dt/2), as LAMMPS does. With the implicit dashpot, a(t)
 // lacks the dashpot (it acts as impulses between the half kick and the drift), so

@@ -1,4 +1,4 @@
-// Time-step limits of the explicit scheme for a scene (SPEC §5) and the automatic step.
+// Time-step limits of the explicit scheme for a scene (docs/model.md, "Scales" and "Time integration") and the automatic step.
 #pragma once
 #include <string>
 

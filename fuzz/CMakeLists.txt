@@ -1,4 +1,4 @@
-# Fuzz targets (libFuzzer) for the hostile-input guarantees of issue 6: packstat's packing
+# Fuzz targets (libFuzzer) for the hostile-input guarantees (bad input is refused, named, exit 2: docs/interfaces.md): packstat's packing
 # readers and packsim's scene parser. A separate project, so the main build is unaffected:
 #   cmake -S fuzz -B build-fuzz -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 #   ninja -C build-fuzz

@@ -6,7 +6,7 @@ Prints key=value lines: the initial minimum gap (minimum image in x and y), the 
 column porosity, and for the final state the maximum speed, kinetic energy per particle in
 units of m g d, the bed top, and the porosity of the central slab.
 
-Central slab (the project's default sample, SPEC §3): from 2 d above the floor to 2 d below
+Central slab (the project's default sample, docs/model.md "Central sample"): from 2 d above the floor to 2 d below
 the bed top, the bed top being the highest sphere's top (z + R); solid volume by exact
 sphere-slab intersection (spherical caps), so spheres cut by the slab faces count in part.
 """

@@ -6,7 +6,7 @@
 #
 # OUTDIR (default results/bench/liggghts under the repository root) receives log.liggghts,
 # initial.dump, final.dump and summary.txt. STEPS (default 400000 = 0.28 s simulated, the
-# rest time of this scene in LIGGGHTS, SPEC §8) are run in chunks of CHUNK (default 50000)
+# rest time of this scene in LIGGGHTS, bench/liggghts/README.md) are run in chunks of CHUNK (default 50000)
 # so that the cost of the free fall and of the formed bed can be told apart.
 #
 # The last line of stdout is machine-readable, space-separated key=value pairs, first

@@ -2,7 +2,7 @@
 // Eq. 7 scale with. One function for the scalar path and the pair kernel's lanes.
 //
 // The paper writes |F_n| and defines F_n as Eq. 5 (Hertz + dashpot). With adhesion that reading
-// is not the only defensible one (SPEC §7): adhesive contact models load the contact with the
+// is not the only defensible one (docs/model.md, "Lessons from other DEM codes"): adhesive contact models load the contact with the
 // elastic force plus the pull (μ (F_n + 2 F_c) in JKR-type friction), others use the net normal
 // force including cohesion. The choice is the scene key forces.friction_load:
 //   eq5               |Eq. 5 total| (elastic + dashpot; the default, as printed)

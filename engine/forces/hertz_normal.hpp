@@ -2,7 +2,7 @@
 //
 // Validity: small overlaps (ξ_n ≪ R̄), quasi-static Hertz. The dashpot coefficient
 // c = γ_n E √R̄ √ξ_n is derived from the Hertz contact alone, never from a force that
-// includes cohesion (a known source of NaN in other codes, SPEC §7).
+// includes cohesion (a known source of NaN in other codes, docs/model.md, "Lessons from other DEM codes").
 // As printed, the dashpot may pull (F_n < 0) while the particles separate; that is the
 // default. `clip_tension` keeps F_n ≥ 0 instead (an option whose effect is measured).
 #pragma once

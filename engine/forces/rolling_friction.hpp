@@ -1,6 +1,6 @@
 // Rolling friction of Eq. 7: a torque −μ_r R_i |F_n| ω̂_i on particle i from each contact.
 //
-// Which radius and which angular velocity (SPEC §7): the torque arm is μ_r R_i, R_i the
+// Which radius and which angular velocity (docs/model.md, "Torques: friction and rolling, Eq. 7"): the torque arm is μ_r R_i, R_i the
 // particle's own radius (not R̄), and ω̂_i is the particle's own angular velocity, as
 // printed. |F_n| is the Eq. 5 normal force of the contact.
 // The torque is discontinuous at ω = 0. The integrator therefore applies the summed rolling

@@ -5,7 +5,7 @@
 //   F_s = −μ |F_n| [1 − (1 − min(|ξ_s|, ξ_s,max)/ξ_s,max)^{3/2}] ξ̂_s,
 //   ξ_s,max = μ (2 − σ)/(2(1 − σ)) ξ_n.
 //
-// Choices written down (SPEC §2, §7):
+// Choices written down (docs/model.md, "Tangential contact force, Eq. 6" and "Choices the paper leaves open"):
 // - |F_n| is the normal contact force of Eq. 5 (Hertz + dashpot), not including van der
 //   Waals cohesion, as the paper's Eq. 6 reads (other readings: forces.friction_load,
 //   friction_load.hpp). A tensile F_n (dashpot pulling) gives |F_n|.

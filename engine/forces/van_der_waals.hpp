@@ -6,7 +6,7 @@
 // paper's minimum separation). Small-h limit H_a R̄/(6h²). Floor (R_j → ∞):
 // |F_v| = (2H_a/3) R_i³ / (h² (h + 2R_i)²). The force acts along −n̂_ij on i.
 // Validity: non-retarded Hamaker theory; h ≪ R for the small-h limit only.
-// A cut-off gap drops the force beyond it (a named physical choice, SPEC §2); the default
+// A cut-off gap drops the force beyond it (a named physical choice, docs/model.md, "Choices the paper leaves open"); the default
 // is the gap where |F_v| falls to a tolerance times the particle weight.
 #pragma once
 #include <algorithm>

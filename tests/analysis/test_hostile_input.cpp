@@ -1,4 +1,4 @@
-// Hostile input to packstat's readers, beyond test_cli.cpp's bad-input cases (issue 6): files from
+// Hostile input to packstat's readers, beyond test_cli.cpp's bad-input cases: files from
 // another program, truncated files, bad values, shapes and lengths in every dataset it reads,
 // bad box attributes, and malformed text packings. Each case asserts what analysis/README.md
 // promises: a message naming the file and the culprit (dataset, attribute, file:line), exit
@@ -453,7 +453,7 @@ TEST(HostileInput, DirectoryAsPacking) {
   EXPECT_FALSE(fs::exists(d.parent_path() / "out"));
 }
 
-// ---- packings that read well but are not packings (issue 26) -------------------------------------
+// ---- packings that read well but are not packings -------------------------------------
 
 TEST(HostileInput, BoxOfAMillionMetres) {
   const fs::path f = write_spec("megabox", good_spec());

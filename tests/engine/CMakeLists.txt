@@ -17,11 +17,11 @@ packsim_test(test_rest_window)
 packsim_test(test_guards)
 packsim_test(test_determinism)
 packsim_test(test_bed)
-# Checkpoint/resume, hostile input, resource guard (issue 6).
+# Checkpoint/resume, hostile input, resource guard.
 packsim_test(test_checkpoint)
 packsim_test(test_checkpoint_kill)
 packsim_test(test_scene_hostile)
-packsim_test(test_reliability)  # damaged checkpoints, causes of a stop (issue 26)
+packsim_test(test_reliability)  # damaged checkpoints, causes of a stop
 packsim_test(test_implicit_dashpot)
 packsim_test(test_dashpot_network)
 packsim_test(test_dashpot_cg)

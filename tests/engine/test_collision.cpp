@@ -123,7 +123,7 @@ TEST(Collision, LinearNormalLawRefusesTheImplicitDashpot) {
   }
 }
 
-// SPEC §7: a sticky collision (van der Waals on, overdamped 10 µm contact) must stay finite:
+// docs/model.md, "Lessons from other DEM codes": a sticky collision (van der Waals on, overdamped 10 µm contact) must stay finite:
 // the pair either sticks or separates, without NaN, and the dashpot is derived from Hertz alone.
 TEST(Collision, StickyFineCollisionStaysFinite) {
   const double d = 1e-5;

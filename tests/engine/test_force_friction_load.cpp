@@ -17,7 +17,7 @@
 namespace packsim {
 namespace {
 
-// Eq. 8 between equal spheres of radius R at gap h, written out (SPEC §2).
+// Eq. 8 between equal spheres of radius R at gap h, written out (docs/model.md, "Van der Waals force, Eq. 8").
 double vdw_equal(double hamaker, double R, double h) {
   const double a = h * h + 4.0 * R * h;
   return hamaker / 6.0 * 64.0 * std::pow(R, 6) * (h + 2.0 * R) / (a * a * (a + 4.0 * R * R) * (a + 4.0 * R * R));

@@ -319,7 +319,7 @@ double check_restitution(double diameter, double v0, bool clip, double lo, doubl
 }
 
 TEST(ForceHertz, RestitutionMatchesDirectIntegration1000um) {
-  // SPEC §8: implied restitution at 1 mm 0.77 (0.001 m/s) … 0.35 (1 m/s); the bands are
+  // docs/model.md, "The same scene in LIGGGHTS and LAMMPS": implied restitution at 1 mm 0.77 (0.001 m/s) … 0.35 (1 m/s); the bands are
   // ±0.02 around those two, monotone between.
   check_restitution(1e-3, 1e-3, false, 0.75, 0.79);
   check_restitution(1e-3, 1e-2, false, 0.35, 0.79);
@@ -337,7 +337,7 @@ TEST(ForceHertz, RestitutionFallsWithImpactSpeed1000um) {
 }
 
 TEST(ForceHertz, OverdampedRestitution100um) {
-  // SPEC §8: at 100 µm the contact is overdamped, e ≈ 0.06 … 0.0001, and the dashpot pulls
+  // docs/model.md, "The same scene in LIGGGHTS and LAMMPS": at 100 µm the contact is overdamped, e ≈ 0.06 … 0.0001, and the dashpot pulls
   // at separation.
   check_restitution(1e-4, 1e-3, false, 1e-5, 0.1);
   check_restitution(1e-4, 1.0, false, 1e-5, 0.1);

@@ -1,5 +1,5 @@
 // Tests of the rolling-friction magnitude of Eq. 7 (engine/forces/rolling_friction.hpp):
-// |T_r| = μ_r R_i |F_n|, the arm μ_r R_i with R_i the particle's own radius (not R̄; SPEC §7
+// |T_r| = μ_r R_i |F_n|, the arm μ_r R_i with R_i the particle's own radius (not R̄; docs/model.md, "Lessons from other DEM codes"
 // names the factor-2 confusion this avoids). The direction (−ω̂_i) and the no-reversal brake
 // belong to the integrator and are tested with it (a sphere rolling on the floor).
 #include <gtest/gtest.h>

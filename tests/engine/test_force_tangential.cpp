@@ -177,7 +177,7 @@ TEST(ForceTangential, HistoryRotatedIntoTangentPlaneWithMagnitudeKept) {
 }
 
 TEST(ForceTangential, SlowlyRotatingContactKeepsSpringLength) {
-  // A rolling pair: the normal turns by 90° in 10⁴ steps (SPEC §6 trap). The spring's
+  // A rolling pair: the normal turns by 90° in 10⁴ steps (a trap of docs/model.md, "Numerical traps"). The spring's
   // length must not drift (each step rescales it exactly; drift is rounding, ~1 ulp/step:
   // 1e4 steps · 1.1e-16 ≈ 1e-12), and it must end in the final plane.
   const Material mat;
@@ -220,7 +220,7 @@ TEST(ForceTangential, NoSlipNoForce) {
 
 TEST(ForceTangential, SaturatedForceScalesWithNormalForce) {
   // Coulomb: in sliding the force is exactly μ|F_n| for any |F_n| (including a tensile F_n
-  // passed as its magnitude, SPEC §2 choice).
+  // passed as its magnitude, the choice of docs/model.md, "Tangential contact force, Eq. 6").
   const Material mat;
   const auto law = law_of(mat);
   for (double fn : {1e-12, 1e-6, 1.0, 1e3}) {

@@ -158,7 +158,7 @@ TEST(ForceVdW, SmallGapLimitIsHamakerRbarOverSixHSquared) {
 }
 
 TEST(ForceVdW, NoCancellationAtOneNanometreAgainstHalfMillimetre) {
-  // SPEC §6: h = 1e-9 m beside R = 5e-4 m. Every term of the header is a sum of positives,
+  // docs/model.md, "Numerical traps": h = 1e-9 m beside R = 5e-4 m. Every term of the header is a sum of positives,
   // so a one-ulp change of h moves F by ~2 ulps, not by 1e-6·(R/h).
   const Material mat;
   const auto law = law_of(mat);
@@ -230,7 +230,7 @@ TEST(ForceVdW, CutOff) {
 }
 
 TEST(ForceVdW, GapWherePairForceIsInvertsEq8) {
-  // The default cut-off comes from |F_v|(h_c) = tol · m g (SPEC §2): check the inverse at
+  // The default cut-off comes from |F_v|(h_c) = tol · m g (docs/model.md, "Van der Waals force, Eq. 8"): check the inverse at
   // several tolerances for both sizes. Bisection to 1e-15 relative in h; |d ln F/d ln h|
   // ≤ 7 (far field ∝ h⁻⁷), so F(h_c) is within ~1e-14 of the target: 1e-12.
   const Material mat;
@@ -255,7 +255,7 @@ TEST(ForceVdW, GapWherePairForceIsInvertsEq8) {
 }
 
 TEST(ForceVdW, MagnitudeAtContactMatchesSpecScaleTable) {
-  // SPEC §5: F_v(h_min)/m g ≈ 2.1e5 at 1 µm and 0.21 at 1000 µm (two digits).
+  // docs/model.md, "Scales": F_v(h_min)/m g ≈ 2.1e5 at 1 µm and 0.21 at 1000 µm (two digits).
   const Material mat;
   const auto law = law_of(mat);
   const struct { double d, ratio; } rows[] = {{1e-6, 2.1e5}, {1e-5, 2.1e3}, {1e-4, 21}, {1e-3, 0.21}};

@@ -234,7 +234,7 @@ TEST(ImplicitDashpot, AutomaticStepIsLimitedByElasticScalesOnly) {
     EXPECT_NE(im.binding, "dashpot");
     EXPECT_GE(im.chosen_s, ex.chosen_s);
     if (d == 1e-6) {
-      EXPECT_GT(im.chosen_s / ex.chosen_s, 20.0) << "the target of issue 5";
+      EXPECT_GT(im.chosen_s / ex.chosen_s, 20.0) << "the implicit step must be at least 20x the explicit one at 1 µm (docs/measurements.md §2)";
     }
   }
 }

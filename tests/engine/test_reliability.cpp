@@ -1,4 +1,4 @@
-// Damaged checkpoints and the causes named on a stop (issue 26): byte flips anywhere in a
+// Damaged checkpoints and the causes named on a stop: byte flips anywhere in a
 // checkpoint are refused (the fuzz target fuzz/fuzz_checkpoint_reader does the same without
 // end), flips in a dataset's data name it, and states that pass the checksum but no run could
 // reach (edited, then resealed) are refused naming the dataset; an overlap stop in a scene

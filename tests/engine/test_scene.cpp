@@ -127,10 +127,10 @@ TEST(Scene, BoxNarrowerThanTwiceTheReachIsRejected) {
   }
 }
 
-// SPEC §5 reference values, recomputed from the quantities they are defined by (vdW-loaded
+// The scales of docs/model.md ("Scales"), recomputed from the quantities they are defined by (vdW-loaded
 // equilibrium overlap, R̄ = R/2, m* = m/2). The limits actually used (time_step.cpp) take
-// the larger impact overlap and 12 contacts; this checks the ingredients against the SPEC.
-TEST(TimeStep, SpecSection5ReferenceNumbers) {
+// the larger impact overlap and 12 contacts; this checks the ingredients against that table.
+TEST(TimeStep, ScalesOfTheModel) {
   struct Row { double d, weight_ratio, dashpot; };
   const Row rows[] = {{1e-6, 2.1e5, 1.3e-10}, {1e-5, 2.1e3, 2.9e-8}, {1e-4, 21, 6e-6}, {1e-3, 0.21, 1e-3}};
   for (const Row& r : rows) {
@@ -139,7 +139,7 @@ TEST(TimeStep, SpecSection5ReferenceNumbers) {
     const TimeStepLimits l = time_step_limits(s);
     const double R = 0.5 * r.d, m = 4.0 / 3.0 * M_PI * R * R * R * 2500.0, E = 1e7 / (1 - 0.29 * 0.29);
     const double fv = 6.5e-20 * (R / 2) / (6e-18);  // small-h limit H_a R̄/(6 h²)
-    // 3 %: the SPEC rounds to two digits and uses the small-h limit of Eq. 8.
+    // 3 %: the table rounds to two digits and uses the small-h limit of Eq. 8.
     EXPECT_NEAR(fv / (m * 9.81) / r.weight_ratio, 1.0, 0.03) << r.d;
     const double xi = l.vdw_overlap_m;
     // The engine loads with the exact Eq. 8 at h_min, which exceeds the small-h limit by
@@ -149,7 +149,7 @@ TEST(TimeStep, SpecSection5ReferenceNumbers) {
     const double fv_exact = vdw.pair_magnitude(R, R, 1e-9);
     EXPECT_NEAR((2.0 / 3.0) * E * std::sqrt(R / 2) * std::pow(xi, 1.5) / fv_exact, 1.0, 1e-12) << r.d;
     const double single = 2.0 * (m / 2) / (2e-5 * E * std::sqrt(R / 2 * xi));
-    // SPEC gives one or two digits: 1e-3 and 6e-6 are rounded, hence 35 % there.
+    // The table gives one or two digits: 1e-3 and 6e-6 are rounded, hence 35 % there.
     EXPECT_NEAR(single / r.dashpot, 1.0, r.dashpot == 1e-3 || r.dashpot == 6e-6 ? 0.35 : 0.05) << r.d;
   }
 }

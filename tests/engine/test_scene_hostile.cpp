@@ -1,4 +1,4 @@
-// Hostile scene input (issue 6): every case is refused with a message that names the culprit
+// Hostile scene input: every case is refused with a message that names the culprit
 // (the full key path, the --set argument or the file); through the executable, exit status 2
 // and no output. Also the resource guard. The cases are tables; the test prints their count.
 //

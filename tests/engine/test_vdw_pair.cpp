@@ -19,7 +19,7 @@ Particles pair_at_gap(const Scene& s, double gap) {
   return p;
 }
 
-// SPEC §7: codes whose list reach was the radius sum dropped attracted pairs at rebuilds.
+// docs/model.md, "Lessons from other DEM codes": codes whose list reach was the radius sum dropped attracted pairs at rebuilds.
 TEST(VanDerWaalsPair, AttractionBeyondTouchingSurvivesRebuilds) {
   // A fixed 2e-8 s step: the approach from half the cut-off takes ≈ 3e-3 s, and the test
   // stops at first touch (the contact itself would need the 6e-10 s dashpot step). A skin of

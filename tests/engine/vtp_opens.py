@@ -1,5 +1,5 @@
 """The ParaView files packsim writes beside its packing open in VTK (what ParaView uses): the
-final .vtp and each snapshot's as particles with `id` and `radius` point arrays (SPEC §7:
+final .vtp and each snapshot's as particles with `id` and `radius` point arrays (docs/model.md, "Lessons from other DEM codes":
 hand-written particle files often don't), bit-equal to the packing file; the .pvd as the
 time series of them at the snapshot times; the box outline as 12 lines around the periodic cell.
 

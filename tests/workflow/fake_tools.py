@@ -78,7 +78,7 @@ def write_packing(out, scene, threads=1, command_line="fake"):
                            rng.uniform(d / 2, height, n)])
     radius = np.full(n, d / 2) * sizes(scene, n, seed)
     weight = (4 / 3) * math.pi * (d / 2) ** 3 * rho * 9.81 * np.ones(n)
-    # van der Waals over weight at contact ~ 2e5 (d / 1 µm)^-2 (SPEC §5), lognormal spread.
+    # van der Waals over weight at contact ~ 2e5 (d / 1 µm)^-2 (docs/model.md, "Scales"), lognormal spread.
     scale = 2.1e5 * d_um ** -2
     vdw_sum = weight * scale * rng.lognormal(0.5, 0.5, n)
     vdw_net = vdw_sum * rng.uniform(0.05, 0.9, n)

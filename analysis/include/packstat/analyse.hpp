@@ -1,4 +1,4 @@
-// The full analysis of one packing: every measure of SPEC §3 with the options of the CLI.
+// The full analysis of one packing: every measure of docs/model.md, "Measures" with the options of the CLI.
 #pragma once
 #include <optional>
 #include <string>

@@ -1,6 +1,6 @@
 // The packing every measure reads: sphere centres and radii in a box periodic in x and y with a
 // flat floor at z = 0 and an open top, plus (from the engine's HDF5 file only) the per-particle
-// force sums of SPEC §3 / docs/interfaces.md §2.
+// force sums of docs/model.md "Force ratios, Eqs. 11 and 12" / docs/interfaces.md §2.
 //
 // The measures take a packing in units of the mean diameter d (see in_diameter_units): all
 // their lengths, cut-offs and bin widths are then in d, as the paper's are.
