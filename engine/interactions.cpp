@@ -77,7 +77,7 @@ inline PairForces evaluate(const Laws& laws, const ContactGeometry& g, Vec3& xi,
         if constexpr ((F & kClipTension) != 0u) total = clip_tension(total);
         r.normal = total * g.normal;
       }
-      r.normal_abs = friction_load(laws.friction_load, total, t.elastic, vdw_mag);
+      r.normal_abs = friction_load(friction_load_weights(laws.friction_load), total, t.elastic, vdw_mag);
       if constexpr ((F & kTangential) != 0u) r.tangential = laws.tangential.force(g, r.normal_abs, t.stiffness, dt, xi);
     }
   } else {

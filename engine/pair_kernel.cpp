@@ -60,13 +60,12 @@ struct PairBlock {
 struct LawConstants {
   double contact_modulus_pa;  // E
   double damping_s;           // γ_n
-  bool linear_normal;         // forces.normal_law: linear (linear_normal.hpp) instead of Eq. 5
-  LinearSpringDashpot linear; // its k_n, c_n
+  LinearSpringDashpot linear; // forces.normal_law: linear's k_n, c_n
   TangentialConstants tangential;
   double dt_s;                // the ξ_s increment's dt (and the implicit dashpot's)
   VanDerWaals vdw;
   double cutoff_gap_m;        // van der Waals cut-off, 0 without van der Waals
-  FrictionLoad friction_load; // the |F_n| of Eqs. 6–7 (forces/friction_load.hpp)
+  FrictionLoadWeights friction_load; // the |F_n| of Eqs. 6–7 (forces/friction_load.hpp)
 };
 
 // The contacts and the largest overlap fraction of a block, over its first `valid` lanes.
@@ -80,7 +79,12 @@ struct BlockStats {
 // mirrors one of the scalar laws; where they branch, this selects. Discarded lanes may compute
 // NaN (0/0 of a fresh spring, √ of a negative u while sliding): no traps are assumed
 // (-fno-trapping-math).
-template <unsigned F>
+// Every scene choice the lanes depend on is a template argument (F; the normal law N; the
+// tangential law, LinearSpring) or arithmetic (the friction load's weights): a choice made
+// at run time inside the loop (a loop-invariant condition) let GCC split the loop into paths,
+// and it then gave up vectorising it ("control flow in loop"): the contact lanes ran one pair
+// at a time, and a whole coarse settling run took 2.1× as long.
+template <unsigned F, NormalLaw N, bool LinearSpring>
 [[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] BlockStats evaluate_block(
     PairBlock& __restrict blk, int len, int valid, const LawConstants c) {
   // (Eq. 6 needs |F_n|: as in evaluate(), no tangential law without the normal one.)
@@ -123,9 +127,11 @@ template <unsigned F>
     double fnx = 0.0, fny = 0.0, fnz = 0.0, fn_abs = 0.0, dashpot_c = 0.0, k = 0.0;
     if constexpr (kNorm) {
       const double rbar = ra * rb / rsum;
-      const NormalTerms<double> n =
-          c.linear_normal ? linear_spring_dashpot_terms(c.linear.stiffness_n_m, c.linear.damping_n_s_m, overlap, vn)
-                          : hertz_dashpot_terms(c.contact_modulus_pa, c.damping_s, rbar, overlap, vn);
+      NormalTerms<double> n;
+      if constexpr (N == NormalLaw::linear)
+        n = linear_spring_dashpot_terms(c.linear.stiffness_n_m, c.linear.damping_n_s_m, overlap, vn);
+      else
+        n = hertz_dashpot_terms(c.contact_modulus_pa, c.damping_s, rbar, overlap, vn);
       k = n.stiffness;
       double total;
       if constexpr (kImp) {
@@ -151,7 +157,7 @@ template <unsigned F>
     double fsx = 0.0, fsy = 0.0, fsz = 0.0;
     if constexpr (kTan) {
       const TangentialForce<double> fs =
-          tangential_step(c.tangential, nx, ny, nz, tvx, tvy, tvz, overlap, k, fn_abs, c.dt_s, hx, hy, hz);
+          tangential_step<LinearSpring>(c.tangential, nx, ny, nz, tvx, tvy, tvz, overlap, k, fn_abs, c.dt_s, hx, hy, hz);
       fsx = fs.x;
       fsy = fs.y;
       fsz = fs.z;
@@ -191,6 +197,25 @@ template <unsigned F>
     if constexpr (kImp) blk.touching[t] = touch ? 1 : 0;
   }
   return {max_ov, contacts};
+}
+
+using BlockEvaluator = BlockStats (*)(PairBlock&, int, int, LawConstants);
+
+// evaluate_block of F for the scene's normal and tangential laws, chosen once a call. Only the
+// laws F uses are told apart: one instance where F has no normal or no tangential law.
+template <unsigned F>
+BlockEvaluator block_evaluator(NormalLaw normal, bool linear_spring) {
+  constexpr bool kNorm = (F & kNormal) != 0u, kTan = kNorm && (F & kTangential) != 0u;
+  if constexpr (!kNorm) {
+    return &evaluate_block<F, NormalLaw::hertz, false>;
+  } else if constexpr (kTan) {
+    if (normal == NormalLaw::linear)
+      return linear_spring ? &evaluate_block<F, NormalLaw::linear, true> : &evaluate_block<F, NormalLaw::linear, false>;
+    return linear_spring ? &evaluate_block<F, NormalLaw::hertz, true> : &evaluate_block<F, NormalLaw::hertz, false>;
+  } else {
+    return normal == NormalLaw::linear ? &evaluate_block<F, NormalLaw::linear, false>
+                                       : &evaluate_block<F, NormalLaw::hertz, false>;
+  }
 }
 
 // The AVX2 forms (packing, range test, gather, one thread's sums), unless the caller asks
@@ -430,7 +455,7 @@ int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
 // starts at +0 is never −0 (in round-to-nearest a + b is −0 only if both are, and an exact
 // cancellation gives +0).
 template <unsigned F, Lanes Mode, class Take>
-inline void run_block(const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
+inline void run_block(BlockEvaluator evaluate, const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
                       std::int64_t k0, int len, const std::int32_t* listed, bool portable_forms,
                       double& max_ov, std::int64_t& contacts, Take&& take) {
   const std::int32_t* pi = list.i.data();
@@ -481,7 +506,7 @@ inline void run_block(const LawConstants& c, const PairState* state, PairList& l
     blk.sx[t] = blk.sx[0], blk.sy[t] = blk.sy[0], blk.sz[t] = blk.sz[0];
     blk.hx[t] = blk.hx[0], blk.hy[t] = blk.hy[0], blk.hz[t] = blk.hz[0];
   }
-  const BlockStats bs = m > 0 ? evaluate_block<F>(blk, padded, m, c) : BlockStats{0.0, 0};
+  const BlockStats bs = m > 0 ? evaluate(blk, padded, m, c) : BlockStats{0.0, 0};
   max_ov = std::max(max_ov, bs.max_overlap_fraction);
   contacts += bs.contacts;
   Vec3* history = list.history.data();
@@ -594,13 +619,13 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
   const PartialSlipTangential& tan = laws.tangential;
   const LawConstants c{laws.hertz.contact_modulus_pa,
                        laws.hertz.damping_s,
-                       laws.normal_law == NormalLaw::linear,
                        laws.linear,
                        tan.constants(),
                        in.dt_history,
                        laws.vdw,
                        (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0,
-                       laws.friction_load};
+                       friction_load_weights(laws.friction_load)};
+  const BlockEvaluator evaluate = block_evaluator<F>(laws.normal_law, tan.linear_spring);
   const std::int64_t n = static_cast<std::int64_t>(in.particles->size());
   // With the range test first, only the close pairs (ClosePairs), in blocks of kBlock of them.
   ClosePairs& close = results.close;
@@ -640,12 +665,12 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
     const bool avx2 = use_avx2(in.portable_forms);
     for (std::int64_t block = 0; block < blocks(); ++block) {
       if (avx2) {
-        run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block),
+        run_block<F, kMode>(evaluate, c, st, list, blk, first_pair(block), block_length(block), listed(block),
                             in.portable_forms, max_ov, contacts, [](std::int64_t, int) {});
         add_to_sums_avx2(blk, pi, pj, first_pair(block), block_length(block), sums, run);
         continue;
       }
-      run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_forms, max_ov, contacts, [&](std::int64_t k, int t) {
+      run_block<F, kMode>(evaluate, c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_forms, max_ov, contacts, [&](std::int64_t k, int t) {
         const std::int32_t a = pi[k], b = pj[k];
         if (a != run.i) {
           if (run.i >= 0) sums[run.i] = run.sums;
@@ -689,7 +714,7 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
       }
 #pragma omp for schedule(static)
       for (std::int64_t block = 0; block < blocks(); ++block) {
-        run_block<F, kMode>(c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_forms, max_ov, contacts, [&](std::int64_t k, int t) {
+        run_block<F, kMode>(evaluate, c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_forms, max_ov, contacts, [&](std::int64_t k, int t) {
           out[k].force = Vec3(blk.fx[t], blk.fy[t], blk.fz[t]);
           out[k].n_cross_fs = Vec3(blk.tx[t], blk.ty[t], blk.tz[t]);
           out[k].rolling = blk.roll[t];

@@ -19,16 +19,33 @@ namespace packsim {
 
 enum class FrictionLoad { eq5, elastic, elastic_plus_vdw, net };
 
+// A mode as the weights of |w_total F_eq5 + w_elastic F_elastic + w_pull |F_v||: arithmetic
+// instead of a choice, so that the pair kernel's lanes carry no branch on the scene's mode (a
+// runtime choice there made GCC split the loop into paths and give up vectorising it). The
+// weights are 1, 0 or −1, so each mode's load has the bits of the direct expression: x·1 = x,
+// x·0 = ±0 and y ± 0 = y (up to the sign of a zero, which |·| drops) for the finite terms of a
+// contact.
+struct FrictionLoadWeights {
+  double eq5_total;
+  double elastic;
+  double vdw_pull;
+};
+constexpr FrictionLoadWeights friction_load_weights(FrictionLoad mode) {
+  switch (mode) {
+    case FrictionLoad::elastic: return {0.0, 1.0, 0.0};
+    case FrictionLoad::elastic_plus_vdw: return {0.0, 1.0, 1.0};
+    case FrictionLoad::net: return {1.0, 0.0, -1.0};
+    case FrictionLoad::eq5: break;
+  }
+  return {1.0, 0.0, 0.0};
+}
+
 // |F_n| for Eqs. 6–7, N. eq5_total: the Eq. 5 force (its dashpot as the scheme applies it,
 // clipped if the scene clips); elastic: its Hertz part; vdw_pull: |F_v| of the contact (0
 // without van der Waals).
 template <class T>
-inline T friction_load(FrictionLoad mode, T eq5_total, T elastic, T vdw_pull) {
-  T load = eq5_total;
-  if (mode == FrictionLoad::elastic) load = elastic;
-  if (mode == FrictionLoad::elastic_plus_vdw) load = elastic + vdw_pull;
-  if (mode == FrictionLoad::net) load = eq5_total - vdw_pull;
-  return std::abs(load);
+[[gnu::always_inline]] inline T friction_load(const FrictionLoadWeights& w, T eq5_total, T elastic, T vdw_pull) {
+  return std::abs((w.eq5_total * eq5_total + w.elastic * elastic) + w.vdw_pull * vdw_pull);
 }
 
 }  // namespace packsim

@@ -28,7 +28,6 @@ namespace packsim {
 struct TangentialConstants {
   double sliding_friction;  // μ
   double slip_factor;       // ξ_s,max / ξ_n = μ (2 − σ) / (2 (1 − σ))
-  bool linear_spring;       // forces.tangential_law: linear_spring
   double stiffness_factor;  // k_t / (E √(R̄ξ_n)) = 2(1−σ)/(2−σ), linear_spring only
 };
 
@@ -38,9 +37,11 @@ inline double tangential_stiffness_factor(double poisson_ratio) {
   return 2.0 * (1.0 - poisson_ratio) / (2.0 - poisson_ratio);
 }
 
-// One step of Eq. 6 (or the linear spring) on components: the one body, for
-// PartialSlipTangential::force and the pair kernel's vector lanes. Branch-free: each case is
-// computed and the right one selected, so that the kernel's loop vectorises; the cases a
+// One step of Eq. 6 (or, LinearSpring, the linear spring) on components: the one body, for
+// PartialSlipTangential::force and the pair kernel's vector lanes. The law is a template
+// argument, not a runtime flag: with the choice made at run time GCC no longer vectorised the
+// kernel's loop (the contact lanes ran scalar, 2× the whole coarse run's time). Branch-free
+// within a law: each case is computed and the right one selected; the cases a
 // contact does not take may compute NaN (0/0 of a fresh spring, √ of a negative u while
 // sliding), never read (no traps: -fno-trapping-math). n: the unit normal; v: the tangential
 // velocity at the contact point, m/s; overlap ξ_n, m; stiffness E √(R̄ξ_n), N/m;
@@ -49,7 +50,7 @@ template <class T>
 struct TangentialForce {
   T x, y, z;
 };
-template <class T>
+template <bool LinearSpring, class T>
 [[gnu::always_inline]] inline TangentialForce<T> tangential_step(const TangentialConstants& c, T nx, T ny, T nz,
                                                                  T vx, T vy, T vz, T overlap_m, T stiffness,
                                                                  T normal_force_abs, double dt_s, T& hx, T& hy,
@@ -78,7 +79,7 @@ template <class T>
   const bool moving = s2 != 0.0;
   const T slide = -limit;
   TangentialForce<T> f;
-  if (!c.linear_spring) {
+  if constexpr (!LinearSpring) {
     // Beyond ξ_s,max: gross sliding, the spring detached and held at its saturation length
     // (zero when ξ_n → 0), the force Coulomb's along the accumulated slip.
     const bool sliding = moving && s >= s_max;
@@ -117,7 +118,7 @@ struct PartialSlipTangential {
 
   double stiffness_factor() const { return tangential_stiffness_factor(poisson_ratio); }
   double slip_factor() const { return sliding_friction * (2.0 - poisson_ratio) / (2.0 * (1.0 - poisson_ratio)); }
-  TangentialConstants constants() const { return {sliding_friction, slip_factor(), linear_spring, stiffness_factor()}; }
+  TangentialConstants constants() const { return {sliding_friction, slip_factor(), stiffness_factor()}; }
 
   // ξ_s,max for an overlap ξ_n, m.
   double slip_displacement(double overlap_m) const { return slip_factor() * overlap_m; }
@@ -134,9 +135,12 @@ struct PartialSlipTangential {
   Vec3 force(const ContactGeometry& g, double normal_force_abs, double stiffness, double dt_s, Vec3& xi_s) const {
     const Vec3& n = g.normal;
     const Vec3& v = g.tangential_velocity;
-    const TangentialForce<double> f = tangential_step(constants(), n.x(), n.y(), n.z(), v.x(), v.y(), v.z(),
-                                                      g.overlap_m, stiffness, normal_force_abs, dt_s,
-                                                      xi_s.x(), xi_s.y(), xi_s.z());
+    const TangentialConstants c = constants();
+    const TangentialForce<double> f =
+        linear_spring ? tangential_step<true>(c, n.x(), n.y(), n.z(), v.x(), v.y(), v.z(), g.overlap_m, stiffness,
+                                              normal_force_abs, dt_s, xi_s.x(), xi_s.y(), xi_s.z())
+                      : tangential_step<false>(c, n.x(), n.y(), n.z(), v.x(), v.y(), v.z(), g.overlap_m, stiffness,
+                                               normal_force_abs, dt_s, xi_s.x(), xi_s.y(), xi_s.z());
     return {f.x, f.y, f.z};
   }
 };
