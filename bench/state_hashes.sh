@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The final state hash of a fixed set of short runs, one for each composition of the force
 # laws the pair kernel instantiates (explicit and implicit dashpot, both solvers, tension
-# clipped, each tangential law and friction load, van der Waals near and far, the floor, two
-# threads). A refactoring of the laws or the kernel that changes no bit prints the same lines;
+# clipped, each normal, tangential law and friction load, van der Waals near and far, the
+# floor, two threads). A refactoring of the laws or the kernel that changes no bit prints the same lines;
 # compare two builds with `diff <(bench/state_hashes.sh A) <(bench/state_hashes.sh B)`.
 #
 #   bench/state_hashes.sh [PACKSIM]     (default build/engine/packsim; about two minutes on one core)
@@ -39,3 +39,5 @@ run load_elastic_100um --set particles.diameter_m=1e-4 --set end.max_time_s=0.02
 OMP_WAIT_POLICY=passive run threads2_10um --set particles.diameter_m=1e-5 --set end.max_time_s=0.001 --threads 2
 run linear_normal_1000um --set particles.diameter_m=1e-3 --set end.max_time_s=0.05 --set forces.normal_law=linear \
   --set forces.linear_normal.stiffness_n_m=1e4 --set forces.linear_normal.damping_n_s_m=0.005
+run dmt_100um --set particles.diameter_m=1e-4 --set end.max_time_s=0.02 --set forces.normal_law=dmt \
+  --set forces.particle.van_der_waals=false --set forces.floor.van_der_waals=false

@@ -25,18 +25,25 @@ unsigned law_flags(const ForceSwitches& on, bool clip, bool present, bool implic
   return f;
 }
 
+NormalConstants normal_constants(const Scene& s) {
+  const Material& m = s.material;
+  return {m.contact_modulus_pa(), m.normal_damping_s, s.linear_normal_stiffness_n_m, s.linear_normal_damping_n_s_m,
+          dmt_pull_off_per_radius(m.hamaker_j, m.min_separation_m)};
+}
+
 Laws make_laws(const Scene& s) {
   const Material& m = s.material;
   Laws l;
-  l.hertz = HertzDashpot{m.contact_modulus_pa(), m.normal_damping_s, s.dashpot_clip};
-  l.tangential = PartialSlipTangential{m.sliding_friction, m.poisson_ratio,
-                                       s.tangential_law == TangentialLaw::linear_spring,
-                                       m.contact_modulus_pa()};
-  l.rolling = RollingFriction{m.rolling_friction};
+  l.normal_law = s.normal_law;
+  l.normal = normal_constants(s);
+  l.clip_tension = s.dashpot_clip;
+  l.linear_spring = s.tangential_law == TangentialLaw::linear_spring;
+  l.tangential = PartialSlipTangential{m.sliding_friction, m.poisson_ratio, l.linear_spring, m.contact_modulus_pa()}
+                     .constants();
+  l.rolling_friction = m.rolling_friction;
   l.vdw = VanDerWaals{m.hamaker_j, m.min_separation_m, s.vdw_cutoff_gap_m.value_or(0.0)};
   l.friction_load = s.friction_load;
-  l.normal_law = s.normal_law;
-  l.linear = LinearSpringDashpot{s.linear_normal_stiffness_n_m, s.linear_normal_damping_n_s_m};
+  l.friction_load_weights = friction_load_weights_of(s.friction_load);
   return l;
 }
 
@@ -46,45 +53,56 @@ namespace {
 inline void fill_velocities(ContactGeometry& g, const Vec3& vi, const Vec3& vj, const Vec3& wi,
                             const Vec3& wj, bool floor) {
   g.relative_velocity = vi - vj;
-  g.normal_velocity = g.relative_velocity.dot(g.normal);
   const Vec3 spin = floor ? Vec3(g.radius_i_m * wi) : Vec3(g.radius_i_m * wi + g.radius_j_m * wj);
-  g.tangential_velocity = g.relative_velocity - g.normal_velocity * g.normal - spin.cross(g.normal);
+  const Vec3& v = g.relative_velocity;
+  const Vec3& n = g.normal;
+  const ContactPointVelocity<double> c = contact_point_velocity(v.x(), v.y(), v.z(), spin.x(), spin.y(), spin.z(), n.x(), n.y(), n.z());
+  g.normal_velocity = c.normal;
+  g.tangential_velocity = Vec3(c.tx, c.ty, c.tz);
 }
 
-// The laws of F for one pair whose geometry is complete (velocities filled if in contact).
-template <unsigned F, bool Floor>
-inline PairForces evaluate(const Laws& laws, const ContactGeometry& g, Vec3& xi, double dt) {
+// The laws of F (with the normal law N and the tangential law LinearSpring) for one pair
+// whose geometry is complete (velocities filled if in contact): contact_forces, the body the
+// pair kernel's lanes call too.
+template <unsigned F, bool Floor, class N, bool LinearSpring>
+PairForces evaluate_laws(const Laws& laws, const ContactGeometry& g, Vec3& xi, double dt) {
   PairForces r;
   r.overlap_m = g.overlap_m;
   double vdw_mag = 0.0;
   if constexpr ((F & kVanDerWaals) != 0u)
     vdw_mag = Floor ? laws.vdw.floor(g.radius_i_m, g.gap_m)
                     : laws.vdw.pair(g.radius_i_m, g.radius_j_m, g.gap_m);
+  double attraction = vdw_mag;
   if (g.overlap_m > 0.0) {
     r.contact = true;
     if constexpr ((F & kNormal) != 0u) {
-      const NormalTerms<double> t = laws.normal_terms(g);
-      double total;
-      if constexpr ((F & kImplicitDashpot) != 0u) {
-        // Only the elastic part acts as a force; the dashpot comes as an impulse after the
-        // kick (dashpot_implicit.hpp); |F_n| of Eqs. 6–7 from implicit_dashpot_total.
-        total = implicit_dashpot_total(t, dt, g.effective_mass_kg);
-        if constexpr ((F & kClipTension) != 0u) total = clip_tension(total);
-        r.normal = t.elastic * g.normal;
-        r.dashpot_coefficient = t.dashpot;
-      } else {
-        total = t.elastic + t.damping;
-        if constexpr ((F & kClipTension) != 0u) total = clip_tension(total);
-        r.normal = total * g.normal;
-      }
-      r.normal_abs = friction_load(friction_load_weights(laws.friction_load), total, t.elastic, vdw_mag);
-      if constexpr ((F & kTangential) != 0u) r.tangential = laws.tangential.force(g, r.normal_abs, t.stiffness, dt, xi);
+      const Vec3& n = g.normal;
+      const Vec3& vt = g.tangential_velocity;
+      const ContactForces<double> c = contact_forces<F, N, LinearSpring>(
+          laws, g.effective_radius_m, g.overlap_m, g.normal_velocity, g.effective_mass_kg, vdw_mag, n.x(), n.y(),
+          n.z(), vt.x(), vt.y(), vt.z(), dt, xi.x(), xi.y(), xi.z());
+      r.normal = c.normal * g.normal;
+      r.normal_abs = c.load;
+      r.dashpot_coefficient = c.dashpot;
+      if constexpr ((F & kTangential) != 0u) r.tangential = Vec3(c.fsx, c.fsy, c.fsz);
+      attraction = c.attraction;
     }
   } else {
     xi.setZero();  // separated: the history is erased
   }
-  if constexpr ((F & kVanDerWaals) != 0u) r.vdw = -vdw_mag * g.normal;
+  if constexpr ((F & kVanDerWaals) != 0u || N::adhesive) r.vdw = -attraction * g.normal;
   return r;
+}
+
+// The same with the scene's normal and tangential laws chosen at run time (the scalar path
+// only: the floor contacts and the diagnostics, not the pair kernel's loop).
+template <unsigned F, bool Floor>
+PairForces evaluate(const Laws& laws, const ContactGeometry& g, Vec3& xi, double dt) {
+  return with_normal_law(laws.normal_law, [&](auto law) {
+    using N = decltype(law);
+    return laws.linear_spring ? evaluate_laws<F, Floor, N, true>(laws, g, xi, dt)
+                              : evaluate_laws<F, Floor, N, false>(laws, g, xi, dt);
+  });
 }
 
 // The last pass of the sum kernel, over all particles at once: F = (pair and floor sum) + m g,
@@ -194,7 +212,7 @@ template <unsigned F>
   }
   const auto finish = [&](std::int64_t lo, std::int64_t hi) {
     finish_sums(sums, p.mass.data(), p.radius.data(), in.gravity,
-                laws.rolling.rolling_friction, p.force.data()->data(), p.torque.data()->data(),
+                laws.rolling_friction, p.force.data()->data(), p.torque.data()->data(),
                 p.rolling_torque.data(), lo, hi);
   };
   if (threads == 1) {

@@ -16,56 +16,27 @@
 #include <Eigen/Geometry>  // cross products
 
 #include "forces/contact_geometry.hpp"
-#include "forces/friction_load.hpp"
-#include "forces/hertz_normal.hpp"
-#include "forces/linear_normal.hpp"
+#include "forces/contact_laws.hpp"  // LawFlag, Laws, contact_forces
 #include "forces/rolling_friction.hpp"
-#include "forces/tangential_partial_slip.hpp"
-#include "forces/van_der_waals.hpp"
 #include "neighbour_list.hpp"
 #include "particles.hpp"
 #include "scene.hpp"
 
 namespace packsim {
 
-// Compile-time switches of one kernel.
-// kImplicitDashpot: the dashpot is not applied as a force in the kernels but as an implicit
-// impulse after the kick (dashpot_implicit.hpp); the kernels only estimate its size for the
-// |F_n| of Eqs. 6–7.
-enum LawFlag : unsigned {
-  kNormal = 1u, kTangential = 2u, kRolling = 4u, kVanDerWaals = 8u, kClipTension = 16u,
-  kImplicitDashpot = 32u,
-  kAllLaws = 64u  // number of combinations
-};
-
 unsigned law_flags(const ForceSwitches& on, bool clip_tension, bool present = true,
                    bool implicit_dashpot = false);
 
-// The coefficients of every law (the flags decide which are used).
-struct Laws {
-  NormalLaw normal_law = NormalLaw::hertz;  // forces.normal_law
-  HertzDashpot hertz;                       // Eq. 5 (hertz)
-  LinearSpringDashpot linear;               // linear
-  PartialSlipTangential tangential;
-  RollingFriction rolling;
-  VanDerWaals vdw;
-  FrictionLoad friction_load = FrictionLoad::eq5;  // the |F_n| of Eqs. 6–7
-
-  // The normal law's terms for a contact (g.overlap_m > 0).
-  NormalTerms<double> normal_terms(const ContactGeometry& g) const {
-    return normal_law == NormalLaw::linear
-               ? linear.terms(g.overlap_m, g.normal_velocity)
-               : hertz_dashpot_terms(hertz.contact_modulus_pa, hertz.damping_s, g.effective_radius_m, g.overlap_m,
-                                     g.normal_velocity);
-  }
-};
+// The scene's laws (forces/contact_laws.hpp), and the normal laws' constants alone (the
+// time-step limits' design contact).
 Laws make_laws(const Scene& scene);
+NormalConstants normal_constants(const Scene& scene);
 
 // What one pair (or a particle and the floor) exerts on i.
 struct PairForces {
   Vec3 normal = Vec3::Zero();      // F_n n̂ (Hertz + dashpot), N
   Vec3 tangential = Vec3::Zero();  // F_s, N
-  Vec3 vdw = Vec3::Zero();         // −|F_v| n̂, N
+  Vec3 vdw = Vec3::Zero();         // the attraction, −|F_v| n̂ (or in contact the DMT pull-off), N
   double normal_abs = 0.0;         // |F_n| (for rolling friction), N
   double overlap_m = 0.0;          // ξ_n (negative: gap)
   double dashpot_coefficient = 0.0;  // c = γ_n E √R̄ √ξ (implicit dashpot only), N s/m

@@ -13,9 +13,9 @@
 // The gather and the close pairs' range test go four pairs at a time where the processor has
 // AVX2 (one load per quarter of a PairState, the lanes transposed).
 //
-// Same bits: each lane calls the laws' one body (forces/*.hpp: hertz_dashpot_terms or
-// linear_spring_dashpot_terms, implicit_dashpot_total, tangential_step, friction_load,
-// VanDerWaals::pair_over), which the scalar path (evaluate() in interactions.cpp) calls too, and -ffp-contract=off keeps
+// Same bits: each lane calls the laws' one body (contact_point_velocity and contact_forces,
+// forces/contact_laws.hpp, and VanDerWaals::pair_over), which the scalar path (evaluate() in
+// interactions.cpp) calls too, and -ffp-contract=off keeps
 // multiply-adds unfused, so the results do not depend on the vector width (target_clones) and
 // equal those of pair_forces(), the scalar form the tests and diagnostics use.
 #include <algorithm>
@@ -56,16 +56,12 @@ struct PairBlock {
   alignas(64) int lane_pair[kBlock];                       // the lane's pair, k − k0
 };
 
-// The per-run constants of the laws, by value (no aliasing with the block).
-struct LawConstants {
-  double contact_modulus_pa;  // E
-  double damping_s;           // γ_n
-  LinearSpringDashpot linear; // forces.normal_law: linear's k_n, c_n
-  TangentialConstants tangential;
-  double dt_s;                // the ξ_s increment's dt (and the implicit dashpot's)
-  VanDerWaals vdw;
-  double cutoff_gap_m;        // van der Waals cut-off, 0 without van der Waals
-  FrictionLoadWeights friction_load; // the |F_n| of Eqs. 6–7 (forces/friction_load.hpp)
+// What a block's evaluation reads besides the block, by value (no aliasing with it): the laws'
+// constants (forces/contact_laws.hpp), the step, and the force range.
+struct BlockConstants {
+  Laws laws;
+  double dt_s;          // the ξ_s increment's dt (and the implicit dashpot's)
+  double cutoff_gap_m;  // van der Waals cut-off, 0 without van der Waals
 };
 
 // The contacts and the largest overlap fraction of a block, over its first `valid` lanes.
@@ -79,18 +75,15 @@ struct BlockStats {
 // mirrors one of the scalar laws; where they branch, this selects. Discarded lanes may compute
 // NaN (0/0 of a fresh spring, √ of a negative u while sliding): no traps are assumed
 // (-fno-trapping-math).
-// Every scene choice the lanes depend on is a template argument (F; the normal law N; the
-// tangential law, LinearSpring) or arithmetic (the friction load's weights): a choice made
+// Every scene choice the lanes depend on is a template argument (F; the normal law's type N;
+// the tangential law, LinearSpring) or arithmetic (the friction load's weights): a choice made
 // at run time inside the loop (a loop-invariant condition) let GCC split the loop into paths,
 // and it then gave up vectorising it ("control flow in loop"): the contact lanes ran one pair
 // at a time, and a whole coarse settling run took 2.1× as long.
-template <unsigned F, NormalLaw N, bool LinearSpring>
+template <unsigned F, class N, bool LinearSpring>
 [[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] BlockStats evaluate_block(
-    PairBlock& __restrict blk, int len, int valid, const LawConstants c) {
-  // (Eq. 6 needs |F_n|: as in evaluate(), no tangential law without the normal one.)
-  constexpr bool kVdw = (F & kVanDerWaals) != 0u, kTan = (F & kTangential) != 0u && (F & kNormal) != 0u;
-  constexpr bool kImp = (F & kImplicitDashpot) != 0u, kClip = (F & kClipTension) != 0u;
-  constexpr bool kRoll = (F & kRolling) != 0u, kNorm = (F & kNormal) != 0u;
+    PairBlock& __restrict blk, int len, int valid, const BlockConstants c) {
+  constexpr bool kVdw = (F & kVanDerWaals) != 0u, kImp = (F & kImplicitDashpot) != 0u, kRoll = (F & kRolling) != 0u;
   double max_ov = 0.0;
   std::int64_t contacts = 0;
   // A 64-bit lane index: compared with `valid` it is a vector value, and as a 32-bit int it
@@ -111,65 +104,31 @@ template <unsigned F, NormalLaw N, bool LinearSpring>
 
     // Velocities at the contact point (fill_velocities).
     const double vx = blk.vx[t], vy = blk.vy[t], vz = blk.vz[t];
-    const double vn = (vx * nx + vy * ny) + vz * nz;
-    const double sx = blk.sx[t], sy = blk.sy[t], sz = blk.sz[t];
-    const double tvx = (vx - vn * nx) - (sy * nz - sz * ny);
-    const double tvy = (vy - vn * ny) - (sz * nx - sx * nz);
-    const double tvz = (vz - vn * nz) - (sx * ny - sy * nx);
+    const ContactPointVelocity<double> cv = contact_point_velocity(vx, vy, vz, blk.sx[t], blk.sy[t], blk.sz[t], nx, ny, nz);
 
     // Eq. 8: in contact |F_v| at h_min (along n̂), apart |F_v|/|r| (times r): one evaluation,
     // its divisor chosen per lane (each lane's result is the one its case reads).
     double v = 0.0;
-    if constexpr (kVdw) v = c.vdw.pair_over(ra, rb, dist - rsum, touch ? 1.0 : dist);
+    if constexpr (kVdw) v = c.laws.vdw.pair_over(ra, rb, dist - rsum, touch ? 1.0 : dist);
 
-    // The normal law (Eq. 5, hertz_normal.hpp, or linear_normal.hpp), with the implicit
-    // dashpot's |F_n| estimate.
-    double fnx = 0.0, fny = 0.0, fnz = 0.0, fn_abs = 0.0, dashpot_c = 0.0, k = 0.0;
-    if constexpr (kNorm) {
-      const double rbar = ra * rb / rsum;
-      NormalTerms<double> n;
-      if constexpr (N == NormalLaw::linear)
-        n = linear_spring_dashpot_terms(c.linear.stiffness_n_m, c.linear.damping_n_s_m, overlap, vn);
-      else
-        n = hertz_dashpot_terms(c.contact_modulus_pa, c.damping_s, rbar, overlap, vn);
-      k = n.stiffness;
-      double total;
-      if constexpr (kImp) {
-        const double mstar = blk.ma[t] * blk.mb[t] / (blk.ma[t] + blk.mb[t]);
-        total = implicit_dashpot_total(n, c.dt_s, mstar);
-        if constexpr (kClip) total = clip_tension(total);
-        fnx = n.elastic * nx;
-        fny = n.elastic * ny;
-        fnz = n.elastic * nz;
-        dashpot_c = n.dashpot;
-      } else {
-        total = n.elastic + n.damping;
-        if constexpr (kClip) total = clip_tension(total);
-        fnx = total * nx;
-        fny = total * ny;
-        fnz = total * nz;
-      }
-      fn_abs = friction_load(c.friction_load, total, n.elastic, v);  // (touching lanes read it)
-    }
-
-    // Eq. 6 (tangential_partial_slip.hpp).
+    // The laws of the contact (contact_forces, as the scalar path calls it; the lanes apart
+    // compute it too and discard it).
     double hx = blk.hx[t], hy = blk.hy[t], hz = blk.hz[t];
-    double fsx = 0.0, fsy = 0.0, fsz = 0.0;
-    if constexpr (kTan) {
-      const TangentialForce<double> fs =
-          tangential_step<LinearSpring>(c.tangential, nx, ny, nz, tvx, tvy, tvz, overlap, k, fn_abs, c.dt_s, hx, hy, hz);
-      fsx = fs.x;
-      fsy = fs.y;
-      fsz = fs.z;
-    }
+    double mstar = 0.0;
+    if constexpr (kImp) mstar = blk.ma[t] * blk.mb[t] / (blk.ma[t] + blk.mb[t]);
+    const ContactForces<double> cf = contact_forces<F, N, LinearSpring>(
+        c.laws, ra * rb / rsum, overlap, cv.normal, mstar, v, nx, ny, nz, cv.tx, cv.ty, cv.tz, c.dt_s, hx, hy, hz);
+    const double fsx = cf.fsx, fsy = cf.fsy, fsz = cf.fsz;
 
-    // Sum as evaluate() composes it: normal + tangential (+ van der Waals).
-    double fx = fnx + fsx, fy = fny + fsy, fz = fnz + fsz;
+    // Sum as evaluate() composes it: normal + tangential (+ the attraction).
+    double fx = cf.normal * nx + fsx, fy = cf.normal * ny + fsy, fz = cf.normal * nz + fsz;
+    if constexpr (kVdw || N::adhesive) {
+      fx += -cf.attraction * nx;
+      fy += -cf.attraction * ny;
+      fz += -cf.attraction * nz;
+    }
     double ox = 0.0, oy = 0.0, oz = 0.0;  // apart but in range: Eq. 8 alone
     if constexpr (kVdw) {
-      fx += -v * nx;
-      fy += -v * ny;
-      fz += -v * nz;
       ox = -v * rx;
       oy = -v * ry;
       oz = -v * rz;
@@ -181,7 +140,7 @@ template <unsigned F, NormalLaw N, bool LinearSpring>
     blk.tx[t] = touch ? ny * fsz - nz * fsy : 0.0;
     blk.ty[t] = touch ? nz * fsx - nx * fsz : 0.0;
     blk.tz[t] = touch ? nx * fsy - ny * fsx : 0.0;
-    blk.roll[t] = kRoll && touch ? fn_abs : 0.0;
+    blk.roll[t] = kRoll && touch ? cf.load : 0.0;
     blk.hx[t] = touch ? hx : 0.0;  // apart: the history is erased
     blk.hy[t] = touch ? hy : 0.0;
     blk.hz[t] = touch ? hz : 0.0;
@@ -189,7 +148,7 @@ template <unsigned F, NormalLaw N, bool LinearSpring>
       blk.nx[t] = nx;
       blk.ny[t] = ny;
       blk.nz[t] = nz;
-      blk.dashpot_c[t] = touch ? dashpot_c : 0.0;
+      blk.dashpot_c[t] = touch ? cf.dashpot : 0.0;
     }
     // (Padding lanes, t ≥ valid, repeat lane 0: they may not count twice; a maximum is unmoved.)
     max_ov = std::max(max_ov, touch ? overlap / std::min(ra, rb) : 0.0);
@@ -199,22 +158,22 @@ template <unsigned F, NormalLaw N, bool LinearSpring>
   return {max_ov, contacts};
 }
 
-using BlockEvaluator = BlockStats (*)(PairBlock&, int, int, LawConstants);
+using BlockEvaluator = BlockStats (*)(PairBlock&, int, int, BlockConstants);
 
-// evaluate_block of F for the scene's normal and tangential laws, chosen once a call. Only the
-// laws F uses are told apart: one instance where F has no normal or no tangential law.
+// evaluate_block of F for the scene's normal law (with_normal_law: the one place that maps
+// the choice to a type) and tangential law, chosen once a call. Only the laws F uses are told
+// apart: one instance where F has no normal or no tangential law.
 template <unsigned F>
-BlockEvaluator block_evaluator(NormalLaw normal, bool linear_spring) {
+BlockEvaluator block_evaluator(const Laws& laws) {
   constexpr bool kNorm = (F & kNormal) != 0u, kTan = kNorm && (F & kTangential) != 0u;
   if constexpr (!kNorm) {
-    return &evaluate_block<F, NormalLaw::hertz, false>;
-  } else if constexpr (kTan) {
-    if (normal == NormalLaw::linear)
-      return linear_spring ? &evaluate_block<F, NormalLaw::linear, true> : &evaluate_block<F, NormalLaw::linear, false>;
-    return linear_spring ? &evaluate_block<F, NormalLaw::hertz, true> : &evaluate_block<F, NormalLaw::hertz, false>;
+    return &evaluate_block<F, HertzLaw, false>;
   } else {
-    return normal == NormalLaw::linear ? &evaluate_block<F, NormalLaw::linear, false>
-                                       : &evaluate_block<F, NormalLaw::hertz, false>;
+    return with_normal_law(laws.normal_law, [&](auto law) -> BlockEvaluator {
+      using N = decltype(law);
+      if constexpr (kTan) return laws.linear_spring ? &evaluate_block<F, N, true> : &evaluate_block<F, N, false>;
+      else return &evaluate_block<F, N, false>;
+    });
   }
 }
 
@@ -455,7 +414,7 @@ int RangeTest::four_at_a_time(PairBlock& blk, std::int64_t k0, int len) const {
 // starts at +0 is never −0 (in round-to-nearest a + b is −0 only if both are, and an exact
 // cancellation gives +0).
 template <unsigned F, Lanes Mode, class Take>
-inline void run_block(BlockEvaluator evaluate, const LawConstants& c, const PairState* state, PairList& list, PairBlock& blk,
+inline void run_block(BlockEvaluator evaluate, const BlockConstants& c, const PairState* state, PairList& list, PairBlock& blk,
                       std::int64_t k0, int len, const std::int32_t* listed, bool portable_forms,
                       double& max_ov, std::int64_t& contacts, Take&& take) {
   const std::int32_t* pi = list.i.data();
@@ -580,7 +539,7 @@ struct RunningSums {
 // by the range test with the margin added to the cut-off; each other pair gets what the laws
 // give a pair out of range (history and dashpot coefficient zeroed; `skip` zeroes its output).
 template <unsigned F, class Skip>
-void check_close_pairs(const LawConstants& c, const PairState* state, std::int64_t n, PairList& list,
+void check_close_pairs(const BlockConstants& c, const PairState* state, std::int64_t n, PairList& list,
                        ClosePairs& close, bool portable_forms, PairBlock& blk, Skip&& skip) {
   double r_min = std::numeric_limits<double>::infinity();
   close.reference.resize(static_cast<std::size_t>(3 * n));
@@ -616,16 +575,8 @@ void check_close_pairs(const LawConstants& c, const PairState* state, std::int64
 template <unsigned F, bool Filter>
 void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, PairResults& results,
                       ForceStats& stats, int threads) {
-  const PartialSlipTangential& tan = laws.tangential;
-  const LawConstants c{laws.hertz.contact_modulus_pa,
-                       laws.hertz.damping_s,
-                       laws.linear,
-                       tan.constants(),
-                       in.dt_history,
-                       laws.vdw,
-                       (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0,
-                       friction_load_weights(laws.friction_load)};
-  const BlockEvaluator evaluate = block_evaluator<F>(laws.normal_law, tan.linear_spring);
+  const BlockConstants c{laws, in.dt_history, (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0};
+  const BlockEvaluator evaluate = block_evaluator<F>(laws);
   const std::int64_t n = static_cast<std::int64_t>(in.particles->size());
   // With the range test first, only the close pairs (ClosePairs), in blocks of kBlock of them.
   ClosePairs& close = results.close;

@@ -44,6 +44,15 @@ TimeStepLimits resolve_scene(Scene& s) {
   if (s.scheme == IntegratorScheme::implicit_dashpot && s.normal_law == NormalLaw::linear)
     throw SceneError("scene: forces.normal_law: linear works with integrator.scheme: explicit only "
                      "(the implicit dashpot's bounds and floor coefficient are derived for Eq. 5)");
+  if (s.normal_law == NormalLaw::dmt) {
+    if (s.scheme == IntegratorScheme::implicit_dashpot)
+      throw SceneError("scene: forces.normal_law: dmt works with integrator.scheme: explicit only "
+                       "(the implicit dashpot's tension bound is derived for Eq. 5 without adhesion)");
+    if (s.particle.van_der_waals || s.floor_forces.van_der_waals)
+      throw SceneError("scene: forces.normal_law: dmt is Eq. 5 with van der Waals' force at contact as its "
+                       "pull-off: set forces.particle.van_der_waals and forces.floor.van_der_waals to false "
+                       "(with either on, the contact's attraction would count twice)");
+  }
   const double reach = neighbour_reach_m(s), L = s.width_diameters * d;
   if (L <= 2.0 * reach)
     throw SceneError("scene: box.width_diameters: the box (" + format_double(s.width_diameters) +

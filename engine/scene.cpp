@@ -291,9 +291,12 @@ const std::vector<Field>& fields() {
                     "", "*added*: Eq. 6, or a linear spring of Eq. 6's initial stiffness 2(1−σ)/(2−σ) "
                     "E√(R̄ξ_n) capped at μ|F_n| (the common DEM history spring)"));
     f.push_back(doc(enum_choice<NormalLaw>("forces.normal_law", PACKSIM_REF(normal_law),
-                                       {{"hertz", NormalLaw::hertz}, {"linear", NormalLaw::linear}}),
+                                       {{"hertz", NormalLaw::hertz}, {"linear", NormalLaw::linear},
+                                        {"dmt", NormalLaw::dmt}}),
                     "", "*added*: Eq. 5, or the linear spring–dashpot F_n = k_n ξ_n − c_n (v·n̂) of DEM "
-                    "codes (`forces/linear_normal.hpp`; explicit scheme only)"));
+                    "codes (`forces/linear_normal.hpp`; explicit scheme only), or `dmt`: Eq. 5 plus a "
+                    "constant pull-off H_a R̄/(6 h_min²) in contact, no force apart (`forces/dmt_normal.hpp`; "
+                    "explicit scheme only, van der Waals off)"));
     f.push_back(doc(real("forces.linear_normal.stiffness_n_m", PACKSIM_REF(linear_normal_stiffness_n_m), positive(1e15)),
                     "N/m", "*added*: k_n of `normal_law: linear` (the time step follows it: √(m*/k_n))"));
     f.push_back(doc(real("forces.linear_normal.damping_n_s_m", PACKSIM_REF(linear_normal_damping_n_s_m), at_least(0.0, 1e6)),

@@ -14,6 +14,7 @@
 
 #include "forces/friction_load.hpp"
 #include "forces/material.hpp"
+#include "forces/normal_law.hpp"  // NormalLaw
 
 namespace packsim {
 
@@ -33,9 +34,6 @@ struct ForceSwitches {
 
 // forces.tangential_law: Eq. 6 (partial slip) or a linear spring capped at μ|F_n|.
 enum class TangentialLaw { partial_slip, linear_spring };
-
-// forces.normal_law: Eq. 5 (Hertz + dashpot) or a linear spring-dashpot (linear_normal.hpp).
-enum class NormalLaw { hertz, linear };
 
 // integrator.scheme: explicit (the paper's) | implicit_dashpot (dashpot_implicit.hpp).
 enum class IntegratorScheme { explicit_dashpot, implicit_dashpot };

@@ -61,7 +61,7 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
   implicit_dashpot_ = scene_.scheme == IntegratorScheme::implicit_dashpot;
   pair_flags_ = law_flags(scene_.particle, scene_.dashpot_clip, true, implicit_dashpot_);
   floor_flags_ = law_flags(scene_.floor_forces, scene_.dashpot_clip, scene_.floor, implicit_dashpot_);
-  dashpot_ = ImplicitDashpot{laws_.hertz, scene_.particle.normal, scene_.floor && scene_.floor_forces.normal};
+  dashpot_ = ImplicitDashpot{laws_.hertz(), scene_.particle.normal, scene_.floor && scene_.floor_forces.normal};
   dashpot_.tolerance = scene_.dashpot_tolerance;
   dashpot_.warm_start = scene_.dashpot_warm_start;
   dashpot_.solver = scene_.dashpot_solver == DashpotSolver::conjugate_gradient ? ImplicitDashpot::Solver::kConjugateGradient

@@ -6,11 +6,11 @@
 #include <limits>
 #include <sstream>
 
-#include "forces/hertz_normal.hpp"
-#include "forces/linear_normal.hpp"
+#include "forces/normal_law.hpp"
 #include "forces/tangential_partial_slip.hpp"
 #include "forces/van_der_waals.hpp"
 #include "initial_state.hpp"
+#include "interactions.hpp"  // normal_constants
 
 namespace packsim {
 
@@ -21,10 +21,8 @@ namespace {
 TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floor) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   const Material& mat = s.material;
-  const double E = mat.contact_modulus_pa();
   const double R = 0.5 * s.diameter_m, Rbar = floor ? R : 0.5 * R;
   const double m = 4.0 / 3.0 * M_PI * R * R * R * mat.density_kg_m3, mstar = floor ? m : 0.5 * m;
-  const HertzDashpot hertz{E, mat.normal_damping_s, false};
   const VanDerWaals vdw{mat.hamaker_j, mat.min_separation_m, inf};
   const bool vdw_on = on.van_der_waals && mat.hamaker_j > 0.0;
   const auto fv = [&](double h) { return floor ? vdw.floor_magnitude(R, h) : vdw.pair_magnitude(R, R, h); };
@@ -37,17 +35,18 @@ TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floo
   double v2 = vg2 + 2.0 * well_j / mstar;
   if (v2 <= 0.0) v2 = s.gravity_m_s2 * s.diameter_m;  // no driving force: a nominal √(g d)
   l.impact_speed_m_s = std::sqrt(v2);
-  const bool linear = s.normal_law == NormalLaw::linear;
-  const LinearSpringDashpot lin{s.linear_normal_stiffness_n_m, s.linear_normal_damping_n_s_m};
-  // Hertz impact: ½ m* v² = ∫ (2/3) E √R̄ ξ^{3/2} dξ = (4/15) E √R̄ ξ^{5/2}; linear: ½ k_n ξ².
-  l.impact_overlap_m = linear ? std::sqrt(mstar * v2 / lin.stiffness_n_m)
-                              : std::pow(15.0 * mstar * v2 / (8.0 * E * std::sqrt(Rbar)), 0.4);
+  // The normal law's own impact overlap, equilibrium overlap under the contact's attraction
+  // (|F_v| at h_min, or a DMT pull-off) and stiffness at the larger of the two.
+  const NormalConstants nc = normal_constants(s);
   const double fv0 = vdw_on ? fv(mat.min_separation_m) : 0.0;
-  l.vdw_overlap_m = fv0 > 0.0 ? (linear ? lin.overlap_under_load(fv0) : hertz.overlap_under_load(fv0, Rbar)) : 0.0;
-  l.design_overlap_m = std::max(l.impact_overlap_m, l.vdw_overlap_m);
-
-  const NormalTerms<double> design = linear ? lin.terms(l.design_overlap_m, 0.0)
-                                            : hertz_dashpot_terms(E, mat.normal_damping_s, Rbar, l.design_overlap_m, 0.0);
+  const NormalTerms<double> design = with_normal_law(s.normal_law, [&](auto law) {
+    using N = decltype(law);
+    l.impact_overlap_m = N::impact_overlap(nc, mstar, v2, Rbar);
+    const double pull = fv0 + (on.normal ? N::pull_off(nc, Rbar) : 0.0);
+    l.vdw_overlap_m = pull > 0.0 ? N::overlap_under_load(nc, pull, Rbar) : 0.0;
+    l.design_overlap_m = std::max(l.impact_overlap_m, l.vdw_overlap_m);
+    return N::terms(nc, Rbar, l.design_overlap_m, 0.0);
+  });
   const double kn = design.stiffness, c = design.dashpot;
   // Dashpot: m* dv/dt = −c v. With the predicted contact velocity v* = v + dt a the scheme
   // is stable for c dt/m* < 1 (half_step velocity v + dt/2 a: < 2; integrator.hpp). A

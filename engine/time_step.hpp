@@ -13,7 +13,7 @@ namespace packsim {
 struct TimeStepLimits {
   double impact_speed_m_s = 0.0;     // expected impact speed, √(2 g H0 + 2 W_v/m*)
   double impact_overlap_m = 0.0;     // Hertz overlap of that impact
-  double vdw_overlap_m = 0.0;        // equilibrium overlap under F_v(h_min)
+  double vdw_overlap_m = 0.0;        // equilibrium overlap under F_v(h_min) (or a DMT pull-off)
   double design_overlap_m = 0.0;     // max of the two: the stiffest expected contact
   double contacts_per_particle = 12; // Gershgorin count for the damping matrix
   double dashpot_s = 0.0;            // κ m*/(n_c c(ξ)), κ = 1 (predicted) or 2 (half_step)

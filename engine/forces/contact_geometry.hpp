@@ -27,6 +27,22 @@ struct ContactGeometry {
                             // (floor: R_j ω_j term absent)
 };
 
+// The velocity of a contact point, on components: the normal speed v_ij·n̂ and the tangential
+// velocity v_t above, from v = v_i − v_j, s = R_i ω_i + R_j ω_j (floor: R_i ω_i) and n̂. The one
+// body for the scalar path (fill_velocities) and the pair kernel's lanes.
+template <class T>
+struct ContactPointVelocity {
+  T normal;      // v_ij·n̂, m/s
+  T tx, ty, tz;  // v_t, m/s
+};
+template <class T>
+[[gnu::always_inline]] inline ContactPointVelocity<T> contact_point_velocity(T vx, T vy, T vz, T sx, T sy, T sz, T nx, T ny,
+                                                                  T nz) {
+  const T vn = (vx * nx + vy * ny) + vz * nz;
+  return {vn, (vx - vn * nx) - (sy * nz - sz * ny), (vy - vn * ny) - (sz * nx - sx * nz),
+          (vz - vn * nz) - (sx * ny - sy * nx)};
+}
+
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace packsim

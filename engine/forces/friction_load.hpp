@@ -30,7 +30,7 @@ struct FrictionLoadWeights {
   double elastic;
   double vdw_pull;
 };
-constexpr FrictionLoadWeights friction_load_weights(FrictionLoad mode) {
+constexpr FrictionLoadWeights friction_load_weights_of(FrictionLoad mode) {
   switch (mode) {
     case FrictionLoad::elastic: return {0.0, 1.0, 0.0};
     case FrictionLoad::elastic_plus_vdw: return {0.0, 1.0, 1.0};

@@ -32,6 +32,7 @@ packsim_test(test_far_interval)  # van_der_waals.far_update_interval_steps
 # Force-law helper: add test_force_* here.
 packsim_test(test_force_hertz)
 packsim_test(test_force_linear)  # forces.normal_law: linear
+packsim_test(test_force_dmt)  # forces.normal_law: dmt
 packsim_test(test_force_tangential)
 packsim_test(test_force_vdw)
 packsim_test(test_force_rolling)

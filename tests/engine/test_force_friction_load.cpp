@@ -59,7 +59,7 @@ double load(const Contact& c) {
 // The overlap at which Hertz balances Eq. 8 at h_min, for the scene's equal spheres.
 double equilibrium_overlap() {
   const Contact c = contact("eq5", 1e-9, 0.0);
-  const double E = c.laws.hertz.contact_modulus_pa;
+  const double E = c.laws.normal.contact_modulus_pa;
   return std::pow(c.vdw_n / ((2.0 / 3.0) * E * std::sqrt(c.g.effective_radius_m)), 2.0 / 3.0);
 }
 
@@ -77,7 +77,7 @@ TEST(FrictionLoad, OnlyEq5AndNetCarryTheDashpot) {
   // Separating at 1 cm/s the dashpot pulls: −γ_n E √R̄ √ξ (v_ij · n̂) (explicit scheme, Eq. 5).
   const double xi = equilibrium_overlap(), vn = -0.01;
   const Contact c = contact("eq5", xi, vn);
-  const double damping = -c.laws.hertz.damping_s * c.laws.hertz.contact_modulus_pa *
+  const double damping = -c.laws.normal.damping_s * c.laws.normal.contact_modulus_pa *
                          std::sqrt(c.g.effective_radius_m * xi) * c.g.normal_velocity;
   ASSERT_LT(damping, 0.0);  // a pull: the readings differ in sign and size
   const double total = c.elastic_n + damping;

@@ -68,7 +68,7 @@ void expect_scalar_laws(const Laws& laws) {
       Vec3 xi = before.history[k];
       const PairForces f = pair_forces(flags, false, laws, g, xi, dt);
       Vec3 expected = f.normal + f.tangential;
-      if ((flags & kVanDerWaals) != 0u) expected += f.vdw;
+      expected += f.vdw;  // Eq. 8, or a DMT pull-off in contact (zero otherwise)
       const Vec3 got = results.sums[a].force;  // the pair's force on a (each particle has one pair)
       EXPECT_EQ((results.sums[b].force + got).norm(), 0.0) << "flags " << flags;  // Newton's third law
       if (g.overlap_m > 0.0) {
@@ -115,6 +115,19 @@ TEST(PairKernel, EqualsTheScalarLawsWithTheLinearNormalLaw) {
                                              {"forces.linear_normal.stiffness_n_m", "10"},
                                              {"forces.linear_normal.damping_n_s_m", "1e-7"}});
     ASSERT_EQ(s.normal_law, NormalLaw::linear);
+    expect_scalar_laws(make_laws(s));
+  }
+}
+
+// The DMT law (forces.normal_law: dmt: Eq. 5 and a pull-off in contact), with each tangential
+// law, the same in both paths.
+TEST(PairKernel, EqualsTheScalarLawsWithTheDmtLaw) {
+  for (const char* tangential : {"partial_slip", "linear_spring"}) {
+    SCOPED_TRACE(tangential);
+    const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6),
+                                            {{"forces.normal_law", "dmt"}, {"forces.tangential_law", tangential}});
+    ASSERT_EQ(s.normal_law, NormalLaw::dmt);
+    ASSERT_GT(make_laws(s).normal.pull_off_per_radius_n_m, 0.0);
     expect_scalar_laws(make_laws(s));
   }
 }

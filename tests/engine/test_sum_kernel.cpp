@@ -68,7 +68,7 @@ TEST(SumKernel, FloorAndGravityAsTheScalarLawsForEveryCombination) {
       f += p.mass[a] * gravity;
       EXPECT_EQ(p.force[a], f) << "flags " << flags << ", particle " << a;
       EXPECT_EQ(p.torque[a], -p.radius[a] * nxfs) << "flags " << flags << ", particle " << a;
-      EXPECT_EQ(p.rolling_torque[a], laws.rolling.rolling_friction * p.radius[a] * roll) << "flags " << flags;
+      EXPECT_EQ(p.rolling_torque[a], laws.rolling_friction * p.radius[a] * roll) << "flags " << flags;
       EXPECT_EQ(history[a], xi) << "flags " << flags << ", particle " << a;
     }
     EXPECT_EQ(stats.contacts, contacts) << "flags " << flags;

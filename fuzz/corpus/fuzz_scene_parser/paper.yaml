@@ -40,7 +40,7 @@ forces:                        # a force switched off is not in the hot loop at 
     van_der_waals: true
   dashpot_tension: allow       # allow (Eq. 5 as printed: the dashpot may pull) | clip (F_n >= 0)
   tangential_law: partial_slip # partial_slip (Eq. 6) | linear_spring (k_t of Eq. 6's start, capped at mu |F_n|)
-  normal_law: hertz            # hertz (Eq. 5) | linear (k_n xi_n - c_n v_n; explicit scheme only)
+  normal_law: hertz            # hertz (Eq. 5) | linear (k_n xi_n - c_n v_n) | dmt (Eq. 5 + pull-off H_a Rbar/(6 h_min^2) in contact, van der Waals off); both explicit scheme only
   linear_normal:               # normal_law: linear only
     stiffness_n_m: 1000.0      # k_n
     damping_n_s_m: 0.0         # c_n
