@@ -20,7 +20,7 @@ add_library(packstat_core
   src/plausibility.cpp
   src/cli.cpp
   # The seal of packsim's files (shared with the engine; it needs only HDF5).
-  ${CMAKE_SOURCE_DIR}/engine/file_integrity.cpp)
+  ${CMAKE_SOURCE_DIR}/engine/io/file_integrity.cpp)
 target_include_directories(packstat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_BINARY_DIR}/generated ${CMAKE_SOURCE_DIR}/engine)
 target_link_libraries(packstat_core PUBLIC Eigen3::Eigen)

@@ -16,20 +16,20 @@
 #include <string>
 #include <vector>
 
-#include "bench_state.hpp"
+#include "io/bench_state.hpp"
 #include "build_info.hpp"
-#include "checkpoint.hpp"
-#include "initial_state.hpp"
-#include "output.hpp"
-#include "output_lock.hpp"
-#include "output_set.hpp"
-#include "pending_file.hpp"
-#include "resolve.hpp"
-#include "resources.hpp"
-#include "scene.hpp"
-#include "simulation.hpp"
-#include "size_distribution.hpp"
-#include "stability.hpp"
+#include "io/checkpoint.hpp"
+#include "scene/initial_state.hpp"
+#include "io/output.hpp"
+#include "io/output_lock.hpp"
+#include "io/output_set.hpp"
+#include "io/pending_file.hpp"
+#include "scene/resolve.hpp"
+#include "scene/resources.hpp"
+#include "scene/scene.hpp"
+#include "run/simulation.hpp"
+#include "scene/size_distribution.hpp"
+#include "scene/stability.hpp"
 
 namespace {
 

@@ -32,17 +32,17 @@ add_executable(fuzz_packing_reader fuzz_packing_reader.cpp
   ${ROOT}/analysis/src/packing.cpp
   ${ROOT}/analysis/src/io_text.cpp
   ${ROOT}/analysis/src/io_hdf5.cpp
-  ${ROOT}/engine/file_integrity.cpp)
+  ${ROOT}/engine/io/file_integrity.cpp)
 target_include_directories(fuzz_packing_reader PRIVATE ${ROOT}/analysis/include ${ROOT}/engine ${HDF5_INCLUDE_DIRS})
 target_compile_options(fuzz_packing_reader PRIVATE ${FUZZ_FLAGS})
 target_link_options(fuzz_packing_reader PRIVATE ${FUZZ_FLAGS})
 target_link_libraries(fuzz_packing_reader PRIVATE Eigen3::Eigen ${HDF5_C_LIBRARIES})
 
 add_executable(fuzz_scene_parser fuzz_scene_parser.cpp
-  ${ROOT}/engine/scene.cpp
-  ${ROOT}/engine/resolve.cpp
-  ${ROOT}/engine/time_step.cpp
-  ${ROOT}/engine/initial_state.cpp)
+  ${ROOT}/engine/scene/scene.cpp
+  ${ROOT}/engine/scene/resolve.cpp
+  ${ROOT}/engine/scene/time_step.cpp
+  ${ROOT}/engine/scene/initial_state.cpp)
 target_include_directories(fuzz_scene_parser PRIVATE ${ROOT}/engine)
 target_compile_options(fuzz_scene_parser PRIVATE ${FUZZ_FLAGS})
 target_link_options(fuzz_scene_parser PRIVATE ${FUZZ_FLAGS})

@@ -6,7 +6,7 @@
 // At start-up the target runs a small scene 300 steps and writes its checkpoint (a checkpoint
 // is tied to the build that wrote it, so the seed cannot be a file from elsewhere). Each input
 // is a list of flips, 5 bytes each: a 32-bit little-endian offset (modulo the file's size) and
-// an XOR mask (0 is taken as 1). The contract (engine/checkpoint.hpp): a changed
+// an XOR mask (0 is taken as 1). The contract (engine/io/checkpoint.hpp): a changed
 // file is refused with a SceneError naming it; the unchanged file (flips that cancel) resumes
 // to the state that was written; an accepted state passes check_restored_state and steps on
 // without fault. Any other exception, a crash, a hang, a leak or an open HDF5 identifier is a
@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
-#include "checkpoint.hpp"
-#include "initial_state.hpp"
-#include "resolve.hpp"
-#include "restored_state.hpp"
-#include "scene.hpp"
+#include "io/checkpoint.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/resolve.hpp"
+#include "io/restored_state.hpp"
+#include "scene/scene.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 //
 // Input layout: the scene text, optionally followed by a NUL byte and "--set" overrides, one
 // "key.path=value" a line (so the override path of parse_scene is fuzzed too). The contract
-// under test (engine/scene.hpp): bad input ends as a packsim::SceneError naming the key; any
+// under test (engine/scene/scene.hpp): bad input ends as a packsim::SceneError naming the key; any
 // other exception, a crash, a hang or a leak is a finding. A scene that parses must also
 // survive resolve_scene (auto values, cross-key checks: SceneError or values), and its
 // scene_to_yaml text must parse back to the same YAML (what `packsim check` prints and what
@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "resolve.hpp"
-#include "scene.hpp"
+#include "scene/resolve.hpp"
+#include "scene/scene.hpp"
 
 namespace {
 [[noreturn]] void finding(const std::string& what) {

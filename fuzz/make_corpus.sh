@@ -22,7 +22,7 @@ printf 'box 4 4\n1 2 three 0.5\n' > "$r/text_nonnumeric.txt"
 printf 'box 4 4\nbox 4 4\n' > "$r/text_two_boxes.txt"
 "$build/make_seed_h5" "$r"
 for k in 8 100 512 1024 2048; do head -c "$k" "$r/tiny.h5" > "$r/tiny_truncated_$k.h5"; done
-# A sealed packing as packsim writes it (engine/file_integrity.hpp: the checksum header first).
+# A sealed packing as packsim writes it (engine/io/file_integrity.hpp: the checksum header first).
 "${PACKSIM:-$root/build/engine/packsim}" run "$root/scenes/paper.yaml" -o "$r/sealed_packsim_16.h5" --quiet \
   --set particles.count=16 --set box.width_diameters=4 --set end.max_time_s=0.002 >/dev/null
 rm -f "$r"/sealed_packsim_16*.vtp "$r/sealed_packsim_16.pvd"  # its ParaView files

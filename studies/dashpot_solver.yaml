@@ -1,5 +1,5 @@
 # The implicit dashpot's two solvers of its coupled per-step system (integrator.dashpot_solver,
-# engine/dashpot_cg.cpp): Gauss-Seidel sweeps (the default, as validated in tradeoff.yaml)
+# engine/integrate/dashpot_cg.cpp): Gauss-Seidel sweeps (the default, as validated in tradeoff.yaml)
 # against preconditioned conjugate gradients, in the implicit dashpot at safety factor 0.2,
 # N = 1024, one seed.
 # Both stop at the same relative tolerance (1e-6 of the first correction, at most 50 passes);

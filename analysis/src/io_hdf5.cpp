@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "file_integrity.hpp"
+#include "io/file_integrity.hpp"
 #include "packstat/errors.hpp"
 #include "packstat/io.hpp"
 

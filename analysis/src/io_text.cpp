@@ -78,7 +78,7 @@ Packing read_packing(const std::string& path, bool read_forces, bool accept_modi
   char sig[8] = {0};
   in.read(sig, 8);
   static const char kHdf5Signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
-  // packsim's sealed files begin with their integrity header (engine/file_integrity.hpp).
+  // packsim's sealed files begin with their integrity header (engine/io/file_integrity.hpp).
   const bool hdf5_signature = in.gcount() == 8 && (std::equal(sig, sig + 8, kHdf5Signature) ||
                                                    std::equal(sig, sig + 8, "finepack"));
   const auto dot = path.rfind('.');

@@ -8,10 +8,10 @@
 // lanes a runtime choice, even a loop-invariant one, let GCC split the loop and stop
 // vectorising it (the contact lanes ran one pair at a time: 2× a whole coarse run).
 #pragma once
-#include "friction_load.hpp"
-#include "normal_law.hpp"
-#include "tangential_partial_slip.hpp"
-#include "van_der_waals.hpp"
+#include "forces/friction_load.hpp"
+#include "forces/normal_law.hpp"
+#include "forces/tangential_partial_slip.hpp"
+#include "forces/van_der_waals.hpp"
 
 namespace packsim {
 

@@ -24,7 +24,7 @@
 // (forces.friction_load) treats F_pull as it treats |F_v| in contact: eq5 and elastic leave
 // it out, elastic_plus_vdw adds it, net subtracts it.
 #pragma once
-#include "hertz_normal.hpp"
+#include "forces/hertz_normal.hpp"
 
 namespace packsim {
 

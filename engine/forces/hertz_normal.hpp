@@ -8,8 +8,8 @@
 #pragma once
 #include <cmath>
 
-#include "contact_geometry.hpp"
-#include "normal_terms.hpp"
+#include "forces/contact_geometry.hpp"
+#include "forces/normal_terms.hpp"
 
 namespace packsim {
 

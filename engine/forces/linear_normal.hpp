@@ -12,7 +12,7 @@
 // printed for Eq. 5, the dashpot may pull (forces.dashpot_tension: clip keeps F_n ≥ 0); the
 // explicit scheme only (the implicit dashpot is derived for Eq. 5).
 #pragma once
-#include "normal_terms.hpp"
+#include "forces/normal_terms.hpp"
 
 namespace packsim {
 

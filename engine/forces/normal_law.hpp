@@ -8,10 +8,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "dmt_normal.hpp"
-#include "hertz_normal.hpp"
-#include "linear_normal.hpp"
-#include "normal_terms.hpp"
+#include "forces/dmt_normal.hpp"
+#include "forces/hertz_normal.hpp"
+#include "forces/linear_normal.hpp"
+#include "forces/normal_terms.hpp"
 
 namespace packsim {
 

@@ -19,8 +19,8 @@
 #pragma once
 #include <cmath>
 
-#include "contact_geometry.hpp"
-#include "hertz_normal.hpp"
+#include "forces/contact_geometry.hpp"
+#include "forces/hertz_normal.hpp"
 
 namespace packsim {
 

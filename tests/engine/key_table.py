@@ -1,5 +1,5 @@
 """engine/README.md's key table is `packsim keys`' output: the table the parser reads with
-(engine/scene.cpp, fields()) is the one source of every key's unit, default, values and
+(engine/scene/scene.cpp, fields()) is the one source of every key's unit, default, values and
 meaning. Fails with a diff when they differ; --write puts the output into the README.
 
 usage: key_table.py PACKSIM README [--write]

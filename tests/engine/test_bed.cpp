@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "initial_state.hpp"
+#include "scene/initial_state.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

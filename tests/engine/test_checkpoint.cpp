@@ -17,11 +17,11 @@
 #include <random>
 #include <thread>
 
-#include "checkpoint.hpp"
-#include "file_integrity.hpp"
-#include "pending_file.hpp"
-#include "initial_state.hpp"
-#include "random.hpp"
+#include "io/checkpoint.hpp"
+#include "io/file_integrity.hpp"
+#include "io/pending_file.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/random.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

@@ -9,11 +9,11 @@
 #include <cstdio>
 #include <random>
 
-#include "checkpoint.hpp"
-#include "dashpot_implicit.hpp"
+#include "io/checkpoint.hpp"
+#include "integrate/dashpot_implicit.hpp"
 #include "forces/hertz_normal.hpp"
-#include "initial_state.hpp"
-#include "simulation.hpp"
+#include "scene/initial_state.hpp"
+#include "run/simulation.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

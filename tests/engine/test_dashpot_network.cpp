@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "dashpot_implicit.hpp"
+#include "integrate/dashpot_implicit.hpp"
 #include "forces/hertz_normal.hpp"
 
 namespace packsim {

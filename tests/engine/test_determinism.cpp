@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "initial_state.hpp"
-#include "random.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/random.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "checkpoint.hpp"
+#include "io/checkpoint.hpp"
 #include "forces/van_der_waals.hpp"
-#include "initial_state.hpp"
+#include "scene/initial_state.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "interactions.hpp"
+#include "kernels/interactions.hpp"
 #include "test_support.hpp"
-#include "time_step.hpp"
+#include "scene/time_step.hpp"
 
 namespace packsim {
 namespace {

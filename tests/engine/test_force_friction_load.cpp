@@ -11,7 +11,7 @@
 
 #include <cmath>
 
-#include "interactions.hpp"
+#include "kernels/interactions.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

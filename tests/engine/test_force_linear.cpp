@@ -4,7 +4,7 @@
 
 #include "forces/linear_normal.hpp"
 #include "test_support.hpp"
-#include "time_step.hpp"
+#include "scene/time_step.hpp"
 
 namespace packsim {
 namespace {

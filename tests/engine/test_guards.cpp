@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "initial_state.hpp"
-#include "random.hpp"
-#include "resolve.hpp"
-#include "resources.hpp"
-#include "stability.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/random.hpp"
+#include "scene/resolve.hpp"
+#include "scene/resources.hpp"
+#include "scene/stability.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

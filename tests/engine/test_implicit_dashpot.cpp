@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "test_support.hpp"
-#include "stability.hpp"
-#include "time_step.hpp"
+#include "scene/stability.hpp"
+#include "scene/time_step.hpp"
 
 namespace packsim {
 namespace {

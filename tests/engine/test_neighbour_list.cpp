@@ -7,8 +7,8 @@
 #include <set>
 #include <utility>
 
-#include "initial_state.hpp"
-#include "interactions.hpp"
+#include "scene/initial_state.hpp"
+#include "kernels/interactions.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

@@ -7,8 +7,8 @@
 #include <random>
 #include <utility>
 
-#include "interactions.hpp"
-#include "neighbour_list.hpp"
+#include "kernels/interactions.hpp"
+#include "neighbour/neighbour_list.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

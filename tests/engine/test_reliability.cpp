@@ -16,10 +16,10 @@
 #include <random>
 #include <vector>
 
-#include "checkpoint.hpp"
-#include "file_integrity.hpp"
-#include "initial_state.hpp"
-#include "stability.hpp"
+#include "io/checkpoint.hpp"
+#include "io/file_integrity.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/stability.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "initial_state.hpp"
+#include "scene/initial_state.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

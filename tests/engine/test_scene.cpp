@@ -8,11 +8,11 @@
 #include <fstream>
 #include <string>
 
-#include "resolve.hpp"
-#include "scene.hpp"
+#include "scene/resolve.hpp"
+#include "scene/scene.hpp"
 #include "test_support.hpp"
 #include "forces/van_der_waals.hpp"
-#include "time_step.hpp"
+#include "scene/time_step.hpp"
 
 namespace packsim {
 namespace {

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "resolve.hpp"
-#include "resources.hpp"
-#include "scene.hpp"
+#include "scene/resolve.hpp"
+#include "scene/resources.hpp"
+#include "scene/scene.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

@@ -10,8 +10,8 @@
 #include <set>
 #include <string>
 
-#include "initial_state.hpp"
-#include "size_distribution.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/size_distribution.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "interactions.hpp"
+#include "kernels/interactions.hpp"
 #include "test_support.hpp"
 
 namespace packsim {

@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "particles.hpp"
-#include "resolve.hpp"
-#include "scene.hpp"
-#include "simulation.hpp"
+#include "core/particles.hpp"
+#include "scene/resolve.hpp"
+#include "scene/scene.hpp"
+#include "run/simulation.hpp"
 
 namespace packsim::testing {
 

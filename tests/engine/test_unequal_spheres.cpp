@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
-#include "size_distribution.hpp"
+#include "scene/size_distribution.hpp"
 #include "test_support.hpp"
-#include "time_step.hpp"
+#include "scene/time_step.hpp"
 
 namespace packsim {
 namespace {

@@ -11,7 +11,7 @@ import subprocess
 
 import studylib
 
-# packsim names the offending key as "--set KEY: ..." or "scene: KEY: ..." (engine/scene.cpp).
+# packsim names the offending key as "--set KEY: ..." or "scene: KEY: ..." (engine/scene/scene.cpp).
 NAMED_KEY = re.compile(r"(?:--set |scene: )(?P<key>[A-Za-z_][A-Za-z0-9_.]*):")
 
 
