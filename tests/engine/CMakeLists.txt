@@ -75,3 +75,8 @@ add_test(NAME paper_scene_keys
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paper_scene_keys.py $<TARGET_FILE:packsim>
           ${CMAKE_SOURCE_DIR})
 set_tests_properties(paper_scene_keys PROPERTIES TIMEOUT 60)
+
+# engine/'s folders are layers (engine/README.md, "Source map"): no include points up.
+add_test(NAME engine_include_layers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${CMAKE_SOURCE_DIR}/engine)
+set_tests_properties(engine_include_layers PROPERTIES TIMEOUT 60)
