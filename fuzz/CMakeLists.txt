@@ -42,7 +42,8 @@ add_executable(fuzz_scene_parser fuzz_scene_parser.cpp
   ${ROOT}/engine/scene/scene.cpp
   ${ROOT}/engine/scene/resolve.cpp
   ${ROOT}/engine/scene/time_step.cpp
-  ${ROOT}/engine/scene/initial_state.cpp)
+  ${ROOT}/engine/scene/initial_state.cpp
+  ${ROOT}/engine/scene/size_distribution.cpp)
 target_include_directories(fuzz_scene_parser PRIVATE ${ROOT}/engine)
 target_compile_options(fuzz_scene_parser PRIVATE ${FUZZ_FLAGS})
 target_link_options(fuzz_scene_parser PRIVATE ${FUZZ_FLAGS})
