@@ -51,7 +51,7 @@ set -euo pipefail
 usage() { sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ $# -ge 2 && $# -le 3 ]] || usage
 mode=$1 seed=$2
-outdir=${3:-/work/ref1um}
+outdir=${3:-bench/results/reference_1um}  # ignored by git except its runs.csv
 root=$(cd "$(dirname "$0")/.." && pwd)
 [[ $seed =~ ^[0-9]+$ ]] || { echo "reference_1um.sh: SEED must be a positive integer, got '$seed'" >&2; exit 2; }
 d_um=${D_UM:-1} count=${COUNT:-369} box_d=${BOX_D:-6}
