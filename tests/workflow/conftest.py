@@ -24,7 +24,7 @@ def schema():
 
 def pytest_sessionfinish(session, exitstatus):
     """Where FINEPACK_SKIP_RETURN_CODE is set (ctest's SKIP_RETURN_CODE, tests/workflow/
-    CMakeLists.txt), a session whose tests were all skipped exits with that code, so that ctest
+    CMakeLists.txt), a pytest run whose tests were all skipped exits with that code, so that ctest
     reports the test as skipped rather than passed."""
     code = os.environ.get("FINEPACK_SKIP_RETURN_CODE")
     reporter = session.config.pluginmanager.get_plugin("terminalreporter")
