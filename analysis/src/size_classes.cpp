@@ -5,6 +5,8 @@
 #include <limits>
 #include <numeric>
 
+#include "scene/diameter_moments.hpp"
+
 namespace packstat {
 
 std::vector<SizeClass> size_classes(const Packing& p, const std::vector<int>& sample,
@@ -71,18 +73,10 @@ SizeStats size_stats(const std::string& population, std::vector<double> D) {
   s.d10 = quantile(0.1);
   s.d50 = quantile(0.5);
   s.d90 = quantile(0.9);
-  double m1 = 0.0, m2 = 0.0, m3 = 0.0, l1 = 0.0, l2 = 0.0;
-  for (double x : D) {
-    m1 += x;
-    m2 += x * x;
-    m3 += x * x * x;
-    l1 += std::log(x);
-    l2 += std::log(x) * std::log(x);
-  }
-  const double nn = static_cast<double>(n);
-  s.number_mean = m1 / nn;
-  s.sauter_mean = m3 / m2;
-  s.geometric_std = D.front() == D.back() ? 1.0 : std::exp(std::sqrt(std::max(0.0, l2 / nn - (l1 / nn) * (l1 / nn))));
+  const finepack::DiameterMoments m = finepack::diameter_moments(D);
+  s.number_mean = m.number_mean;
+  s.sauter_mean = m.sauter_mean;
+  s.geometric_std = m.geometric_std;
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "scene/diameter_moments.hpp"
 #include "scene/random.hpp"
 
 namespace packsim {
@@ -208,28 +209,20 @@ SizeSummary diameters_summary(const std::vector<double>& D) {
   std::vector<double> sorted = D;
   std::sort(sorted.begin(), sorted.end());
   const std::size_t n = sorted.size();
-  double m1 = 0.0, m2 = 0.0, m3 = 0.0, l1 = 0.0, l2 = 0.0;
-  for (double x : sorted) {
-    m1 += x;
-    m2 += x * x;
-    m3 += x * x * x;
-    l1 += std::log(x);
-    l2 += std::log(x) * std::log(x);
-  }
-  const double nn = static_cast<double>(n);
   if (sorted.front() == sorted.back()) {  // equal sizes: exact, not a rounded sum
     const double x = sorted.front();
     out.min_m = out.max_m = out.number_mean_m = out.median_m = out.sauter_mean_m = x;
     out.mean_cube_m3 = x * x * x;
     return out;
   }
+  const finepack::DiameterMoments m = finepack::diameter_moments(sorted);
   out.min_m = sorted.front();
   out.max_m = sorted.back();
-  out.number_mean_m = m1 / nn;
+  out.number_mean_m = m.number_mean;
   out.median_m = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-  out.sauter_mean_m = m3 / m2;
-  out.mean_cube_m3 = m3 / nn;
-  out.geometric_std = std::exp(std::sqrt(std::max(0.0, l2 / nn - (l1 / nn) * (l1 / nn))));
+  out.sauter_mean_m = m.sauter_mean;
+  out.mean_cube_m3 = m.mean_cube;
+  out.geometric_std = m.geometric_std;
   return out;
 }
 
