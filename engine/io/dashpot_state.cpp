@@ -16,12 +16,10 @@ void save_dashpot_warm(hid_t group, const ImplicitDashpot& d) {
 }
 
 void load_dashpot_warm(hid_t group, ImplicitDashpot& d, std::size_t pairs, std::size_t n) {
-  const hsize_t nwp = rows_of(group, "/dashpot_warm", "pair"), nwf = rows_of(group, "/dashpot_warm", "floor");
-  if (nwp != 0 && nwp != pairs) fail("dataset /dashpot_warm/pair has the wrong length");
-  if (nwf != 0 && nwf != n) fail("dataset /dashpot_warm/floor has the wrong length");
-  d.warm_pair_ = get_doubles(group, "/dashpot_warm", "pair", nwp);
-  d.warm_floor_ = get_doubles(group, "/dashpot_warm", "floor", nwf);
-  d.warm_builds_ = attr_int(group, "/dashpot_warm", "builds");
+  const Reader r(group, "/dashpot_warm");
+  d.warm_pair_ = r.read_empty_or<double>("pair", pairs);
+  d.warm_floor_ = r.read_empty_or<double>("floor", n);
+  d.warm_builds_ = r.attr_int("builds");
   for (const auto* warm : {&d.warm_pair_, &d.warm_floor_})
     for (double x : *warm)
       if (!std::isfinite(x)) fail("dataset /dashpot_warm holds a non-finite value");

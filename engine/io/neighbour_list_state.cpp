@@ -35,29 +35,26 @@ void save_pair_list(hid_t group, const PairList& l) {
 }
 
 PairList load_pair_list(hid_t group, hsize_t n, double box_m) {
+  const Reader r(group, "/pairs");
   PairList l;
-  const hsize_t m = rows_of(group, "/pairs", "i");
-  l.i = get_ints(group, "/pairs", "i", m);
-  l.j = get_ints(group, "/pairs", "j", m);
-  l.shift_x = get_doubles(group, "/pairs", "shift_x", m);
-  l.shift_y = get_doubles(group, "/pairs", "shift_y", m);
-  l.history = get_vec3(group, "/pairs", "history", m);
-  l.start = get_ints(group, "/pairs", "start", n + 1);
-  l.middle = get_ints(group, "/pairs", "middle", n);
-  l.entry = get_ints(group, "/pairs", "entry", 2 * m);
-  l.reference_position = get_vec3(group, "/pairs", "reference_position", n);
-  const hsize_t md = rows_of(group, "/pairs", "dashpot_coefficient");
-  if (md != 0 && md != m) fail("dataset /pairs/dashpot_coefficient has the wrong length");
-  l.dashpot_coefficient = get_doubles(group, "/pairs", "dashpot_coefficient", md);
-  const hsize_t mn = rows_of(group, "/pairs", "contact_normal");
-  if (mn != 0 && mn != m) fail("dataset /pairs/contact_normal has the wrong length");
-  l.contact_normal = get_vec3(group, "/pairs", "contact_normal", mn);
-  l.far_start = get_ints(group, "/pairs", "far_start", n + 1);
-  const hsize_t mf = rows_of(group, "/pairs", "far_j");
-  l.far_j = get_ints(group, "/pairs", "far_j", mf);
+  const hsize_t m = r.rows("i");
+  l.i = r.read<std::int32_t>("i", m);
+  l.j = r.read<std::int32_t>("j", m);
+  l.shift_x = r.read<double>("shift_x", m);
+  l.shift_y = r.read<double>("shift_y", m);
+  l.history = r.read<Vec3>("history", m);
+  l.start = r.read<std::int32_t>("start", n + 1);
+  l.middle = r.read<std::int32_t>("middle", n);
+  l.entry = r.read<std::int32_t>("entry", 2 * m);
+  l.reference_position = r.read<Vec3>("reference_position", n);
+  l.dashpot_coefficient = r.read_empty_or<double>("dashpot_coefficient", m);
+  l.contact_normal = r.read_empty_or<Vec3>("contact_normal", m);
+  l.far_start = r.read<std::int32_t>("far_start", n + 1);
+  const hsize_t mf = r.rows("far_j");
+  l.far_j = r.read<std::int32_t>("far_j", mf);
   {
-    const auto far_sx = get_doubles(group, "/pairs", "far_shift_x", mf);
-    const auto far_sy = get_doubles(group, "/pairs", "far_shift_y", mf);
+    const auto far_sx = r.read<double>("far_shift_x", mf);
+    const auto far_sy = r.read<double>("far_shift_y", mf);
     l.box_m = box_m;
     const double L = l.box_m;
     const auto image_of = [L](double shift) { return shift == L ? -1 : shift == -L ? 1 : shift == 0.0 ? 0 : 2; };
@@ -69,8 +66,8 @@ PairList load_pair_list(hid_t group, hsize_t n, double box_m) {
       l.far_image[q] = PairList::far_image_code(kx, ky);
     }
   }
-  l.reach_m = attr_double(group, "/pairs", "reach_m");
-  l.builds = attr_int(group, "/pairs", "builds");
+  l.reach_m = r.attr_double("reach_m");
+  l.builds = r.attr_int("builds");
   l.identity = next_list_identity();
   const auto in = [](std::int64_t v, std::int64_t lo, std::int64_t hi) { return v >= lo && v < hi; };
   const std::int64_t N = static_cast<std::int64_t>(n), M = static_cast<std::int64_t>(m);
@@ -82,14 +79,12 @@ PairList load_pair_list(hid_t group, hsize_t n, double box_m) {
   for (std::int64_t q = 0; q < N; ++q)
     if (l.start[q + 1] < l.start[q] || l.middle[q] < l.start[q] || l.middle[q] > l.start[q + 1])
       fail("/pairs/start or /pairs/middle is not monotonic at particle " + std::to_string(q));
-  for (std::int64_t e : l.entry)
-    if (!in(e, 0, M)) fail("/pairs/entry holds a pair index out of range");
+  r.check_indices("entry", l.entry, 0, M, "a pair");
   const std::int64_t MF = static_cast<std::int64_t>(mf);
   if (l.far_start[0] != 0 || l.far_start[N] != MF) fail("/pairs/far_start is inconsistent with /pairs/far_j");
   for (std::int64_t q = 0; q < N; ++q)
     if (l.far_start[q + 1] < l.far_start[q]) fail("/pairs/far_start is not monotonic at particle " + std::to_string(q));
-  for (std::int64_t e : l.far_j)
-    if (!in(e, 0, N)) fail("/pairs/far_j holds a particle index out of range");
+  r.check_indices("far_j", l.far_j, 0, N, "a particle");
   for (std::int64_t q = 0; q < N; ++q)
     for (std::int32_t e = l.far_start[q]; e < l.far_start[q + 1]; ++e)
       if (l.far_j[e] == q || (e > l.far_start[q] && l.far_j[e] <= l.far_j[e - 1]))

@@ -23,19 +23,20 @@ void save_particles(hid_t group, const Particles& p) {
 }
 
 Particles load_particles(hid_t group, hsize_t n) {
+  const Reader r(group, "/particles");
   Particles p;
-  p.position = get_vec3(group, "/particles", "position", n);
-  p.velocity = get_vec3(group, "/particles", "velocity", n);
-  p.angular_velocity = get_vec3(group, "/particles", "angular_velocity", n);
-  p.force = get_vec3(group, "/particles", "force", n);
-  p.torque = get_vec3(group, "/particles", "torque", n);
-  p.rolling_torque = get_doubles(group, "/particles", "rolling_torque", n);
-  p.radius = get_doubles(group, "/particles", "radius", n);
-  p.mass = get_doubles(group, "/particles", "mass", n);
-  p.inv_mass = get_doubles(group, "/particles", "inv_mass", n);
-  p.inv_inertia = get_doubles(group, "/particles", "inv_inertia", n);
-  p.image_x = get_ints(group, "/particles", "image_x", n);
-  p.image_y = get_ints(group, "/particles", "image_y", n);
+  p.position = r.read<Vec3>("position", n);
+  p.velocity = r.read<Vec3>("velocity", n);
+  p.angular_velocity = r.read<Vec3>("angular_velocity", n);
+  p.force = r.read<Vec3>("force", n);
+  p.torque = r.read<Vec3>("torque", n);
+  p.rolling_torque = r.read<double>("rolling_torque", n);
+  p.radius = r.read<double>("radius", n);
+  p.mass = r.read<double>("mass", n);
+  p.inv_mass = r.read<double>("inv_mass", n);
+  p.inv_inertia = r.read<double>("inv_inertia", n);
+  p.image_x = r.read<std::int32_t>("image_x", n);
+  p.image_y = r.read<std::int32_t>("image_y", n);
   for (hsize_t k = 0; k < n; ++k)
     if (!p.position[k].allFinite() || !(p.radius[k] > 0.0) || !(p.mass[k] > 0.0))
       fail("/particles: particle " + std::to_string(k) + " has a non-finite position or a bad radius or mass");

@@ -69,7 +69,7 @@ Simulation Simulation::load_state(std::int64_t file, const Scene& scene) {
   Particles p;
   {
     Group g(file, "particles", false);
-    n = rows_of(g.id, "/particles", "radius");
+    n = Reader(g.id, "/particles").rows("radius");
     if (static_cast<std::int64_t>(n) != scene.count)
       fail("/particles has " + std::to_string(n) + " particles, the scene " + std::to_string(scene.count));
     p = load_particles(g.id, n);
@@ -80,19 +80,20 @@ Simulation Simulation::load_state(std::int64_t file, const Scene& scene) {
     l = load_pair_list(g.id, n, scene.width_diameters * scene.diameter_m);  // as box_
   }
   Group gr(file, "run", false);
-  const std::int64_t steps = attr_int(gr.id, "/run", "steps");
+  const Reader run(gr.id, "/run");
+  const std::int64_t steps = run.attr_int("steps");
   if (steps < 0) fail("/run@steps is negative");
   RunLoopState loop;
-  loop.started = attr_int(gr.id, "/run", "started") != 0;
-  loop.first_step = attr_int(gr.id, "/run", "first_step");
-  loop.disp_ratio = attr_double(gr.id, "/run", "disp_ratio");
-  loop.last_disp = attr_double(gr.id, "/run", "last_disp");
-  const std::int64_t next_snap = attr_int(gr.id, "/run", "next_snap");
-  loop.wall_s = attr_double(gr.id, "/run", "wall_s");
-  loop.dashpot_max_sweeps = attr_int(gr.id, "/run", "dashpot_max_sweeps");
-  loop.dashpot_capped = attr_int(gr.id, "/run", "dashpot_capped");
-  loop.dashpot_sweeps = attr_int(gr.id, "/run", "dashpot_sweeps");
-  loop.window_start = get_vec3(gr.id, "/run", "window_start", loop.started ? n : 0);
+  loop.started = run.attr_int("started") != 0;
+  loop.first_step = run.attr_int("first_step");
+  loop.disp_ratio = run.attr_double("disp_ratio");
+  loop.last_disp = run.attr_double("last_disp");
+  const std::int64_t next_snap = run.attr_int("next_snap");
+  loop.wall_s = run.attr_double("wall_s");
+  loop.dashpot_max_sweeps = run.attr_int("dashpot_max_sweeps");
+  loop.dashpot_capped = run.attr_int("dashpot_capped");
+  loop.dashpot_sweeps = run.attr_int("dashpot_sweeps");
+  loop.window_start = run.read<Vec3>("window_start", loop.started ? n : 0);
   if (next_snap < 0 || next_snap > static_cast<std::int64_t>(scene.snapshot_times_s.size()))
     fail("/run@next_snap is out of range");
   loop.next_snap = static_cast<std::size_t>(next_snap);
@@ -100,11 +101,12 @@ Simulation Simulation::load_state(std::int64_t file, const Scene& scene) {
   std::vector<TimeseriesSample> ts;
   {
     Group g(file, "timeseries", false);
-    const hsize_t t = rows_of(g.id, "/timeseries", "time");
-    const auto time = get_doubles(g.id, "/timeseries", "time", t);
-    const auto ke = get_doubles(g.id, "/timeseries", "kinetic_energy", t);
-    const auto vmax = get_doubles(g.id, "/timeseries", "max_speed", t);
-    const auto nc = get<std::int64_t>(g.id, "/timeseries", "contacts", H5T_NATIVE_INT64, t);
+    const Reader r(g.id, "/timeseries");
+    const hsize_t t = r.rows("time");
+    const auto time = r.read<double>("time", t);
+    const auto ke = r.read<double>("kinetic_energy", t);
+    const auto vmax = r.read<double>("max_speed", t);
+    const auto nc = r.read<std::int64_t>("contacts", t);
     for (hsize_t k = 0; k < t; ++k) ts.push_back({time[k], ke[k], vmax[k], nc[k]});
   }
   std::vector<Snapshot> snaps;
@@ -114,9 +116,8 @@ Simulation Simulation::load_state(std::int64_t file, const Scene& scene) {
       char name[32];
       std::snprintf(name, sizeof name, "%04zu", k);
       Group one(g.id, name, false);
-      const std::string w = std::string("/snapshots/") + name;
-      snaps.push_back({attr_double(one.id, w, "time"), get_vec3(one.id, w, "position", n),
-                       get_doubles(one.id, w, "radius", n)});
+      const Reader r(one.id, std::string("/snapshots/") + name);
+      snaps.push_back({r.attr_double("time"), r.read<Vec3>("position", n), r.read<double>("radius", n)});
     }
   }
 
@@ -125,14 +126,13 @@ Simulation Simulation::load_state(std::int64_t file, const Scene& scene) {
   Simulation sim(scene, p);
   sim.p_ = std::move(p);
   sim.list_ = std::move(l);
-  sim.floor_history_ = get_vec3(file, "", "floor_history", n);
+  const Reader root(file, "");
+  sim.floor_history_ = root.read<Vec3>("floor_history", n);
   // The held far force: a run with van_der_waals.far_update_interval_steps > 1 continues
   // from the value it held, not from one evaluated at the restored positions.
-  const hsize_t nf = rows_of(file, "", "far_force");
-  if (nf != 0 && nf != n) fail("dataset /far_force has the wrong length");
-  sim.far_force_ = get_vec3(file, "", "far_force", nf);
-  sim.far_due_ = attr_int(gr.id, "/run", "far_due") != 0;
-  if (nf == 0 && !sim.far_due_ && (sim.pair_flags_ & kVanDerWaals) != 0u)
+  sim.far_force_ = root.read_empty_or<Vec3>("far_force", n);
+  sim.far_due_ = run.attr_int("far_due") != 0;
+  if (sim.far_force_.empty() && !sim.far_due_ && (sim.pair_flags_ & kVanDerWaals) != 0u)
     fail("dataset /far_force is empty but the scene has particle van der Waals on");
   // The warm start's impulses: without them the next solve would start from zero and the
   // run would leave its own bits.
@@ -141,9 +141,9 @@ Simulation Simulation::load_state(std::int64_t file, const Scene& scene) {
     load_dashpot_warm(g.id, sim.dashpot_, sim.list_.size(), n);
   }
   sim.steps_ = steps;
-  sim.energy_bound_j_ = attr_double(gr.id, "/run", "energy_bound_j");
-  sim.stats_.max_overlap_fraction = attr_double(gr.id, "/run", "max_overlap_fraction");
-  sim.stats_.contacts = attr_int(gr.id, "/run", "contacts");
+  sim.energy_bound_j_ = run.attr_double("energy_bound_j");
+  sim.stats_.max_overlap_fraction = run.attr_double("max_overlap_fraction");
+  sim.stats_.contacts = run.attr_int("contacts");
   sim.timeseries_ = std::move(ts);
   sim.snapshots_ = std::move(snaps);
   sim.loop_ = std::move(loop);

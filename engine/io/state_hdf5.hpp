@@ -1,13 +1,14 @@
-// A part's checkpoint state in an HDF5 group: the reading helpers (each failure names the
-// dataset; read_checkpoint adds the file's name), the writing ones (hdf5_write.hpp), and the
-// state functions of the parts that are plain data, each in its part's *_state.cpp
-// (Simulation's own members: simulation_state.cpp). The layout is checkpoint.cpp's.
+// A part's checkpoint state in an HDF5 group: the typed reader of a group's datasets and
+// attributes (Reader: each failure names the dataset; read_checkpoint adds the file's name),
+// the writing helpers (hdf5_write.hpp), and the state functions of the parts that are plain
+// data, each in its part's *_state.cpp (Simulation's own members: simulation_state.cpp). The layout is checkpoint.cpp's.
 #pragma once
 #include <hdf5.h>
 
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "integrate/dashpot_implicit.hpp"
@@ -37,55 +38,6 @@ struct Group {
   Group(const Group&) = delete;
   Group& operator=(const Group&) = delete;
 };
-
-// Reading: each failure names the dataset; read_checkpoint adds the file name.
-template <class T>
-std::vector<T> get(hid_t parent, const std::string& where, const char* name, hid_t type, hsize_t rows,
-                   hsize_t cols = 0) {
-  const std::string what = where + "/" + name;
-  const hid_t set = H5Dopen2(parent, name, H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error("no dataset " + what);
-  const hid_t space = H5Dget_space(set);
-  hsize_t dims[2] = {0, 0};
-  const int rank = space >= 0 && H5Sget_simple_extent_ndims(space) <= 2
-                       ? H5Sget_simple_extent_dims(space, dims, nullptr) : -1;
-  if (space >= 0) H5Sclose(space);
-  if (rank != (cols ? 2 : 1) || dims[0] != rows || (cols && dims[1] != cols)) {
-    H5Dclose(set);
-    throw std::runtime_error("dataset " + what + " has the wrong shape (expected " + std::to_string(rows) +
-                             (cols ? " x " + std::to_string(cols) : std::string()) + ")");
-  }
-  std::vector<T> v(rows * (cols ? cols : 1));
-  const herr_t st = v.empty() ? 0 : H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Dclose(set);
-  if (st < 0) throw std::runtime_error("cannot read " + what);
-  return v;
-}
-inline std::vector<double> get_doubles(hid_t g, const std::string& w, const char* name, hsize_t rows) {
-  return get<double>(g, w, name, H5T_NATIVE_DOUBLE, rows);
-}
-inline std::vector<std::int32_t> get_ints(hid_t g, const std::string& w, const char* name, hsize_t rows) {
-  return get<std::int32_t>(g, w, name, H5T_NATIVE_INT32, rows);
-}
-inline std::vector<Vec3> get_vec3(hid_t g, const std::string& w, const char* name, hsize_t rows) {
-  const std::vector<double> raw = get<double>(g, w, name, H5T_NATIVE_DOUBLE, rows, 3);
-  std::vector<Vec3> v(rows);
-  for (hsize_t k = 0; k < rows; ++k) v[k] = Vec3(raw[3 * k], raw[3 * k + 1], raw[3 * k + 2]);
-  return v;
-}
-// Length of a 1-D (or first dimension of a 2-D) dataset.
-inline hsize_t rows_of(hid_t parent, const std::string& where, const char* name) {
-  const hid_t set = H5Dopen2(parent, name, H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error("no dataset " + where + "/" + name);
-  const hid_t space = H5Dget_space(set);
-  hsize_t dims[2] = {0, 0};
-  const int rank = space >= 0 && H5Sget_simple_extent_ndims(space) <= 2
-                       ? H5Sget_simple_extent_dims(space, dims, nullptr) : -1;
-  if (space >= 0) H5Sclose(space);
-  H5Dclose(set);
-  if (rank < 1) throw std::runtime_error("dataset " + where + "/" + name + " has the wrong shape");
-  return dims[0];
-}
 
 template <class T>
 T get_attr(hid_t obj, const std::string& where, const char* name, hid_t type) {
@@ -125,6 +77,117 @@ inline std::string attr_string(hid_t obj, const std::string& where, const char* 
   H5free_memory(value);
   return s;
 }
+
+// How an element type is read: its HDF5 memory type and the columns of one row (0: a 1-D
+// dataset; Vec3: rows x 3 doubles).
+template <class T>
+struct Element;
+template <>
+struct Element<double> {
+  using Raw = double;
+  static hid_t type() { return H5T_NATIVE_DOUBLE; }
+  static constexpr hsize_t cols = 0;
+};
+template <>
+struct Element<std::int32_t> {
+  using Raw = std::int32_t;
+  static hid_t type() { return H5T_NATIVE_INT32; }
+  static constexpr hsize_t cols = 0;
+};
+template <>
+struct Element<std::int64_t> {
+  using Raw = std::int64_t;
+  static hid_t type() { return H5T_NATIVE_INT64; }
+  static constexpr hsize_t cols = 0;
+};
+template <>
+struct Element<Vec3> {
+  using Raw = double;
+  static hid_t type() { return H5T_NATIVE_DOUBLE; }
+  static constexpr hsize_t cols = 3;
+};
+
+// The datasets of one group of a checkpoint, read by name and element type, each checked for
+// its shape; every refusal names the dataset ("/pairs/start"; read_checkpoint adds the file's
+// name) and what is wrong with it. `where` is the group's path ("" for the file's root).
+class Reader {
+ public:
+  Reader(hid_t group, std::string where) : group_(group), where_(std::move(where)) {}
+
+  hid_t id() const { return group_; }
+  std::string path(const char* name) const { return where_ + "/" + name; }
+
+  // The length of a 1-D dataset (the first dimension of a 2-D one): a list's own size.
+  hsize_t rows(const char* name) const {
+    const hid_t set = open(name);
+    hsize_t dims[2] = {0, 0};
+    const int rank = extent(set, dims);
+    H5Dclose(set);
+    if (rank < 1) fail("dataset " + path(name) + " has the wrong shape");
+    return dims[0];
+  }
+
+  // Exactly `rows` elements of T (a Vec3: rows x 3).
+  template <class T>
+  std::vector<T> read(const char* name, hsize_t rows) const {
+    constexpr hsize_t cols = Element<T>::cols;
+    const hid_t set = open(name);
+    hsize_t dims[2] = {0, 0};
+    const int rank = extent(set, dims);
+    if (rank != (cols ? 2 : 1) || dims[0] != rows || (cols && dims[1] != cols)) {
+      H5Dclose(set);
+      fail("dataset " + path(name) + " has the wrong shape (expected " + std::to_string(rows) +
+           (cols ? " x " + std::to_string(cols) : std::string()) + ")");
+    }
+    std::vector<typename Element<T>::Raw> raw(rows * (cols ? cols : 1));
+    const herr_t st = raw.empty() ? 0 : H5Dread(set, Element<T>::type(), H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data());
+    H5Dclose(set);
+    if (st < 0) fail("cannot read " + path(name));
+    if constexpr (cols == 0) {
+      return raw;
+    } else {
+      std::vector<T> v(rows);
+      for (hsize_t k = 0; k < rows; ++k) v[k] = T(raw[3 * k], raw[3 * k + 1], raw[3 * k + 2]);
+      return v;
+    }
+  }
+
+  // State a run may not hold yet: empty, or exactly `rows` elements.
+  template <class T>
+  std::vector<T> read_empty_or(const char* name, hsize_t rows) const {
+    const hsize_t m = this->rows(name);
+    if (m != 0 && m != rows) fail("dataset " + path(name) + " has the wrong length");
+    return read<T>(name, m);
+  }
+
+  double attr_double(const char* name) const { return state::attr_double(group_, where_, name); }
+  std::int64_t attr_int(const char* name) const { return state::attr_int(group_, where_, name); }
+
+  // Indices that must lie in [lo, hi): `what` says of what ("a pair", "a particle").
+  template <class T>
+  void check_indices(const char* name, const std::vector<T>& v, std::int64_t lo, std::int64_t hi, const char* what) const {
+    for (const T e : v)
+      if (!(e >= lo && e < hi)) fail(path(name) + " holds " + what + " index out of range");
+  }
+
+ private:
+  hid_t open(const char* name) const {
+    const hid_t set = H5Dopen2(group_, name, H5P_DEFAULT);
+    if (set < 0) fail("no dataset " + path(name));
+    return set;
+  }
+  // The dataset's rank (-1 if it has none of at most 2 dimensions) and dimensions.
+  static int extent(hid_t set, hsize_t dims[2]) {
+    const hid_t space = H5Dget_space(set);
+    const int rank = space >= 0 && H5Sget_simple_extent_ndims(space) <= 2
+                         ? H5Sget_simple_extent_dims(space, dims, nullptr) : -1;
+    if (space >= 0) H5Sclose(space);
+    return rank;
+  }
+
+  hid_t group_;
+  std::string where_;
+};
 
 }  // namespace state
 
