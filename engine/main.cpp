@@ -52,7 +52,8 @@ keys    print every scene key with its unit, default, values and meaning (a Mark
         engine/README.md's is this output).
 bench   run the scene for N steps (default: to its end) and print ns per particle-step;
         --from starts from the particles of a packing file (e.g. a settled bed), scaled to
-        the scene's diameter if it differs; --tile K stacks K copies of it (bench/README.md).
+        the scene's sizes if they differ (its mean diameter to that of the diameters the scene
+        draws); --tile K stacks K copies of it (bench/README.md).
 
 --set key.path=value   override any scene key; the value is YAML (auto, true, 1e-5, [0.1, 0.2])
 --threads N            OpenMP threads (overrides run.threads)
@@ -302,11 +303,10 @@ int command_bench(const Args& a) {
   packsim::Particles from;
   if (!a.from.empty()) {
     from = packsim::read_particles_hdf5(a.from, scene.material.density_kg_m3);
-    packsim::check_bench_source(from, scene.diameter_m, a.from);
+    packsim::check_bench_source(from, scene, a.from);
   }
   packsim::Simulation sim(scene, a.from.empty() ? packsim::initial_column(scene)
-                                                : packsim::bench_state(from, scene.diameter_m,
-                                                                       scene.material.density_kg_m3, a.tile));
+                                                : packsim::bench_state(from, scene, a.tile));
   const packsim::RunSummary s = sim.run();
   const double n = static_cast<double>(sim.particles().size());
   std::printf("bench: N = %zu, d = %g m, threads = %d, dt = %.4g s, %lld steps (%s), %.3f s wall, "

@@ -40,6 +40,7 @@ packsim_test(test_force_friction_load)  # forces.friction_load, the |F_n| of Eqs
 # Size distributions: unequal spheres through the engine, the scene keys and the initial column.
 packsim_test(test_unequal_spheres)
 packsim_test(test_scene_sizes)
+packsim_test(test_bench_state)  # bench --from a bed of a size distribution
 
 list(TRANSFORM PACKSIM_ENGINE_TESTS APPEND .cpp OUTPUT_VARIABLE _sources)
 add_executable(packsim_engine_tests ${_sources} test_support.cpp)
