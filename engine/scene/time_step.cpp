@@ -56,6 +56,12 @@ TimeStepLimits contact_limits(const Scene& s, const ForceSwitches& on, bool floo
   // Dashpot: m* dv/dt = −c v. With the predicted contact velocity v* = v + dt a the scheme
   // is stable for c dt/m* < 1 (half_step velocity v + dt/2 a: < 2; integrator.hpp). A
   // particle with n_c contacts: Gershgorin bounds the largest eigenvalue of M⁻¹C by n_c c/m*.
+  // n_c = 12 bounds the row 2 Σ_j c_ij/m_i of the smallest sphere, whose neighbours are at
+  // least its size (at most 12 of them). Unequal sizes do not exceed it: a sphere of ρ times
+  // the smallest diameter touches at most ≈ 4(1 + ρ)² small ones, but its mass is ρ³ times
+  // larger (its row is 0.13 of the bound at ρ = 5, 0.03 at ρ = 20), and a larger neighbour of
+  // a small sphere takes more of its solid angle than it adds damping (3.3× against 1.4× at
+  // ρ = 5), so the row is largest with 12 equal neighbours.
   const double kappa = s.contact_velocity == ContactVelocity::half_step ? 2.0 : 1.0;
   l.dashpot_s = (on.normal && c > 0.0) ? kappa * mstar / (l.contacts_per_particle * c) : inf;
   l.normal_elastic_s = on.normal ? std::sqrt(mstar / kn) : inf;
