@@ -79,35 +79,30 @@ double inverse_normal_cdf(double p) {
   return x - u / (1.0 + 0.5 * x * u);
 }
 
-double smallest_diameter_m(const Scene& s) {
+namespace {
+
+// The end of the distribution's support, m: the largest diameter (largest) or the smallest.
+// A discrete class of fraction 0 is no part of it (a fraction beyond the list's end counts).
+double support_end_m(const Scene& s, bool largest) {
+  const double sign = largest ? 1.0 : -1.0;
   switch (s.size_distribution) {
     case SizeDistribution::lognormal:
-      return s.diameter_m * std::exp(-s.lognormal_truncation_std * std::log(s.lognormal_geometric_std));
+      return s.diameter_m * std::exp(sign * s.lognormal_truncation_std * std::log(s.lognormal_geometric_std));
     case SizeDistribution::discrete: {
-      double r = INFINITY;
+      double r = largest ? 0.0 : INFINITY;
       for (std::size_t k = 0; k < s.discrete_diameter_ratios.size(); ++k)
         if (k >= s.discrete_number_fractions.size() || s.discrete_number_fractions[k] > 0.0)
-          r = std::min(r, s.discrete_diameter_ratios[k]);
+          r = largest ? std::max(r, s.discrete_diameter_ratios[k]) : std::min(r, s.discrete_diameter_ratios[k]);
       return r * s.diameter_m;
     }
     default: return s.diameter_m;
   }
 }
 
-double largest_diameter_m(const Scene& s) {
-  switch (s.size_distribution) {
-    case SizeDistribution::lognormal:
-      return s.diameter_m * std::exp(s.lognormal_truncation_std * std::log(s.lognormal_geometric_std));
-    case SizeDistribution::discrete: {
-      double r = 0.0;
-      for (std::size_t k = 0; k < s.discrete_diameter_ratios.size(); ++k)
-        if (k >= s.discrete_number_fractions.size() || s.discrete_number_fractions[k] > 0.0)
-          r = std::max(r, s.discrete_diameter_ratios[k]);
-      return r * s.diameter_m;
-    }
-    default: return s.diameter_m;
-  }
-}
+}  // namespace
+
+double smallest_diameter_m(const Scene& s) { return support_end_m(s, false); }
+double largest_diameter_m(const Scene& s) { return support_end_m(s, true); }
 
 void check_size_distribution(const Scene& s) {
   const Scene defaults;
