@@ -80,8 +80,10 @@ std::string state_hash_of(const std::string& path) {
   return s;
 }
 
+// One folder per test process: ctest runs each test of this file in its own process, two at a
+// time under -j2, and each process makes its own reference run (one output, one lock).
 std::string dir() {
-  const std::string d = ::testing::TempDir() + "/packsim_kill";
+  const std::string d = ::testing::TempDir() + "/packsim_kill_" + std::to_string(::getpid());
   fs::create_directories(d);
   return d;
 }
