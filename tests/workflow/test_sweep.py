@@ -82,6 +82,44 @@ def test_bad_sweeps_are_refused_naming_the_key(tmp_path, schema, change, message
     assert message in invalid(tmp_path, schema, change)
 
 
+def test_a_block_may_run_fewer_seeds_and_a_shared_point_runs_the_union(tmp_path, schema):
+    study = copy.deepcopy(SWEEPY)
+    study["grid"]["seeds"] = [1, 2, 3]
+    study["grid"]["sweep"][0]["seeds"] = [2]
+    study["grid"]["sweep"][1]["seeds"] = [1, 3]
+    study = load(tmp_path, schema, study)
+    assert studylib.sweep_keys(study) == [DENSITY, FRICTION]  # `seeds` is no scene key
+    runs = studylib.runs(study)
+    seeds = {}
+    for _, point, d, s in runs:
+        seeds.setdefault((d, point), []).append(s)
+    shared = ((DENSITY, 2500.0), (FRICTION, 0.3))
+    assert seeds[("100", shared)] == ["1", "2", "3"]  # in both blocks: the union, in grid order
+    assert seeds[("1000", shared)] == ["2"]  # the second block does not run at 1000 µm
+    assert seeds[("100", ((DENSITY, 2500), (FRICTION, 0.4)))] == ["1", "3"]
+    assert seeds[("1000", ((DENSITY, 5000), (FRICTION, 0.3)))] == ["2"]
+    assert len(runs) == 3 + (3 + 1 + 1 + 2 + 2)  # 1000 µm: three points, one seed each
+
+
+def test_a_block_without_seeds_runs_every_seed_of_its_sizes(tmp_path, schema):
+    study = copy.deepcopy(SWEEPY)
+    study["grid"]["seeds_by_size"] = [{"d_um": 100, "seeds": [4]}]
+    study["grid"]["sweep"][1]["seeds"] = [4]
+    study = load(tmp_path, schema, study)
+    assert {s for _, _, d, s in studylib.runs(study) if d == "100"} == {"4"}
+    assert {s for _, _, d, s in studylib.runs(study) if d == "1000"} == {"1", "2"}
+
+
+@pytest.mark.parametrize("seeds, message", [
+    ([3], "grid.sweep.1.seeds.0: 3 is not a seed of 100 µm"),
+    ([1, 1], "grid.sweep.1.seeds: [1, 1] has non-unique elements"),
+    ([], "grid.sweep.1.seeds: [] is too short"),
+    ([-1], "grid.sweep.1.seeds.0: -1 is less than the minimum of 0"),
+])
+def test_a_block_seed_must_be_a_seed_of_its_sizes(tmp_path, schema, seeds, message):
+    assert message in invalid(tmp_path, schema, lambda s: s["grid"]["sweep"][1].update(seeds=seeds))
+
+
 def test_a_single_block_may_be_a_mapping(tmp_path, schema):
     study = copy.deepcopy(SWEEPY)
     study["grid"]["sweep"] = {FRICTION: [0.2, 0.3]}

@@ -23,6 +23,15 @@ definitions:
         minItems: 1
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
+      seeds:
+        description: >
+          the seeds this block runs (a subset of each of its sizes' seeds, grid.seeds or
+          grid.seeds_by_size; default all of them): fewer seeds at a dear point, e.g. a large
+          N; a point in several blocks runs the union of their seeds
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
     patternProperties:
       "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)+$":
         description: the values of one scene key
@@ -247,10 +256,12 @@ properties:
       wanted:
         description: >
           the figures to draw (figures.smk's FIGURES). fig_force_ratio (a study sweeping
-          material.hamaker_j and material.density_kg_m3 beside the sizes) and
-          fig_size_distribution (one sweeping particles.lognormal.geometric_std) each bring
+          material.hamaker_j and material.density_kg_m3 beside the sizes),
+          fig_size_distribution (one sweeping particles.lognormal.geometric_std) and
+          fig_finite_size (one sweeping box.width_diameters and particles.count) each bring
           their study's report section: the routes against the size route at the same force
-          ratio; ε and N̄ per width and size class against the monosized packing
+          ratio; ε and N̄ per width and size class against the monosized packing; ε and N̄
+          at each N against the scene's N, with each run's wall time
         type: array
         uniqueItems: true
         items:
@@ -258,7 +269,8 @@ properties:
           enum: [fig02_snapshots, fig03_contact_network, fig04_porosity_vs_size, fig05_rdf,
                  fig06_angles, fig07_n_within, fig08_coordination,
                  fig09_coordination_vs_porosity, fig10_vdw_ratio_pdf, fig11_contact_ratio_pdf,
-                 fig12_porosity_vs_force_ratio, fig_force_ratio, fig_size_distribution]
+                 fig12_porosity_vs_force_ratio, fig_force_ratio, fig_size_distribution,
+                 fig_finite_size]
         default: [fig02_snapshots, fig03_contact_network, fig04_porosity_vs_size, fig05_rdf,
                   fig06_angles, fig07_n_within, fig08_coordination,
                   fig09_coordination_vs_porosity, fig10_vdw_ratio_pdf, fig11_contact_ratio_pdf,

@@ -149,10 +149,14 @@ def sweep_blocks(study):
     return [sweep] if isinstance(sweep, dict) else list(sweep)
 
 
+# A sweep block's own options beside its scene keys: where and with which seeds it runs.
+BLOCK_OPTIONS = ("diameters_um", "seeds")
+
+
 def sweep_keys(study):
     """The scene keys the study sweeps, in the order of its first block."""
     blocks = sweep_blocks(study)
-    return [k for k in blocks[0] if k != "diameters_um"] if blocks else []
+    return [k for k in blocks[0] if k not in BLOCK_OPTIONS] if blocks else []
 
 
 def has_sweep(study):
@@ -160,8 +164,9 @@ def has_sweep(study):
 
 
 def _sweep_errors(study, in_grid):
-    """Every block names the same keys, at sizes of the grid, with values a path can spell;
-    a swept key is not also an override (its values come from the sweep alone)."""
+    """Every block names the same keys, at sizes of the grid, with values a path can spell and
+    seeds each of its sizes has; a swept key is not also an override (its values come from the
+    sweep alone)."""
     messages = []
     blocks = sweep_blocks(study)
     if blocks and has_variants(study):
@@ -172,7 +177,7 @@ def _sweep_errors(study, in_grid):
     many = isinstance(study["grid"].get("sweep"), list)
     for i, block in enumerate(blocks):
         where = f"grid.sweep.{i}" if many else "grid.sweep"
-        have = [k for k in block if k != "diameters_um"]
+        have = [k for k in block if k not in BLOCK_OPTIONS]
         for k in keys:
             if k not in have:
                 messages.append(f"{where}: lacks {k} (every block names the same swept keys)")
@@ -182,6 +187,12 @@ def _sweep_errors(study, in_grid):
         for j, d in enumerate(block.get("diameters_um", [])):
             if not in_grid(d):
                 messages.append(f"{where}.diameters_um.{j}: {d} is not in grid.diameters_um")
+        sizes = [d for d in block.get("diameters_um") or study["grid"]["diameters_um"] if in_grid(d)]
+        for j, seed in enumerate(block.get("seeds", [])):
+            lacking = [format_size(d) for d in sizes if seed not in seeds_for(study, d)]
+            if lacking:
+                messages.append(f"{where}.seeds.{j}: {seed} is not a seed of {', '.join(lacking)} µm "
+                                "(a block runs a subset of its sizes' grid.seeds or grid.seeds_by_size)")
         for k in have:
             spelt = [format_value(v) for v in block[k]]
             for j, (v, text) in enumerate(zip(block[k], spelt)):
@@ -315,14 +326,30 @@ def _spelt(point):
     return tuple((k, format_value(v)) for k, v in point)
 
 
+def point_seeds(study, d_um, point=()):
+    """The seeds of one sweep point at one size: those of every block that has the point
+    there (a block's `seeds`, a subset of the size's; default all of the size's), in the
+    size's seed order. Without grid.sweep, the size's seeds."""
+    seeds = seeds_for(study, d_um)
+    if not point:
+        return seeds
+    wanted = set()
+    for block in sweep_blocks(study):
+        sizes = block.get("diameters_um") or study["grid"]["diameters_um"]
+        if any(_same_size(d_um, d) for d in sizes) and all(
+                any(format_value(v) == format_value(b) for b in block[k]) for k, v in point):
+            wanted.update(block.get("seeds") or seeds)
+    return [s for s in seeds if s in wanted]
+
+
 def runs(study):
     """Every run as (variant, sweep point, d_um, seed): wildcard strings for size and seed,
     the point as (key, value) pairs (() without grid.sweep). Sizes in grid order, then the
-    points, then the seeds."""
+    points, then the seeds (each point its blocks' seeds, point_seeds)."""
     if has_variants(study):
         return [(v, (), d, s) for v, d, s in run_grid(study)]
     return [(None, point, format_size(d), str(s)) for d in study["grid"]["diameters_um"]
-            for point in sweep_points(study, d) for s in seeds_for(study, d)]
+            for point in sweep_points(study, d) for s in point_seeds(study, d, point)]
 
 
 def sweep_value(study, key, spelling):
