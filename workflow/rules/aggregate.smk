@@ -125,3 +125,25 @@ rule size_distribution_report:
         "../envs/python.yaml"
     script:
         "../scripts/size_distribution_report.py"
+
+
+# The finite-size study (figures.wanted has fig_finite_size): ε and N̄ at each N against the
+# smallest N at the same size, by the width and the height route, with each run's wall time.
+localrules:
+    finite_size_report,
+
+
+rule finite_size_report:
+    input:
+        runs=f"{RESULTS}/aggregate/runs.csv",
+    output:
+        csv=f"{RESULTS}/finite_size/finite_size.csv",
+        md=f"{RESULTS}/finite_size/finite_size.md",
+    params:
+        scene=finite_size_scene(),
+    log:
+        f"{LOGS}/finite_size/report.log",
+    conda:
+        "../envs/python.yaml"
+    script:
+        "../scripts/finite_size_report.py"

@@ -102,6 +102,15 @@ def sweep_scene_values():
             for d in STUDY["grid"]["diameters_um"]} if SWEEP_KEYS else {}
 
 
+def finite_size_scene():
+    """{size: {key: value}} of the scene (with overrides) for the finite-size report: the box
+    width and the particle count where a study does not sweep them, and the initial porosity
+    that gives the column's height (params: a change reruns the report)."""
+    keys = ("box.width_diameters", "particles.count", "initial.porosity")
+    return {studylib.format_size(d): {k: studylib.scene_value(STUDY, k, d) for k in keys}
+            for d in STUDY["grid"]["diameters_um"]}
+
+
 def tool_sources(*parts):
     """C++ sources a tool is built from: editing one rebuilds the tool (and what it made)."""
     files = []
@@ -278,12 +287,15 @@ def figure_settings(wildcards):
 
 # The sections of the studies of swept keys, each with its figure (shown there, not again under
 # Figures): the force-ratio finding where figures.wanted has fig_force_ratio, the size
-# distribution's where it has fig_size_distribution (rules in aggregate.smk).
+# distribution's where it has fig_size_distribution, the finite size's where it has
+# fig_finite_size (rules in aggregate.smk).
 STUDY_SECTIONS = {
     "fig_force_ratio": {"force_ratio_md": f"{RESULTS}/force_ratio/collapse.md",
                         "force_ratio_png": f"{RESULTS}/figures/fig_force_ratio.png"},
     "fig_size_distribution": {"size_distribution_md": f"{RESULTS}/size_distribution/size_distribution.md",
                               "size_distribution_png": f"{RESULTS}/figures/fig_size_distribution.png"},
+    "fig_finite_size": {"finite_size_md": f"{RESULTS}/finite_size/finite_size.md",
+                        "finite_size_png": f"{RESULTS}/figures/fig_finite_size.png"},
 }
 
 

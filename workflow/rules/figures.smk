@@ -39,6 +39,7 @@ FIGURES = {
         "settings": {"statistic": STUDY["figures"]["force_ratio_statistic"],
                      "overrides": STUDY["overrides"]}},
     "fig_size_distribution": {"input": {"table": f"{AGGREGATE}/summary_by_size.csv"}},
+    "fig_finite_size": {"input": {"table": f"{RESULTS}/finite_size/finite_size.csv"}},
 }
 
 

@@ -81,6 +81,8 @@ STUDY_SECTIONS = (
      "Force ratio: do the routes of size, Hamaker constant and density collapse?"),
     ("size_distribution_png", "size_distribution_md",
      "Size distribution: what polydispersity does to a cohesive and a coarse packing"),
+    ("finite_size_png", "finite_size_md",
+     "Finite size: is Table II converged in the number of particles, and at what cost?"),
 )
 
 
