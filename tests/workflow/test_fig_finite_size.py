@@ -1,8 +1,10 @@
 """The finite-size study's figure (figures/fig_finite_size.py) from a synthetic finite-size
-table (finitesizelib.compare on the synthetic runs of test_finite_size_report): ε, N̄ and the
-wall time against N on a log₂ axis, one colour a size, one line style a route through the
-shared smallest N, standard-error bars, one-seed points open, the bound's band."""
+table (finitesizelib.compare on the synthetic runs of test_finite_size_report): ε and N̄ as
+differences from the smallest N, and the wall time, against N on a log₂ axis, one colour a
+size, one line style a route through the shared smallest N, standard-error bars, one-seed
+points open, the bound's band, the smallest N's values in the legend."""
 import numpy as np
+import pytest
 from matplotlib.container import ErrorbarContainer
 
 import figtest
@@ -18,7 +20,7 @@ def test_porosity_coordination_and_wall_time_against_n_by_route():
     table = finitesizelib.compare(synthetic.runs(), synthetic.SCENE)
     fig = figtest.load("fig_finite_size").figure(table)
     eax, nax, wax = figtest.panels(fig)
-    assert eax.get_ylabel() == "porosity ε" and nax.get_ylabel() == "mean coordination number N̄"
+    assert eax.get_ylabel() == "ε − ε at the smallest N" and nax.get_ylabel() == "N̄ − N̄ at the smallest N"
     assert wax.get_ylabel() == "wall time a run (s)" and wax.get_xlabel() == "number of particles N"
     assert wax.get_xscale() == "log" and wax.get_yscale() == "log"
     assert wax.xaxis.get_transform().base == 2
@@ -27,7 +29,8 @@ def test_porosity_coordination_and_wall_time_against_n_by_route():
     x, y = figtest.xy(width.lines[0])
     np.testing.assert_allclose(x, [1024, 4096, 16384])  # through the shared N = 1024
     at = table[(table["d_um"] == 2) & table["route"].isin(["reference", "width"])].sort_values("n_particles")
-    np.testing.assert_allclose(y, at["porosity"])
+    np.testing.assert_allclose(y, at["porosity"] - at["porosity"].iloc[0])
+    assert y[-1] == pytest.approx(0.03)  # the 2 µm width route's move
     assert width.lines[0].get_linestyle() == "-" and width.lines[0].get_marker() == "o"
     height = series(nax)["1000 µm, height route"]
     x, y = figtest.xy(height.lines[0])
@@ -45,14 +48,16 @@ def test_porosity_coordination_and_wall_time_against_n_by_route():
     np.testing.assert_allclose(figtest.xy(wall)[1],
                                table[(table["d_um"] == 20) & (table["route"] != "height")]
                                .sort_values("n_particles")["wall_time_s"])
-    # The bound's band: ± 0.01 about each size's N = 1024 porosity.
-    bands = [p for p in eax.patches if p.get_label() == "_bound 1000 µm"]
-    assert len(bands) == 1
-    ys = bands[0].get_path().vertices[:, 1]
-    ref = table[(table["d_um"] == 1000) & (table["route"] == "reference")]["porosity"].iloc[0]
-    tr = bands[0].get_transform() - eax.transData
-    lo, hi = sorted({round(float(v), 9) for v in tr.transform(np.column_stack([np.zeros_like(ys), ys]))[:, 1]})
-    np.testing.assert_allclose([lo, hi], [ref - 0.01, ref + 0.01])
+    # The bound's band: ± 0.01 in ε, ± 0.1 in N̄ about zero.
+    for ax, bound in ((eax, 0.01), (nax, 0.1)):
+        bands = [p for p in ax.patches if p.get_label() == "_bound"]
+        assert len(bands) == 1
+        tr = bands[0].get_transform() - ax.transData
+        ys = tr.transform(bands[0].get_path().vertices)[:, 1]
+        np.testing.assert_allclose([ys.min(), ys.max()], [-bound, bound])
+    legend = figtest.legend_texts(eax)
+    assert "1000 µm: ε 0.380, N̄ 5.800 at N = 1024" in legend
+    assert "width route" in legend and "height route" in legend
     figtest.legend_handles_have_samples(eax.get_legend())
 
 

@@ -179,3 +179,17 @@ def test_a_width_and_a_height_route_get_their_figure_and_section_end_to_end(tmp_
     assert "- 1000 µm, N = 64 against larger N: **" in section and "- 100 µm, N = 64" in section
     assert "| 1000 | height | 128 | 5 |" in section
     assert "](figures/fig_finite_size.png)" in section
+
+
+def test_the_study_runs_fewer_seeds_at_the_dearer_points(root, schema):
+    import studylib
+    study = studylib.load_study(root / "studies/finite_size.yaml", schema, root=root)
+    seeds = {}
+    for _, point, d, s in studylib.runs(study):
+        seeds.setdefault((d, dict(point)[WIDTH], dict(point)[COUNT]), []).append(s)
+    for d in ("2", "20", "100", "1000"):
+        assert seeds[(d, 10, 1024)] == ["1", "2", "3", "4"]
+        assert seeds[(d, 20, 4096)] == ["1", "2"] and seeds[(d, 10, 2048)] == ["1", "2"]
+    assert {k: v for k, v in seeds.items() if k[2] == 16384} == {("100", 40, 16384): ["1"],
+                                                                 ("1000", 40, 16384): ["1"]}
+    assert sum(map(len, seeds.values())) == 34
