@@ -125,7 +125,7 @@ publish() {
   local tmp="$dst.tmp-$$"
   rm -rf "$tmp"; mkdir -p "$tmp"
   cp -r "$src/." "$tmp/"
-  for part in tables fits check sensitivity tradeoff aggregate force_ratio size_distribution; do
+  for part in tables fits check sensitivity tradeoff aggregate force_ratio size_distribution finite_size; do
     [ -d "$res/$part" ] || continue
     mkdir -p "$tmp/$part"
     find "$res/$part" -maxdepth 1 -type f \( -name '*.md' -o -name '*.csv' -o -name '*.yaml' \) \

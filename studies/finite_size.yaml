@@ -26,7 +26,10 @@
 #   1000 µm    100        220         580         141        1041
 #   all        804       1769        1299        1137        5009
 # 34 runs, about 5000 run-seconds: 42 minutes on 2 cores (one run a core) if the two
-# N = 16384 runs (12 and 10 minutes) do not start last; an estimate, not yet timed whole.
+# N = 16384 runs (12 and 10 minutes) do not start last (48 minutes if one does); an estimate,
+# not yet timed whole. Snakemake starts them first with
+#   snakemake --profile profiles/local --config study=studies/finite_size.yaml --prioritize
+#     results/finite_size/runs/box.width_diameters~40/particles.count~16384/d_um~{100,1000}/seed~1/packing.h5
 #
 # Speed settings and analysis as studies/table2_recommended.yaml: the implicit dashpot
 # (conjugate-gradient solve) at safety factor 0.4 with the dashpot-inclusive contact velocity

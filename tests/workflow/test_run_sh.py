@@ -142,3 +142,19 @@ open({str(fake['installed'])!r}, "a").write("python3-paraview\\n")
     assert "waiting for the package lock" in r.stderr
     install = [c for c in calls(fake) if " install " in c][0].split()
     assert "python3-vtk9" not in install and "--no-remove" in install
+
+
+def test_publish_carries_a_study_sections_tables(fake, tmp_path):
+    repo = _repo_copy(tmp_path)
+    (repo / "paper/generated/mine").mkdir(parents=True)
+    (repo / "paper/generated/mine/report.md").write_text("# report\n")
+    for part in ("finite_size", "size_distribution", "force_ratio"):
+        (repo / f"results/mine/{part}").mkdir(parents=True)
+        (repo / f"results/mine/{part}/{part}.csv").write_text("d_um\n1000\n")
+    (repo / "results/mine/finite_size/finite_size.md").write_text("- 1000 µm\n")
+    r = run_sh(fake, "publish", "mine", cwd=repo)
+    assert r.returncode == 0, r.stderr
+    published = repo / "paper/published/mine"
+    for part in ("finite_size", "size_distribution", "force_ratio"):
+        assert (published / f"{part}/{part}.csv").is_file()
+    assert (published / "finite_size/finite_size.md").read_text() == "- 1000 µm\n"
