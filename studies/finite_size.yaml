@@ -15,10 +15,10 @@
 # A taller bed than 2048 (N = 4096 at 10 d) would cost about 4 x 2 = 8 times the N = 1024 run
 # per seed (about 800 s at 2 µm): not in this study.
 #
-# Cost, from the measured wall time of one N = 1024 run on this machine in these settings
-# (2 µm 100 s, 20 µm 45 s, 100 µm 31 s, 1000 µm 25 s), a run at fixed column height costing
-# N/1024 times that times 1.1 at N = 4096 and 1.45 at N = 16384 (the per-particle cost grows
-# with the neighbour grid), a taller column N/1024 x sqrt(height ratio) = 2.83 times at 2048:
+# Cost, estimated from the wall time of one N = 1024 run in these settings on 2 cores
+# (2 µm 100 s, 20 µm 45 s, 100 µm 31 s, 1000 µm 25 s): a run at the same column height costs
+# N/1024 times that, times about 1.1 at N = 4096 and 1.45 at N = 16384 (the cost per
+# particle-step grows with N); a taller column N/1024 x sqrt(height ratio) = 2.83 times at 2048:
 #   size     1024 x 4   4096 x 2   16384 x 1   2048 x 2   total (run-seconds)
 #   2 µm       400        880          -          566        1846
 #   20 µm      180        396          -          255         831
