@@ -7,7 +7,8 @@
 # The initial column is N (pi/6) d^3 / ((1 - eps0) L^2) tall: 89 d at 10 d / 1024, 20 d / 4096
 # and 40 d / 16384, 179 d at 10 d / 2048 (eps0 = 0.94).
 # Seeds: the standard error of a mean over n seeds of N particles goes as 1/sqrt(n N), so a
-# large N needs fewer: N = 1024 four seeds, 4096 two, 2048 two, 16384 one. A one-seed point has
+# large N needs fewer: N = 1024 four seeds, 4096 two, 2048 two, 16384 one; at 2 µm, the dearest
+# size, 4096 and 2048 one seed each. A one-seed point has
 # no seed spread: the report gives it the N = 1024 seed std scaled by sqrt(1024/N), marked as
 # an estimate (workflow/scripts/finitesizelib.py).
 # N = 16384 at 100 and 1000 µm only: at 2 and 20 µm one run would take about 2300 s and 1050 s
@@ -20,13 +21,13 @@
 # N/1024 times that, times about 1.1 at N = 4096 and 1.45 at N = 16384 (the cost per
 # particle-step grows with N); a taller column N/1024 x sqrt(height ratio) = 2.83 times at 2048:
 #   size     1024 x 4   4096 x 2   16384 x 1   2048 x 2   total (run-seconds)
-#   2 µm       400        880          -          566        1846
+#   2 µm       400        440 (x 1)    -          283 (x 1)  1123
 #   20 µm      180        396          -          255         831
 #   100 µm     124        273         719         175        1291
 #   1000 µm    100        220         580         141        1041
-#   all        804       1769        1299        1137        5009
-# 34 runs, about 5000 run-seconds: 42 minutes on 2 cores (one run a core) if the two
-# N = 16384 runs (12 and 10 minutes) do not start last (48 minutes if one does); an estimate,
+#   all        804       1329        1299         854        4286
+# 32 runs, about 4300 run-seconds: 36 minutes on 2 cores (one run a core) if the two
+# N = 16384 runs (12 and 10 minutes) do not start last (42 minutes if one does); an estimate,
 # not yet timed whole. Snakemake starts them first with
 #   snakemake --profile profiles/local --config study=studies/finite_size.yaml --prioritize
 #     results/finite_size/runs/box.width_diameters~40/particles.count~16384/d_um~{100,1000}/seed~1/packing.h5
@@ -52,16 +53,26 @@ grid:
   sweep:
     - box.width_diameters: [10]          # Table II's N = 1024
       particles.count: [1024]
-    - box.width_diameters: [20]          # width route
+    - diameters_um: [20, 100, 1000]      # width route
+      box.width_diameters: [20]
       particles.count: [4096]
       seeds: [1, 2]
+    - diameters_um: [2]                  # width route at 2 µm, the dearest size: one seed
+      box.width_diameters: [20]
+      particles.count: [4096]
+      seeds: [1]
     - diameters_um: [100, 1000]          # width route, dearest point
       box.width_diameters: [40]
       particles.count: [16384]
       seeds: [1]
-    - box.width_diameters: [10]          # height route
+    - diameters_um: [20, 100, 1000]      # height route
+      box.width_diameters: [10]
       particles.count: [2048]
       seeds: [1, 2]
+    - diameters_um: [2]                  # height route at 2 µm: one seed
+      box.width_diameters: [10]
+      particles.count: [2048]
+      seeds: [1]
 
 overrides:
   integrator.scheme: implicit_dashpot

@@ -189,7 +189,8 @@ def test_the_study_runs_fewer_seeds_at_the_dearer_points(root, schema):
         seeds.setdefault((d, dict(point)[WIDTH], dict(point)[COUNT]), []).append(s)
     for d in ("2", "20", "100", "1000"):
         assert seeds[(d, 10, 1024)] == ["1", "2", "3", "4"]
-        assert seeds[(d, 20, 4096)] == ["1", "2"] and seeds[(d, 10, 2048)] == ["1", "2"]
+        two = ["1"] if d == "2" else ["1", "2"]
+        assert seeds[(d, 20, 4096)] == two and seeds[(d, 10, 2048)] == two
     assert {k: v for k, v in seeds.items() if k[2] == 16384} == {("100", 40, 16384): ["1"],
                                                                  ("1000", 40, 16384): ["1"]}
-    assert sum(map(len, seeds.values())) == 34
+    assert sum(map(len, seeds.values())) == 32
