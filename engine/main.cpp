@@ -320,9 +320,13 @@ int command_bench(const Args& a) {
               static_cast<double>(sim.last_stats().contacts) / n, s.dashpot_mean_sweeps,
               static_cast<long long>(s.dashpot_max_sweeps));
   // Machine-readable (bench/run_bench.sh): the last line of stdout.
-  std::printf("bench_ns_per_particle_step=%.2f bench_wall_s=%.3f bench_steps=%lld bench_particles=%zu "
+  // bench_cpu_ns_per_particle_step: the step loop's processor time (all threads) per
+  // particle-step, which a loaded machine's waits do not inflate.
+  std::printf("bench_ns_per_particle_step=%.2f bench_cpu_ns_per_particle_step=%.2f bench_list_builds=%lld "
+              "bench_wall_s=%.3f bench_steps=%lld bench_particles=%zu "
               "bench_threads=%d bench_diameter_m=%g bench_stop=%s bench_state_hash=%s\n",
-              1e9 / s.particle_steps_per_s, s.wall_time_s, static_cast<long long>(s.steps),
+              1e9 / s.particle_steps_per_s, 1e9 * s.loop_cpu_s / (static_cast<double>(s.steps) * n),
+              static_cast<long long>(s.list_builds), s.wall_time_s, static_cast<long long>(s.steps),
               sim.particles().size(), sim.threads(), scene.diameter_m, s.stop_reason.c_str(),
               packsim::hash_hex(sim.state_hash()).c_str());
   return 0;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 
 #include "integrate/dashpot_implicit.hpp"
@@ -26,6 +27,13 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", v);
   return b;
+}
+
+// Processor time of the whole process, s (all its threads).
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace
@@ -214,6 +222,7 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
                            const std::function<void(const Simulation&)>& at_boundary) {
   using clock = std::chrono::steady_clock;
   const auto wall0 = clock::now();
+  const double cpu0 = process_cpu_s();
   // The rest criterion's diameter: the smallest of the size distribution (d if monosized).
   const double d = rest_diameter_m(scene_), g = scene_.gravity_m_s2;
   const double disp_tol = scene_.displacement_tolerance_diameters * d;
@@ -308,6 +317,7 @@ RunSummary Simulation::run(const std::function<void(const ProgressInfo&)>& progr
   }
   loop_.started = false;  // a later run() starts afresh, as before checkpoints existed
   const double loop_wall = wall_base + std::chrono::duration<double>(clock::now() - wall0).count();
+  out.loop_cpu_s = process_cpu_s() - cpu0;
   rebuild();  // wrap x, y into [0, L) for the output (history carried, nothing else changes)
   const double wall = wall_base + std::chrono::duration<double>(clock::now() - wall0).count();
   out.steps = steps_ - first_step;

@@ -61,6 +61,9 @@ struct RunSummary {
   std::int64_t steps = 0;
   double simulated_time_s = 0.0, wall_time_s = 0.0;  // wall: the whole run() (all segments)
   double particle_steps_per_s = 0.0;  // over the step loop (the closing rebuild not counted)
+  // Processor time of this process over the same step loop, s (this segment only): beside
+  // other work on the same cores the wall time also counts the time the run waited.
+  double loop_cpu_s = 0.0;
   double final_kinetic_energy_per_particle_mgd = 0.0;  // KE / (N m g d) at the end
   double last_window_displacement_d = 0.0;             // max displacement over the last window, d
   double final_speed_ratio = 0.0;                      // max speed / √(g d) at the end
