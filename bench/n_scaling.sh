@@ -3,8 +3,10 @@
 # N = 1024, 4096, 16384 and 65536 (--tile 1, 4, 16, 64: copies stacked in z in the same
 # 10 d box), one thread, at 1000 µm (explicit, van der Waals off) and at 5 µm (implicit
 # dashpot, conjugate gradients, factor 0.2, van der Waals on). Prints per entry the ns per
-# particle-step, its ratio to N = 1024, the peak resident memory (/usr/bin/time) per particle
-# and the marginal memory per particle added beyond N = 1024; the last line is key=value pairs.
+# particle-step (wall, and processor time: on a loaded machine the wall time also counts the
+# waits), both ratios to N = 1024, the steps taken as one pass (the step wave, Simulation::step),
+# the peak resident memory (/usr/bin/time) per particle and the marginal memory per particle
+# added beyond N = 1024; the last line is key=value pairs.
 #
 #   bench/n_scaling.sh [-b PACKSIM] [-c CPU] [-o OUTDIR] [-p BED.h5] [-f FINE_BED.h5] [-s PS] [-n "N ..."]
 #
@@ -56,9 +58,10 @@ fi
 [[ -n $fine_bed ]] || fine_bed=$bed
 
 kv() { sed -n "s/.*\b$1=\([^ ]*\).*/\1/p" <<< "$2" | tail -n 1; }
-declare -A ns rss
+declare -A ns cpu rss
 summary=()
-printf '%-6s %7s %10s %8s %10s %12s %12s\n' scene N ns/p-step ratio rss_MiB bytes/part marginal_B
+printf '%-6s %7s %10s %8s %10s %9s %7s %10s %12s %12s\n' scene N ns/p-step ratio cpu_ns cpu_ratio waves rss_MiB \
+  bytes/part marginal_B
 for name in coarse fine; do
   if [[ $name == coarse ]]; then extra=("${novdw[@]}"); from=$bed; else extra=("${fine[@]}"); from=$fine_bed; fi
   for n in "${sizes[@]}"; do
@@ -69,16 +72,23 @@ for name in coarse fine; do
     kib=$(sed -n 's/.*Maximum resident set size (kbytes): \([0-9]*\).*/\1/p' "$log")
     rm -f "$log"
     ns[$name,$n]=$(kv bench_ns_per_particle_step "$line")
+    cpu[$name,$n]=$(kv bench_cpu_ns_per_particle_step "$line")  # (a packsim before these keys: -)
+    [[ -n ${cpu[$name,$n]} ]] || cpu[$name,$n]=-
+    waves=$(kv bench_wave_steps "$line"); waves=${waves:--}/$steps
     rss[$name,$n]=$kib
     n0=${sizes[0]}
     ratio=$(awk -v a="${ns[$name,$n]}" -v b="${ns[$name,$n0]}" 'BEGIN {printf "%.3f", a / b}')
+    cpu_ratio=-
+    [[ ${cpu[$name,$n]} == - || ${cpu[$name,$n0]} == - ]] ||
+      cpu_ratio=$(awk -v a="${cpu[$name,$n]}" -v b="${cpu[$name,$n0]}" 'BEGIN {printf "%.3f", a / b}')
     per=$(awk -v k="$kib" -v n="$n" 'BEGIN {printf "%.0f", k * 1024 / n}')
     marginal=-
     (( n > n0 )) && marginal=$(awk -v k="$kib" -v k0="${rss[$name,$n0]}" -v n="$n" -v n0="$n0" \
                                  'BEGIN {printf "%.0f", (k - k0) * 1024 / (n - n0)}')
-    printf '%-6s %7d %10s %8s %10.1f %12s %12s\n' "$name" "$n" "${ns[$name,$n]}" "$ratio" \
-      "$(awk -v k="$kib" 'BEGIN {print k / 1024}')" "$per" "$marginal"
-    summary+=("ns_${name}_N$n=${ns[$name,$n]}" "ratio_${name}_N$n=$ratio" "rss_bytes_per_particle_${name}_N$n=$per")
+    printf '%-6s %7d %10s %8s %10s %9s %7s %10.1f %12s %12s\n' "$name" "$n" "${ns[$name,$n]}" "$ratio" \
+      "${cpu[$name,$n]}" "$cpu_ratio" "$waves" "$(awk -v k="$kib" 'BEGIN {print k / 1024}')" "$per" "$marginal"
+    summary+=("ns_${name}_N$n=${ns[$name,$n]}" "ratio_${name}_N$n=$ratio" "cpu_ns_${name}_N$n=${cpu[$name,$n]}"
+              "cpu_ratio_${name}_N$n=$cpu_ratio" "rss_bytes_per_particle_${name}_N$n=$per")
   done
 done
 echo "${summary[*]}"

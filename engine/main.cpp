@@ -322,11 +322,11 @@ int command_bench(const Args& a) {
   // Machine-readable (bench/run_bench.sh): the last line of stdout.
   // bench_cpu_ns_per_particle_step: the step loop's processor time (all threads) per
   // particle-step, which a loaded machine's waits do not inflate.
-  std::printf("bench_ns_per_particle_step=%.2f bench_cpu_ns_per_particle_step=%.2f bench_list_builds=%lld "
+  std::printf("bench_ns_per_particle_step=%.2f bench_cpu_ns_per_particle_step=%.2f bench_list_builds=%lld bench_wave_steps=%lld "
               "bench_wall_s=%.3f bench_steps=%lld bench_particles=%zu "
               "bench_threads=%d bench_diameter_m=%g bench_stop=%s bench_state_hash=%s\n",
               1e9 / s.particle_steps_per_s, 1e9 * s.loop_cpu_s / (static_cast<double>(s.steps) * n),
-              static_cast<long long>(s.list_builds), s.wall_time_s, static_cast<long long>(s.steps),
+              static_cast<long long>(s.list_builds), static_cast<long long>(sim.wave_steps()), s.wall_time_s, static_cast<long long>(s.steps),
               sim.particles().size(), sim.threads(), scene.diameter_m, s.stop_reason.c_str(),
               packsim::hash_hex(sim.state_hash()).c_str());
   return 0;

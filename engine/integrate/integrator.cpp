@@ -68,6 +68,48 @@ inline void brake(double& wx, double& wy, double& wz, double delta) {
   }
 }
 
+// kick_range, then the next stage 1's positions x + dt (v + h F/m) (drift_range's operations)
+// against `ref` and, if `close`, against `cref`: their largest squared distances.
+template <bool Close>
+[[gnu::noinline, gnu::target_clones("avx512f", "avx2", "default")]] NextDrift kick_predict_range(
+    const Stage s, double h, double dt, const double* __restrict ref, const double* __restrict cref, std::int64_t lo,
+    std::int64_t hi) {
+  double max_d2 = 0.0, l0 = 0.0, l1 = 0.0, l2 = 0.0;
+  int bad = 0;
+#pragma omp simd reduction(max : max_d2, l0, l1, l2) reduction(| : bad)
+  for (std::int64_t a = lo; a < hi; ++a) {
+    double d[3], e[3];
+    for (int c = 0; c < 3; ++c) {
+      const double v = s.v[3 * a + c] + h * (s.im[a] * s.f[3 * a + c]);
+      s.v[3 * a + c] = v;
+      const double vv = v + h * (s.im[a] * s.f[3 * a + c]);  // the next stage 1's half kick
+      const double x = s.x[3 * a + c] + dt * vv;
+      d[c] = x - ref[3 * a + c];
+      if constexpr (Close) e[c] = x - cref[3 * a + c];
+    }
+    double wx = s.w[3 * a] + h * (s.ii[a] * s.t[3 * a]);
+    double wy = s.w[3 * a + 1] + h * (s.ii[a] * s.t[3 * a + 1]);
+    double wz = s.w[3 * a + 2] + h * (s.ii[a] * s.t[3 * a + 2]);
+    brake(wx, wy, wz, h * (s.ii[a] * s.mr[a]));
+    s.w[3 * a] = wx;
+    s.w[3 * a + 1] = wy;
+    s.w[3 * a + 2] = wz;
+    const double d2 = (d[0] * d[0] + d[1] * d[1]) + d[2] * d[2];
+    max_d2 = std::max(max_d2, d2);
+    bad |= !std::isfinite(d2);
+    if constexpr (Close) {
+      l0 = std::max(l0, e[0] * e[0]);
+      l1 = std::max(l1, e[1] * e[1]);
+      l2 = std::max(l2, e[2] * e[2]);
+    }
+  }
+  NextDrift r;
+  r.max_displacement2 = max_d2;
+  r.close_lanes[0] = l0, r.close_lanes[1] = l1, r.close_lanes[2] = l2;
+  r.finite = bad == 0;
+  return r;
+}
+
 struct RangeResult {
   double max_d2;
   int bad;
@@ -169,5 +211,21 @@ FirstHalfResult first_half(Particles& p, const Vec3* reference, double dt, doubl
 }
 
 void second_half(Particles& p, double dt, int threads) { kick_half(p, dt, threads); }
+
+FirstHalfResult first_half_range(Particles& p, const Vec3* reference, double dt, double prediction, Vec3* v_pred,
+                                 Vec3* w_pred, std::int64_t lo, std::int64_t hi) {
+  const Stage s(p);
+  const RangeResult r = drift_range<true>(s, 0.5 * dt, dt, prediction * 0.5 * dt, reference->data(), v_pred->data(),
+                                          w_pred->data(), lo, hi);
+  return {r.max_d2, r.bad == 0};
+}
+
+void second_half_and_predict(Particles& p, double dt, const Vec3* reference, const double* close_reference,
+                             std::int64_t lo, std::int64_t hi, NextDrift& next) {
+  const Stage s(p);
+  next.merge(close_reference != nullptr
+                 ? kick_predict_range<true>(s, 0.5 * dt, dt, reference->data(), close_reference, lo, hi)
+                 : kick_predict_range<false>(s, 0.5 * dt, dt, reference->data(), nullptr, lo, hi));
+}
 
 }  // namespace packsim

@@ -31,6 +31,7 @@
 //   B(ω, Δ) = ω (1 − Δ/|ω|)  if |ω| > Δ,  else 0.
 // It never reverses ω and is exact for a rolling torque that is constant over the half step.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -62,5 +63,33 @@ FirstHalfResult drift_and_predict(Particles& p, const Vec3* reference, double dt
 
 // Stage 3 from the new p.force, p.torque, p.rolling_torque.
 void second_half(Particles& p, double dt, int threads);
+
+// What the next step's stage 1 will find, computed by stage 3 from the state it leaves, with
+// stage 1's own operations (x + dt (v + dt/2 F/m) − reference): whether that step may run as
+// one pass over the particles (Simulation::step, the step wave), i.e. without a list build
+// and with the pair kernel's close pairs still holding. Maxima only: the same values in any
+// order of the particles.
+struct NextDrift {
+  double max_displacement2 = 0.0;  // from the list's reference, as first_half will return it, m²
+  // max (x_c − x_close,c)² per component, m²: pack_state's AVX2 bound sums them, and that sum
+  // is ≥ its scalar bound max |x − x_close|² (each square ≤ its maximum, rounding monotone).
+  double close_lanes[3] = {0.0, 0.0, 0.0};
+  bool finite = true;
+  void merge(const NextDrift& o) {
+    max_displacement2 = std::max(max_displacement2, o.max_displacement2);
+    for (int c = 0; c < 3; ++c) close_lanes[c] = std::max(close_lanes[c], o.close_lanes[c]);
+    finite = finite && o.finite;
+  }
+};
+
+// Stage 1 for particles [lo, hi) of one thread (the step wave).
+FirstHalfResult first_half_range(Particles& p, const Vec3* reference, double dt, double prediction, Vec3* v_pred,
+                                 Vec3* w_pred, std::int64_t lo, std::int64_t hi);
+
+// Stage 3 for particles [lo, hi) of one thread, and what the next stage 1 will find there
+// (merged into `next`): displacements from `reference` (the list's) and, unless null,
+// `close_reference` (3 per particle).
+void second_half_and_predict(Particles& p, double dt, const Vec3* reference, const double* close_reference,
+                             std::int64_t lo, std::int64_t hi, NextDrift& next);
 
 }  // namespace packsim

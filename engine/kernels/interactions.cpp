@@ -122,6 +122,21 @@ PairForces evaluate(const Laws& laws, const ContactGeometry& g, Vec3& xi, double
   }
 }
 
+// The floor's force on particle a (within its range), added to its sums.
+template <unsigned F>
+inline void floor_force_of(const Laws& laws, const Particles& p, const Vec3* v, const Vec3* w, double dt, std::int32_t a,
+                           Vec3* fhist, PairSums* sums, double& max_ov, std::int64_t& contacts) {
+  const ContactGeometry g = floor_geometry(p, v, w, a);  // (velocities unused apart)
+  if (g.overlap_m > 0.0) {
+    ++contacts;
+    max_ov = std::max(max_ov, g.overlap_m / p.radius[a]);
+  }
+  const PairForces pf = evaluate<F, true>(laws, g, fhist[a], dt);
+  sums[a].force += pf.normal + pf.tangential + pf.vdw;
+  sums[a].n_cross_fs += g.normal.cross(pf.tangential);
+  if constexpr ((F & kRolling) != 0u) sums[a].rolling += pf.normal_abs;
+}
+
 // Three passes: (1) with several threads, each particle's pairs summed in CSR order into the
 // per-particle totals that one thread's pair kernel leaves (PairResults); (2) the floor force
 // of the particles within its range, added to those totals; (3) gravity and the torques, for
@@ -186,16 +201,7 @@ template <unsigned F>
       for (int c = 0; c < 3; ++c) fhist[a][c] = in_range ? fhist[a][c] : 0.0;
     }
     const auto floor_force = [&](std::int64_t c, double& max_ov, std::int64_t& contacts) {
-      const std::int32_t a = near_floor[c];
-      const ContactGeometry g = floor_geometry(p, v, w, a);  // (velocities unused apart)
-      if (g.overlap_m > 0.0) {
-        ++contacts;
-        max_ov = std::max(max_ov, g.overlap_m / R[a]);
-      }
-      const PairForces pf = evaluate<F, true>(laws, g, fhist[a], dt);
-      sums[a].force += pf.normal + pf.tangential + pf.vdw;
-      sums[a].n_cross_fs += g.normal.cross(pf.tangential);
-      if constexpr ((F & kRolling) != 0u) sums[a].rolling += pf.normal_abs;
+      floor_force_of<F>(laws, p, v, w, dt, near_floor[c], fhist, sums, max_ov, contacts);
     };
     if (threads == 1) {  // not through the OpenMP runtime: a few µs a step at N = 1024
       for (std::int64_t c = 0; c < m; ++c) floor_force(c, max_ov, contacts);
@@ -227,6 +233,39 @@ constexpr std::array<SumKernel, sizeof...(I)> sum_table(std::index_sequence<I...
   return {&sum_kernel_impl<I>...};
 }
 
+// sum_kernel_impl's one-thread passes (2) and (3) for particles [lo, hi): a particle's floor
+// history is erased out of range and its floor force added within, as there.
+template <unsigned F>
+[[gnu::flatten]] void sum_range_impl(const Laws& laws, const ForceInputs& in, PairResults& results,
+                                     std::vector<Vec3>& floor_history, Particles& p, ForceStats& stats,
+                                     std::int64_t lo, std::int64_t hi) {
+  PairSums* sums = results.sums.data();
+  if constexpr ((F & (kNormal | kVanDerWaals)) != 0u) {
+    const Vec3* x = p.position.data();
+    const double* R = p.radius.data();
+    Vec3* fhist = floor_history.data();
+    const double cutoff = (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0;
+    double max_ov = 0.0;
+    std::int64_t contacts = 0;
+    for (std::int64_t a = lo; a < hi; ++a) {
+      if (x[a].z() - R[a] <= cutoff)  // floor at z = 0
+        floor_force_of<F>(laws, p, in.velocity, in.angular_velocity, in.dt_history, static_cast<std::int32_t>(a), fhist,
+                          sums, max_ov, contacts);
+      else
+        fhist[a] = Vec3::Zero();
+    }
+    stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
+    stats.contacts += contacts;
+  }
+  finish_sums(sums, p.mass.data(), p.radius.data(), in.gravity, laws.rolling_friction, p.force.data()->data(),
+              p.torque.data()->data(), p.rolling_torque.data(), lo, hi);
+}
+
+template <std::size_t... I>
+constexpr std::array<SumRangeKernel, sizeof...(I)> sum_range_table(std::index_sequence<I...>) {
+  return {&sum_range_impl<I>...};
+}
+
 using EvalFn = PairForces (*)(const Laws&, const ContactGeometry&, Vec3&, double);
 template <bool Floor, std::size_t... I>
 constexpr std::array<EvalFn, sizeof...(I)> eval_table(std::index_sequence<I...>) {
@@ -237,6 +276,11 @@ constexpr std::array<EvalFn, sizeof...(I)> eval_table(std::index_sequence<I...>)
 
 SumKernel sum_kernel(unsigned floor_flags) {
   static constexpr auto table = sum_table(std::make_index_sequence<kAllLaws>{});
+  return table.at(floor_flags);
+}
+
+SumRangeKernel sum_range_kernel(unsigned floor_flags) {
+  static constexpr auto table = sum_range_table(std::make_index_sequence<kAllLaws>{});
   return table.at(floor_flags);
 }
 

@@ -104,6 +104,10 @@ struct PairResults {
   std::vector<std::int32_t> near_floor; // the sum kernel's: particles within the floor's range
   std::vector<PairState> partner_state; // the pair kernel's packed copy of its inputs
   ClosePairs close;                     // the pair kernel's (range_test_first)
+  // The step wave's: reach[i] = the largest particle a pair with a first particle ≤ i reads,
+  // for the list of identity wave_list (0: none).
+  std::vector<std::int32_t> wave_reach;
+  std::uint64_t wave_list = 0;
 };
 
 // Read-only inputs of a force evaluation at x(t+dt), with the contact velocities.
@@ -143,6 +147,37 @@ using SumKernel = void (*)(const Laws&, const ForceInputs&, const PairList&, Pai
 
 PairKernel pair_kernel(unsigned flags);
 SumKernel sum_kernel(unsigned floor_flags);
+
+// The step wave (Simulation::step): one thread's step as one pass over the particles in
+// index order. The pair kernel walks its pairs; ahead of them `drift` moves the particles
+// their partners reach (stage 1, integrator.hpp), which it then packs, and behind them, once
+// no pair is left that adds to a particle, `finish` completes it (floor, gravity, stage 3).
+// At a large N the stages' arrays then pass through the caches once a step instead of once a
+// stage. Each particle's sums, and every other operation, are those of the separate stages:
+// the same bits. Valid only for a step that builds no list and in which the close pairs still
+// hold (close_pairs_will_hold): stage 3 of the step before predicts both (NextDrift).
+class WaveStages {
+ public:
+  virtual void drift(std::int64_t lo, std::int64_t hi) = 0;   // stage 1 of [lo, hi), before the packing
+  virtual void finish(std::int64_t lo, std::int64_t hi) = 0;  // the pair sums of [lo, hi) are complete
+ protected:
+  ~WaveStages() = default;
+};
+using PairWave = void (*)(const Laws&, const ForceInputs&, PairList&, PairResults& results, ForceStats& stats,
+                          WaveStages& stages);
+PairWave pair_wave(unsigned flags);
+
+// The sum kernel's one-thread work for particles [lo, hi) (the step wave's finish): their
+// floor force (advancing floor_history) and gravity, from the complete pair sums in
+// results.sums, into particles.force/torque/rolling_torque.
+using SumRangeKernel = void (*)(const Laws&, const ForceInputs&, PairResults& results, std::vector<Vec3>& floor_history,
+                                Particles& particles, ForceStats& stats, std::int64_t lo, std::int64_t hi);
+SumRangeKernel sum_range_kernel(unsigned floor_flags);
+
+// Whether a pair kernel that ranges its close pairs (ForceInputs::range_test_first) would keep
+// `close` for `list` at positions whose squared displacements from close.reference are at
+// most `lanes` per component (NextDrift: a bound of both forms of pack_state's).
+bool close_pairs_will_hold(const ClosePairs& close, const PairList& list, std::int64_t n, const double lanes[3]);
 
 // Far-pair kernel: Eq. 8 of every far pair (PairList: listed beyond R_i + R_j + skin, so
 // never touching), summed per particle into `far_force` (resized to N), N. The run adds it

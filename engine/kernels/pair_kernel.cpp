@@ -677,6 +677,116 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
   stats.contacts += contacts;
 }
 
+// Particles the step wave moves and packs at a time: a few cache lines of each stage's arrays.
+constexpr std::int64_t kWaveChunk = 256;
+
+// The step wave (interactions.hpp, WaveStages): pair_kernel_run's one-thread loop, with
+// stage 1 and the packing run just ahead of the pairs and the particles finished behind them.
+// The close pairs are not checked: the caller knows that they hold (close_pairs_will_hold).
+// A particle's sums are complete once the loop has passed it as i: every pair that adds to it
+// has an i no larger (i < j), and the list is sorted by i.
+template <unsigned F, bool Filter>
+void pair_wave_run(const Laws& laws, const ForceInputs& in, PairList& list, PairResults& results, ForceStats& stats,
+                   WaveStages& stages) {
+  const BlockConstants c{laws, in.dt_history, (F & kVanDerWaals) != 0u ? laws.vdw.cutoff_gap_m : 0.0};
+  const BlockEvaluator evaluate = block_evaluator<F>(laws);
+  const std::int64_t n = static_cast<std::int64_t>(in.particles->size());
+  ClosePairs& close = results.close;
+  const double* reference = Filter ? close_reference(close, list, n) : nullptr;
+  const std::int64_t pairs = static_cast<std::int64_t>(Filter ? close.pairs.size() : list.size());
+  constexpr Lanes kMode = Filter ? Lanes::listed : Lanes::all;
+  results.partner_state.resize(static_cast<std::size_t>(n));
+  results.sums.resize(static_cast<std::size_t>(n));
+  PairState* packed = results.partner_state.data();
+  PairSums* sums = results.sums.data();
+  const std::int32_t* pi = list.i.data();
+  const std::int32_t* pj = list.j.data();
+  if (results.wave_list == 0 || results.wave_list != list.identity || results.wave_reach.size() != static_cast<std::size_t>(n)) {
+    results.wave_reach.assign(static_cast<std::size_t>(n), 0);
+    for (std::size_t k = 0; k < list.size(); ++k)  // (sorted by i: j of i's last pair is its largest)
+      results.wave_reach[pi[k]] = std::max(results.wave_reach[pi[k]], pj[k]);
+    std::int32_t upto = 0;
+    for (std::int64_t a = 0; a < n; ++a) {
+      upto = std::max({upto, static_cast<std::int32_t>(a), results.wave_reach[a]});
+      results.wave_reach[a] = upto;
+    }
+    results.wave_list = list.identity;
+  }
+  const std::int32_t* reach = results.wave_reach.data();
+  std::int64_t ready = 0, done = 0;  // [0, ready) moved, packed and zeroed; [0, done) finished
+  const auto make_ready = [&](std::int64_t upto) {
+    while (ready < upto) {
+      const std::int64_t hi = std::min(n, std::max(upto, ready + kWaveChunk));
+      stages.drift(ready, hi);
+      pack_state(in, packed, ready, hi, reference, in.portable_forms);
+      std::fill(sums + ready, sums + hi, PairSums{Vec3::Zero(), Vec3::Zero(), 0.0});
+      ready = hi;
+    }
+  };
+  const auto finish_below = [&](std::int64_t upto) {
+    if (upto > done) {
+      stages.finish(done, upto);
+      done = upto;
+    }
+  };
+  double max_ov = 0.0;
+  std::int64_t contacts = 0;
+  PairBlock blk;
+  RunningSums run;
+  const bool avx2 = use_avx2(in.portable_forms);
+  for (std::int64_t k0 = 0; k0 < pairs; k0 += kBlock) {
+    const int len = static_cast<int>(std::min<std::int64_t>(kBlock, pairs - k0));
+    const std::int32_t* lst = Filter ? close.pairs.data() + k0 : nullptr;
+    const std::int64_t first = Filter ? 0 : k0;
+    make_ready(static_cast<std::int64_t>(reach[pi[Filter ? lst[len - 1] : k0 + len - 1]]) + 1);
+    if (avx2) {
+      run_block<F, kMode>(evaluate, c, packed, list, blk, first, len, lst, in.portable_forms, max_ov, contacts,
+                          [](std::int64_t, int) {});
+      add_to_sums_avx2(blk, pi, pj, first, len, sums, run);
+    } else {
+      run_block<F, kMode>(evaluate, c, packed, list, blk, first, len, lst, in.portable_forms, max_ov, contacts,
+                          [&](std::int64_t k, int t) {
+                            const std::int32_t a = pi[k], b = pj[k];
+                            if (a != run.i) {
+                              if (run.i >= 0) sums[run.i] = run.sums;
+                              run.i = a;
+                              run.sums = sums[a];
+                            }
+                            const Vec3 force(blk.fx[t], blk.fy[t], blk.fz[t]), nxfs(blk.tx[t], blk.ty[t], blk.tz[t]);
+                            PairSums& sb = sums[b];
+                            sb.force -= force;
+                            run.sums.force += force;
+                            sb.n_cross_fs += nxfs;
+                            run.sums.n_cross_fs += nxfs;
+                            sb.rolling += blk.roll[t];
+                            run.sums.rolling += blk.roll[t];
+                          });
+    }
+    // (run.i's own totals are still in `run`; a few particles a call would cost more in calls
+    // than the finished lines save.)
+    if (run.i >= done + kWaveChunk) finish_below(run.i);
+  }
+  make_ready(n);
+  if (run.i >= 0) sums[run.i] = run.sums;
+  finish_below(n);
+  stats.max_overlap_fraction = std::max(stats.max_overlap_fraction, max_ov);
+  stats.contacts += contacts;
+}
+
+template <unsigned F>
+void pair_wave_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairResults& results, ForceStats& stats,
+                    WaveStages& stages) {
+  if (in.range_test_first)
+    pair_wave_run<F, true>(laws, in, list, results, stats, stages);
+  else
+    pair_wave_run<F, false>(laws, in, list, results, stats, stages);
+}
+
+template <std::size_t... I>
+constexpr std::array<PairWave, sizeof...(I)> wave_table(std::index_sequence<I...>) {
+  return {&pair_wave_impl<I>...};
+}
+
 // The range test first or not: the same results, only the cost differs (ForceInputs).
 template <unsigned F>
 void pair_kernel_impl(const Laws& laws, const ForceInputs& in, PairList& list, PairResults& results,
@@ -697,6 +807,15 @@ constexpr std::array<PairKernel, sizeof...(I)> pair_table(std::index_sequence<I.
 PairKernel pair_kernel(unsigned flags) {
   static constexpr auto table = pair_table(std::make_index_sequence<kAllLaws>{});
   return table.at(flags);
+}
+
+PairWave pair_wave(unsigned flags) {
+  static constexpr auto table = wave_table(std::make_index_sequence<kAllLaws>{});
+  return table.at(flags);
+}
+
+bool close_pairs_will_hold(const ClosePairs& close, const PairList& list, std::int64_t n, const double lanes[3]) {
+  return close_pairs_hold(close, list, n, (lanes[0] + lanes[1]) + lanes[2]);  // summed as pack_state_avx2 sums
 }
 
 }  // namespace packsim

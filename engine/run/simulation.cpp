@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <stdexcept>
 
 #include "integrate/dashpot_implicit.hpp"
 #include "scene/initial_state.hpp"
@@ -67,6 +68,8 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
                                                                    : ImplicitDashpot::Solver::kGaussSeidel;
   pair_kernel_ = pair_kernel(pair_flags_);
   sum_kernel_ = sum_kernel(floor_flags_);
+  pair_wave_ = pair_wave(pair_flags_);
+  sum_range_kernel_ = sum_range_kernel(floor_flags_);
   const std::size_t n = p_.size();
   floor_history_.assign(n, Vec3::Zero());
   v_pred_.assign(n, Vec3::Zero());
@@ -90,6 +93,7 @@ Simulation::Simulation(const Scene& scene, Particles particles) : scene_(scene),
 }
 
 void Simulation::rebuild() {
+  next_.valid = false;  // a new reference
   rebuild_pair_list(list_, p_, box_, reach_, skin_, (pair_flags_ & kVanDerWaals) != 0u);
   far_due_ = true;  // a pair may have moved between the near and far lists: never count it twice
 }
@@ -109,12 +113,16 @@ bool Simulation::pair_listed(std::int32_t i, std::int32_t j) const {
   return std::binary_search(first, last, j);  // sorted by index
 }
 
+ForceInputs Simulation::force_inputs(double dt_history) {
+  const bool at_start = dt_history == 0.0;
+  return ForceInputs{&p_, at_start ? p_.velocity.data() : v_pred_.data(),
+                     at_start ? p_.angular_velocity.data() : w_pred_.data(), gravity_, dt_history,
+                     (pair_flags_ & kVanDerWaals) == 0u || laws_.vdw.cutoff_gap_m < skin_};
+}
+
 void Simulation::evaluate_forces(double dt_history) {
   ++force_evaluations_;
-  const bool at_start = dt_history == 0.0;
-  ForceInputs in{&p_, at_start ? p_.velocity.data() : v_pred_.data(),
-                 at_start ? p_.angular_velocity.data() : w_pred_.data(), gravity_, dt_history,
-                 (pair_flags_ & kVanDerWaals) == 0u || laws_.vdw.cutoff_gap_m < skin_};
+  const ForceInputs in = force_inputs(dt_history);
   stats_ = ForceStats{};
   pair_kernel_(laws_, in, list_, pair_results_, stats_, threads_);
   sum_kernel_(laws_, in, list_, pair_results_, floor_history_, p_, stats_, threads_);
@@ -133,7 +141,90 @@ void Simulation::evaluate_forces(double dt_history) {
   for (std::size_t a = 0; a < p_.size(); ++a) force[a] += far[a];
 }
 
+// The step wave's stages over ranges of particles (interactions.hpp): stage 1, and behind
+// the pairs the sum kernel's floor and gravity, the held far forces and stage 3.
+class Simulation::Wave final : public WaveStages {
+ public:
+  Wave(Simulation& s, const ForceInputs& in) : s_(s), in_(in) {}
+  void drift(std::int64_t lo, std::int64_t hi) override {
+    const FirstHalfResult r = first_half_range(s_.p_, s_.list_.reference_position.data(), s_.dt_, s_.prediction_,
+                                               s_.v_pred_.data(), s_.w_pred_.data(), lo, hi);
+    max_displacement2 = std::max(max_displacement2, r.max_displacement2);
+    finite = finite && r.finite;
+  }
+  void finish(std::int64_t lo, std::int64_t hi) override {
+    s_.sum_range_kernel_(s_.laws_, in_, s_.pair_results_, s_.floor_history_, s_.p_, s_.stats_, lo, hi);
+    if ((s_.pair_flags_ & kVanDerWaals) != 0u) {
+      Vec3* force = s_.p_.force.data();
+      const Vec3* far = s_.far_force_.data();
+      for (std::int64_t a = lo; a < hi; ++a) force[a] += far[a];
+    }
+    const ClosePairs& close = s_.pair_results_.close;
+    packsim::second_half_and_predict(s_.p_, s_.dt_, s_.list_.reference_position.data(),
+                            close.reference.size() == 3 * s_.p_.size() ? close.reference.data() : nullptr, lo, hi,
+                            s_.next_.drift);
+  }
+  double max_displacement2 = 0.0;
+  bool finite = true;
+
+ private:
+  Simulation& s_;
+  const ForceInputs& in_;
+};
+
+bool Simulation::wave_allowed() const {
+  if (step_wave_ == StepWave::never || threads_ != 1 || implicit_dashpot_) return false;
+  return step_wave_ == StepWave::always || p_.size() >= kStepWaveMinParticles;
+}
+
+bool Simulation::wave_possible() const {
+  if (!next_.valid || !wave_allowed()) return false;
+  const NextDrift& d = next_.drift;
+  if (!d.finite || 4.0 * d.max_displacement2 > skin_ * skin_) return false;  // stage 1 would build a list
+  // Far pairs due in this step read every position: the stages before them must be complete.
+  if ((pair_flags_ & kVanDerWaals) != 0u && (far_due_ || (steps_ + 1) % scene_.vdw_far_interval_steps == 0))
+    return false;
+  const bool range_first = (pair_flags_ & kVanDerWaals) == 0u || laws_.vdw.cutoff_gap_m < skin_;
+  return !range_first || close_pairs_will_hold(pair_results_.close, list_, static_cast<std::int64_t>(p_.size()),
+                                               d.close_lanes);
+}
+
+void Simulation::second_half_and_predict() {
+  next_.drift = NextDrift{};
+  const ClosePairs& close = pair_results_.close;
+  packsim::second_half_and_predict(p_, dt_, list_.reference_position.data(),
+                                   close.reference.size() == 3 * p_.size() ? close.reference.data() : nullptr, 0,
+                                   static_cast<std::int64_t>(p_.size()), next_.drift);
+  next_.valid = true;
+}
+
+void Simulation::wave_step() {
+  ++steps_;
+  ++force_evaluations_;
+  const ForceInputs in = force_inputs(dt_);
+  stats_ = ForceStats{};
+  next_.valid = false;
+  const NextDrift predicted = next_.drift;
+  next_.drift = NextDrift{};
+  Wave wave(*this, in);
+  pair_wave_(laws_, in, list_, pair_results_, stats_, wave);
+  // Stage 1 found what the step before predicted (the same operations): no list was due.
+  if (!wave.finite || wave.max_displacement2 != predicted.max_displacement2)
+    throw std::logic_error("internal: the step wave's drift differs from its prediction");
+  next_.valid = true;
+  ++wave_steps_;
+  if (stats_.max_overlap_fraction > scene_.max_overlap_fraction)
+    throw InstabilityError("an overlap reached " + num(stats_.max_overlap_fraction) +
+                           " R at t = " + num(time_s()) + " s (time_step.max_overlap_fraction = " +
+                           num(scene_.max_overlap_fraction) + "): " + remedy(scene_, steps_ == 1));
+}
+
 void Simulation::step() {
+  if (wave_possible()) {
+    wave_step();
+    return;
+  }
+  next_.valid = false;
   // Implicit dashpot: half of it after each half kick, so that the velocity of the drift is
   // damped too (overdamped contacts then creep at the force-balance speed f/c; a full-step
   // impulse after the second kick alone lets the undamped half kick drive the drift).
@@ -158,7 +249,10 @@ void Simulation::step() {
     throw InstabilityError("non-finite position at t = " + num(time_s()) + " s: " + remedy(scene_, steps_ == 1));
   if (4.0 * drift.max_displacement2 > skin_ * skin_) rebuild();
   evaluate_forces(dt_);
-  second_half(p_, dt_, threads_);
+  if (wave_allowed())
+    second_half_and_predict();  // stage 3, and whether the next step may be the step wave
+  else
+    second_half(p_, dt_, threads_);
   if (implicit_dashpot_) {
     dashpot_.apply(list_, p_, 0.5 * dt_, force_evaluations_);
     note_dashpot_sweeps();

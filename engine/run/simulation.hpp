@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "integrate/dashpot_implicit.hpp"
+#include "integrate/integrator.hpp"
 #include "kernels/interactions.hpp"
 #include "neighbour/neighbour_list.hpp"
 #include "core/particles.hpp"
@@ -103,7 +104,10 @@ class Simulation {
   double energy_bound_j() const { return energy_bound_j_; }
   double time_step_s() const { return dt_; }
   int threads() const { return threads_; }
-  Particles& particles() { return p_; }
+  Particles& particles() {  // (a caller may change the state: the next step then predicts afresh)
+    next_.valid = false;
+    return p_;
+  }
   const Particles& particles() const { return p_; }
   const PairList& pairs() const { return list_; }
   // v*, the velocity the contacts of the last force evaluation saw (integrator.hpp), m/s.
@@ -112,6 +116,17 @@ class Simulation {
   bool pair_listed(std::int32_t i, std::int32_t j) const;          // near or far
   const Vec3& floor_history(std::int32_t i) const { return floor_history_[i]; }
   const ForceStats& last_stats() const { return stats_; }
+  // Steps taken as one pass over the particles (the step wave, step()). Which steps may be:
+  // automatic, those of one thread in the explicit scheme from kStepWaveMinParticles on
+  // (below, a step's arrays stay in the caches between its stages, and the wave's prediction
+  // costs more than it saves); always, at any N (the tests); never. The same bits in each.
+  enum class StepWave { automatic, always, never };
+  static constexpr std::size_t kStepWaveMinParticles = 32768;
+  std::int64_t wave_steps() const { return wave_steps_; }
+  void set_step_wave(StepWave mode) {
+    step_wave_ = mode;
+    next_.valid = false;
+  }
 
   double kinetic_energy_j() const;
   double max_speed_m_s() const;
@@ -133,6 +148,12 @@ class Simulation {
 
  private:
   void evaluate_forces(double dt_history);
+  ForceInputs force_inputs(double dt_history);
+  bool wave_allowed() const;   // by the mode, the threads, the scheme and N
+  bool wave_possible() const;  // this step may be the step wave (next_ says so)
+  void wave_step();
+  void second_half_and_predict();
+  class Wave;
   void sample();
   void note_dashpot_sweeps();  // loop_.dashpot_max_sweeps, dashpot_capped after an apply()
   void check_energy(double ke) const;
@@ -156,6 +177,16 @@ class Simulation {
   unsigned pair_flags_ = 0, floor_flags_ = 0;
   PairKernel pair_kernel_ = nullptr;
   SumKernel sum_kernel_ = nullptr;
+  PairWave pair_wave_ = nullptr;
+  SumRangeKernel sum_range_kernel_ = nullptr;
+  // What the next step's stage 1 will find (integrator.hpp), from the last stage 3; valid
+  // only right after a step that computed it (one thread, explicit scheme).
+  struct {
+    NextDrift drift;
+    bool valid = false;
+  } next_;
+  StepWave step_wave_ = StepWave::automatic;
+  std::int64_t wave_steps_ = 0;
   Vec3 gravity_ = Vec3::Zero();
   double dt_ = 0.0, box_ = 0.0, reach_ = 0.0, skin_ = 0.0, prediction_ = 1.0;
   double energy_bound_j_ = 0.0;

@@ -29,6 +29,7 @@ packsim_test(test_pair_kernel)
 packsim_test(test_sum_kernel)
 packsim_test(test_neighbour_list)
 packsim_test(test_far_interval)  # van_der_waals.far_update_interval_steps
+packsim_test(test_step_wave)  # one thread's step as one pass: the bits of the stages
 # Force-law helper: add test_force_* here.
 packsim_test(test_force_hertz)
 packsim_test(test_force_linear)  # forces.normal_law: linear
