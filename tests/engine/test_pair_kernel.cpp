@@ -3,9 +3,11 @@
 // (there the kernel forms −(|F_v|/|r|) r with one division, pair_forces −|F_v| n̂).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <utility>
+#include <vector>
 
 #include "kernels/interactions.hpp"
 #include "neighbour/neighbour_list.hpp"
@@ -252,6 +254,110 @@ TEST(PairKernel, ClosePairsKeptBetweenCallsChangeNoBit) {
       EXPECT_EQ(closed, 60);  // and some pairs skipped each time
     }
   }
+}
+
+// The step wave's pair loop (pair_wave, interactions.hpp) against the pair kernel: the same
+// sums and histories, every particle moved (drift) before any pair reads it, and finished
+// exactly once, in order, only when its sums are complete (they equal the kernel's final ones
+// then). Many pairs a particle, partners spread over the particles (not neighbours in index),
+// for every combination of laws, both forms, with and without the range test first.
+struct RecordingStages final : WaveStages {
+  const PairResults* results = nullptr;
+  const PairResults* expected = nullptr;
+  std::int64_t drifted = 0, finished = 0;
+  bool in_order = true, complete = true;
+  void drift(std::int64_t lo, std::int64_t hi) override {
+    in_order = in_order && lo == drifted && hi > lo;
+    drifted = hi;
+  }
+  void finish(std::int64_t lo, std::int64_t hi) override {
+    in_order = in_order && lo == finished && hi > lo && hi <= drifted;
+    for (std::int64_t a = lo; a < hi; ++a) {
+      const PairSums& got = results->sums[a];
+      const PairSums& want = expected->sums[a];
+      complete = complete && got.force == want.force && got.n_cross_fs == want.n_cross_fs && got.rolling == want.rolling;
+    }
+    finished = hi;
+  }
+};
+
+Case spread_pairs(int particles, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Case c;
+  const double R = 0.5e-6;
+  for (int a = 0; a < particles; ++a)  // on a line 1.9 R apart, velocities and spins random
+    c.p.add(Vec3(1.9 * R * a, 0.0, 5e-6), R * (1.0 + 0.05 * u(rng)), 2500.0, Vec3(u(rng), u(rng), u(rng)) * 1e-2,
+            Vec3(u(rng), u(rng), u(rng)) * 1e3);
+  // Each particle paired with its next neighbour (touching) and with a few far ones (apart).
+  std::uniform_int_distribution<int> partner(0, particles - 1);
+  std::vector<std::pair<int, int>> pairs;
+  for (int a = 0; a + 1 < particles; ++a) {
+    pairs.emplace_back(a, a + 1);
+    for (int q = 0; q < 3; ++q) {
+      const int b = partner(rng);
+      if (b != a) pairs.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (const auto& [a, b] : pairs) {
+    c.list.i.push_back(a);
+    c.list.j.push_back(b);
+    c.list.shift_x.push_back(0.0);
+    c.list.shift_y.push_back(0.0);
+    c.list.history.push_back(Vec3(u(rng), u(rng), u(rng)) * 1e-10);
+  }
+  c.list.dashpot_coefficient.assign(c.list.size(), 0.0);
+  c.list.contact_normal.assign(c.list.size(), Vec3::UnitZ());
+  return c;
+}
+
+TEST(PairKernel, StepWaveLoopEqualsTheKernel) {
+  const Scene s = testing::resolved_scene(testing::isolated_yaml(1e-6));
+  const Laws laws = make_laws(s);
+  const double dt = 2e-9;
+  std::int64_t finishes = 0;
+  for (unsigned flags = 0; flags < kAllLaws; ++flags) {
+    for (const bool range_first : {false, true}) {
+      for (const bool portable : {false, true}) {
+        Case direct = spread_pairs(700, 7 + flags);
+        Case tested = direct;
+        ForceInputs in{&direct.p, direct.p.velocity.data(), direct.p.angular_velocity.data(), Vec3::Zero(), dt};
+        in.range_test_first = range_first;
+        in.portable_forms = portable;
+        PairResults r0, r1;
+        ForceStats s0, s1, warm;
+        // Both first through the kernel without advancing the histories (dt 0): with the range
+        // test first that checks the close pairs, as the step before a wave has.
+        direct.list.identity = tested.list.identity = 7;
+        in.dt_history = 0.0;
+        pair_kernel(flags)(laws, in, direct.list, r0, warm, 1);
+        in.particles = &tested.p;
+        pair_kernel(flags)(laws, in, tested.list, r1, warm, 1);
+        ASSERT_EQ(tested.list.history, direct.list.history);
+        in.particles = &direct.p;
+        in.dt_history = dt;
+        pair_kernel(flags)(laws, in, direct.list, r0, s0, 1);
+        in.particles = &tested.p;
+        in.velocity = tested.p.velocity.data();
+        in.angular_velocity = tested.p.angular_velocity.data();
+        RecordingStages stages;
+        stages.results = &r1;
+        stages.expected = &r0;
+        pair_wave(flags)(laws, in, tested.list, r1, s1, stages);
+        EXPECT_TRUE(stages.in_order) << "flags " << flags;
+        EXPECT_TRUE(stages.complete) << "flags " << flags << ": a particle finished before its sums were";
+        EXPECT_EQ(stages.drifted, 700);
+        EXPECT_EQ(stages.finished, 700);
+        EXPECT_EQ(tested.list.history, direct.list.history) << "flags " << flags;
+        EXPECT_EQ(s1.contacts, s0.contacts) << "flags " << flags;
+        EXPECT_EQ(s1.max_overlap_fraction, s0.max_overlap_fraction) << "flags " << flags;
+        ++finishes;
+      }
+    }
+  }
+  EXPECT_EQ(finishes, 4 * static_cast<std::int64_t>(kAllLaws));
 }
 
 }  // namespace
