@@ -15,22 +15,32 @@
 #   step is 4 times shorter than the monosized one.
 # Speed settings as studies/table2_recommended.yaml (the implicit dashpot at safety factor 0.4
 # at 5 and 20 µm, the paper's explicit scheme at 1000 µm, the at-rest window of 1 sqrt(d/g)).
-# Two seeds: 3 sizes x 4 widths x 2 seeds = 24 runs (a third seed costs about 15 core-minutes).
+# Two seeds: (2 sizes x 4 widths + 3 widths at 1000 µm) x 2 seeds = 22 runs. Their cost grows
+# fast with the width (the step follows the smallest sphere; the bed takes longer to rest): at
+# 5 µm a sigma_g = 2 run takes 7.9x the steps of the monosized one (3.57 M against 0.45 M).
 # packstat's size_classes.csv gives N̄ per size class (quintiles by number for a lognormal),
 # size_distribution.csv the requested, packed and sampled size distributions.
 name: size_distribution
 description: >
   Porosity and mean coordination (overall and per size class) of lognormal powders of
   geometric standard deviation 1.0, 1.2, 1.5 and 2.0 (truncated at 2 standard deviations) at
-  5, 20 and 1000 µm median diameter, N = 1024, two seeds, in table2_recommended's speed
-  settings; sigma_g = 1.0 is the monosized packing.
+  5 and 20 µm median diameter (1.0 to 1.5 at 1000 µm), N = 1024, two seeds, in
+  table2_recommended's speed settings; sigma_g = 1.0 is the monosized packing.
 scene: scenes/paper.yaml
 
 grid:
   diameters_um: [5, 20, 1000]
   seeds: [1, 2]
   sweep:
-    particles.lognormal.geometric_std: [1.0, 1.2, 1.5, 2.0]
+    - diameters_um: [5, 20]
+      particles.lognormal.geometric_std: [1.0, 1.2, 1.5, 2.0]
+    # sigma_g = 2 at 1000 µm is outside the model: its taller column (the large spheres' volume)
+    # drops a sphere 0.40 m onto the floor at 2.8 m/s, and Hertz's law with the paper's soft
+    # material (1e7 Pa) compresses it by 0.18 R, where packsim's overlap guard (0.3 R) stops
+    # the run as physically unstable (the diagnosis packsim prints). Stiffer spheres or a
+    # shorter column would be another scene; left out here.
+    - diameters_um: [1000]
+      particles.lognormal.geometric_std: [1.0, 1.2, 1.5]
 
 overrides:
   particles.size_distribution: lognormal
