@@ -489,6 +489,26 @@ struct RunningSums {
   PairSums sums{Vec3::Zero(), Vec3::Zero(), 0.0};
 };
 
+// One thread's sums of pair k's lane t, the scalar form (add_to_sums_avx2 is its AVX2 form):
+// b's force takes −F, i's running totals +F; run.i's totals go back to `sums` when i changes.
+inline void add_to_sums(const PairBlock& blk, const std::int32_t* pi, const std::int32_t* pj, std::int64_t k, int t,
+                        PairSums* sums, RunningSums& run) {
+  const std::int32_t a = pi[k], b = pj[k];
+  if (a != run.i) {
+    if (run.i >= 0) sums[run.i] = run.sums;
+    run.i = a;
+    run.sums = sums[a];
+  }
+  const Vec3 force(blk.fx[t], blk.fy[t], blk.fz[t]), nxfs(blk.tx[t], blk.ty[t], blk.tz[t]);
+  PairSums& sb = sums[b];
+  sb.force -= force;
+  run.sums.force += force;
+  sb.n_cross_fs += nxfs;
+  run.sums.n_cross_fs += nxfs;
+  sb.rolling += blk.roll[t];
+  run.sums.rolling += blk.roll[t];
+}
+
 // One thread's sums of a block's m evaluated lanes (lane t: pair k0 + lane_pair[t]), AVX2:
 // the scalar take of pair_kernel_run with each record as two 4-lane values. A pair's
 // (F, n̂ × F_s, |F_n|) is transposed from the block's columns; b's force gets s + (−F), the
@@ -621,22 +641,9 @@ void pair_kernel_run(const Laws& laws, const ForceInputs& in, PairList& list, Pa
         add_to_sums_avx2(blk, pi, pj, first_pair(block), block_length(block), sums, run);
         continue;
       }
-      run_block<F, kMode>(evaluate, c, st, list, blk, first_pair(block), block_length(block), listed(block), in.portable_forms, max_ov, contacts, [&](std::int64_t k, int t) {
-        const std::int32_t a = pi[k], b = pj[k];
-        if (a != run.i) {
-          if (run.i >= 0) sums[run.i] = run.sums;
-          run.i = a;
-          run.sums = sums[a];
-        }
-        const Vec3 force(blk.fx[t], blk.fy[t], blk.fz[t]), nxfs(blk.tx[t], blk.ty[t], blk.tz[t]);
-        PairSums& sb = sums[b];
-        sb.force -= force;
-        run.sums.force += force;
-        sb.n_cross_fs += nxfs;
-        run.sums.n_cross_fs += nxfs;
-        sb.rolling += blk.roll[t];
-        run.sums.rolling += blk.roll[t];
-      });
+      run_block<F, kMode>(evaluate, c, st, list, blk, first_pair(block), block_length(block), listed(block),
+                          in.portable_forms, max_ov, contacts,
+                          [&](std::int64_t k, int t) { add_to_sums(blk, pi, pj, k, t, sums, run); });
     }
     if (run.i >= 0) sums[run.i] = run.sums;
   } else {
@@ -745,22 +752,7 @@ void pair_wave_run(const Laws& laws, const ForceInputs& in, PairList& list, Pair
       add_to_sums_avx2(blk, pi, pj, first, len, sums, run);
     } else {
       run_block<F, kMode>(evaluate, c, packed, list, blk, first, len, lst, in.portable_forms, max_ov, contacts,
-                          [&](std::int64_t k, int t) {
-                            const std::int32_t a = pi[k], b = pj[k];
-                            if (a != run.i) {
-                              if (run.i >= 0) sums[run.i] = run.sums;
-                              run.i = a;
-                              run.sums = sums[a];
-                            }
-                            const Vec3 force(blk.fx[t], blk.fy[t], blk.fz[t]), nxfs(blk.tx[t], blk.ty[t], blk.tz[t]);
-                            PairSums& sb = sums[b];
-                            sb.force -= force;
-                            run.sums.force += force;
-                            sb.n_cross_fs += nxfs;
-                            run.sums.n_cross_fs += nxfs;
-                            sb.rolling += blk.roll[t];
-                            run.sums.rolling += blk.roll[t];
-                          });
+                          [&](std::int64_t k, int t) { add_to_sums(blk, pi, pj, k, t, sums, run); });
     }
     // (run.i's own totals are still in `run`; a few particles a call would cost more in calls
     // than the finished lines save.)
