@@ -3,11 +3,11 @@
 # - 1 to 100 µm: the implicit dashpot (conjugate-gradient solve, warm started) at time-step
 #   safety factor 0.4, the contacts' velocity predicted with the dashpot impulses
 #   (integrator.contact_velocity: predicted_with_dashpot). Measured against the paper's
-#   explicit scheme at 1 µm (bench/reference_1um.sh) and at 20-100 µm
-#   (studies/step_convergence_coarse.yaml), against factor 0.05 at 2-10 µm
-#   (studies/step_convergence_fine.yaml, where the explicit step is too small to afford),
-#   three seeds each at N = 369: within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size, the
-#   largest ΔN̄ -0.078 at 20 µm (docs/measurements.md §3);
+#   explicit scheme at 1 µm (bench/reference_1um.sh, N = 369), 2 and 5 µm (N = 207),
+#   10 µm (N = 256) and 20-100 µm (studies/step_convergence_coarse.yaml, N = 369), three
+#   seeds each, and against factor 0.05 at 2-10 µm (studies/step_convergence_fine.yaml):
+#   within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size, the largest ΔN̄ +0.081 at 5 µm and
+#   -0.078 at 20 µm (docs/measurements.md §3);
 # - 200 and 1000 µm: the paper's explicit scheme at its default factor 0.05 (cheap there; the
 #   implicit factor 0.4 is within 0.01 / 0.1 too, ΔN̄ +0.058 and -0.036, but outside the
 #   explicit seeds' std at both);
@@ -36,6 +36,10 @@ overrides:
   end.window_sqrt_d_over_g: 1.0
   end.displacement_tolerance_diameters: 2.0e-4
 
+# ParaView's time series (packing.pvd) of every size: snapshots at about 0, 1/4, 1/2 and 3/4
+# of the earliest rest time (`packsim check`: the column's free fall onto its densest bed, then
+# one at-rest window), which every run outlasts. Snapshots only read the state: the runs' bits
+# do not change. 1000 µm keeps Fig. 2's times (0.05, 0.1, 0.2 s).
 overrides_by_size:
   - d_um: 1000
     set:
@@ -48,9 +52,28 @@ overrides_by_size:
       integrator.scheme: explicit
       integrator.contact_velocity: predicted
       time_step.safety_factor: 0.05
+      output.snapshot_times_s: [0.0, 0.015, 0.03, 0.045]
   - d_um: 1
     set:
-      output.snapshot_times_s: [0.0, 0.002, 0.004, 0.008]
+      output.snapshot_times_s: [0.0, 0.001, 0.002, 0.003]
+  - d_um: 2
+    set:
+      output.snapshot_times_s: [0.0, 0.0015, 0.003, 0.0045]
+  - d_um: 5
+    set:
+      output.snapshot_times_s: [0.0, 0.0025, 0.005, 0.0075]
+  - d_um: 10
+    set:
+      output.snapshot_times_s: [0.0, 0.0035, 0.007, 0.01]
+  - d_um: 20
+    set:
+      output.snapshot_times_s: [0.0, 0.005, 0.01, 0.015]
+  - d_um: 50
+    set:
+      output.snapshot_times_s: [0.0, 0.008, 0.015, 0.023]
+  - d_um: 100
+    set:
+      output.snapshot_times_s: [0.0, 0.011, 0.022, 0.033]
 
 analysis:
   sample: slab
@@ -70,7 +93,32 @@ reference:
     # the paper's single packing then has a standard deviation s sqrt(1 + 1/n). Tolerance =
     # 3 of those, with a floor of 0.01: the one-seed scatter expected for N = 1024, which also
     # covers a spread that a few seeds happen to underestimate.
+    #
+    # Recorded disagreements (not widened tolerances): the values this study measured, as
+    # published in paper/published/table2_recommended/, where they lie outside the tolerance
+    # above. Such a row is reported as a known disagreement, with its reason, and fails the
+    # check as soon as our value moves from the recorded one by more than its own tolerance:
+    # 3 standard errors of the difference of two five-seed means, 3 s sqrt(2/5) with s this
+    # study's seed std at that size (what another, equally valid realisation of the five
+    # packings would move by; rounded up). So the check passes when the reproduction
+    # reproduces itself and fails when a number moves or a run is missing; the report still
+    # gives every value against the paper, with our seed spread and with the paper's scatter.
     - quantity: porosity
+      known_disagreements:
+        - d_um: 5
+          measured: 0.6496
+          tolerance: 0.014
+          reason: >-
+            0.650 against the paper's 0.674 with five seeds (seed std 0.007); with three
+            seeds the spread was larger and it passed. No setting of the sensitivity screen
+            moves 5 µm alone (docs/fidelity.md); nothing is tuned toward the paper.
+        - d_um: 50
+          measured: 0.4717
+          tolerance: 0.006
+          reason: >-
+            our 50 µm beds are 0.015 looser than the paper's 0.457 (seed std 0.003), while
+            20 and 100 µm agree; the sensitivity screen finds no reading of the paper's text
+            that closes it (docs/fidelity.md).
       tolerance:
         abs: 0.01
         seed_spread_factor: 3
@@ -78,6 +126,26 @@ reference:
           measured: 3 x seed std x sqrt(1 + 1/n) over this study's seeds, floor 0.01
           (expected one-seed scatter for N = 1024; the paper gives no uncertainty)
     - quantity: coordination_mean
+      # Ours falls smoothly with d; the paper's is not monotone (its 20 µm value lies 0.44
+      # below its own Eq. 10). Higher than the paper's below 50 µm, lower from 50 µm up.
+      known_disagreements:
+        - d_um: 1
+          measured: 2.2345
+          tolerance: 0.013
+          reason: &coordination_gap >-
+            the mean coordination at c = 1.005 differs from the paper's Table II at every
+            size, ours falling smoothly with d where the paper's is not monotone; the
+            sensitivity screen and its confirmation with three seeds (docs/fidelity.md)
+            find no reading of the paper's text that closes it at every size, and the
+            comparison rests on c = 1.005 matching the paper's unstated counting rule.
+        - {d_um: 2, measured: 2.5697, tolerance: 0.050, reason: *coordination_gap}
+        - {d_um: 5, measured: 3.5806, tolerance: 0.026, reason: *coordination_gap}
+        - {d_um: 10, measured: 4.3708, tolerance: 0.080, reason: *coordination_gap}
+        - {d_um: 20, measured: 4.7880, tolerance: 0.020, reason: *coordination_gap}
+        - {d_um: 50, measured: 4.9763, tolerance: 0.066, reason: *coordination_gap}
+        - {d_um: 100, measured: 5.1946, tolerance: 0.099, reason: *coordination_gap}
+        - {d_um: 200, measured: 5.4676, tolerance: 0.064, reason: *coordination_gap}
+        - {d_um: 1000, measured: 5.8438, tolerance: 0.071, reason: *coordination_gap}
       tolerance:
         abs: 0.1
         seed_spread_factor: 3

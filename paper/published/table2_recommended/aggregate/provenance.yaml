@@ -5,7 +5,7 @@ d_um~1/seed~1:
       --set particles.diameter_m=1.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.002, 0.004, 0.008] --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 23
@@ -18,7 +18,7 @@ d_um~1/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.6415709156460413e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -26,7 +26,7 @@ d_um~1/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1217
     list_builds_unit: '1'
-    particle_steps_per_s: 6324977.537919496
+    particle_steps_per_s: 7474797.1439762255
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
@@ -68,15 +68,17 @@ d_um~1/seed~1:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 141.003364359
+    wall_time_s: 119.313571916
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -86,7 +88,7 @@ d_um~1/seed~1:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.002, 0.004, 0.008]\n\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
     \  timeseries_interval_s: 1.5963771420352523e-05\nrun:\n  seed: 1\n  threads:\
     \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
     \ allow_huge: false\n"
@@ -97,7 +99,7 @@ d_um~1/seed~2:
       --set particles.diameter_m=1.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.002, 0.004, 0.008] --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 20
@@ -110,7 +112,7 @@ d_um~1/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.5400310243997035e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -118,7 +120,7 @@ d_um~1/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1275
     list_builds_unit: '1'
-    particle_steps_per_s: 6562466.600111999
+    particle_steps_per_s: 7440653.081307947
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
@@ -160,15 +162,17 @@ d_um~1/seed~2:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 135.900784809
+    wall_time_s: 119.861188228
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -178,7 +182,7 @@ d_um~1/seed~2:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.002, 0.004, 0.008]\n\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
     \  timeseries_interval_s: 1.5963771420352523e-05\nrun:\n  seed: 2\n  threads:\
     \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
     \ allow_huge: false\n"
@@ -189,7 +193,7 @@ d_um~1/seed~3:
       --set particles.diameter_m=1.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.002, 0.004, 0.008] --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 22
@@ -202,7 +206,7 @@ d_um~1/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.0001054870411266053
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -210,7 +214,7 @@ d_um~1/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1294
     list_builds_unit: '1'
-    particle_steps_per_s: 6288754.590953718
+    particle_steps_per_s: 7877876.0259488765
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
@@ -252,15 +256,17 @@ d_um~1/seed~3:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 141.815725675
+    wall_time_s: 113.20922257
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -270,7 +276,7 @@ d_um~1/seed~3:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.002, 0.004, 0.008]\n\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
     \  timeseries_interval_s: 1.5963771420352523e-05\nrun:\n  seed: 3\n  threads:\
     \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
     \ allow_huge: false\n"
@@ -281,7 +287,7 @@ d_um~1/seed~4:
       --set particles.diameter_m=1.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.002, 0.004, 0.008] --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 22
@@ -294,7 +300,7 @@ d_um~1/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.00017845291005522506
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -302,7 +308,7 @@ d_um~1/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1331
     list_builds_unit: '1'
-    particle_steps_per_s: 5022003.933122777
+    particle_steps_per_s: 7592025.103391314
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
@@ -344,15 +350,17 @@ d_um~1/seed~4:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 177.586418116
+    wall_time_s: 117.471514419
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -362,7 +370,7 @@ d_um~1/seed~4:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.002, 0.004, 0.008]\n\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
     \  timeseries_interval_s: 1.5963771420352523e-05\nrun:\n  seed: 4\n  threads:\
     \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
     \ allow_huge: false\n"
@@ -373,7 +381,7 @@ d_um~1/seed~5:
       --set particles.diameter_m=1.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.002, 0.004, 0.008] --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 21
@@ -386,7 +394,7 @@ d_um~1/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.00011148965779852363
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -394,7 +402,7 @@ d_um~1/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1297
     list_builds_unit: '1'
-    particle_steps_per_s: 6568904.306511659
+    particle_steps_per_s: 6287957.218370815
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
@@ -436,15 +444,17 @@ d_um~1/seed~5:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 135.767587364
+    wall_time_s: 141.83452417
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -454,7 +464,7 @@ d_um~1/seed~5:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.002, 0.004, 0.008]\n\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
     \  timeseries_interval_s: 1.5963771420352523e-05\nrun:\n  seed: 5\n  threads:\
     \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
     \ allow_huge: false\n"
@@ -465,7 +475,7 @@ d_um~10/seed~1:
       --set particles.diameter_m=1.000000e-05 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 15
@@ -478,7 +488,7 @@ d_um~10/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 4.891838144281562e-12
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -486,7 +496,7 @@ d_um~10/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1550
     list_builds_unit: '1'
-    particle_steps_per_s: 5970582.393108055
+    particle_steps_per_s: 6952520.581252131
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.014134782479370618
     simulated_time_s_unit: s
@@ -528,15 +538,17 @@ d_um~10/seed~1:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 55.132782228
+    wall_time_s: 47.346236437
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -546,9 +558,10 @@ d_um~10/seed~1:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 5.048187773461523e-05\nrun:\n  seed: 1\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
+    \ 0.01]\n  timeseries_interval_s: 5.048187773461523e-05\nrun:\n  seed: 1\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~10/seed~2:
   provenance:
     build_type: Release
@@ -556,7 +569,7 @@ d_um~10/seed~2:
       --set particles.diameter_m=1.000000e-05 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 15
@@ -569,7 +582,7 @@ d_um~10/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.7369439114171932e-12
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -577,7 +590,7 @@ d_um~10/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1549
     list_builds_unit: '1'
-    particle_steps_per_s: 5485571.589931337
+    particle_steps_per_s: 6398085.698898481
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.015144409799325662
     simulated_time_s_unit: s
@@ -619,15 +632,17 @@ d_um~10/seed~2:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 64.29344948
+    wall_time_s: 55.123852061
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -637,9 +652,10 @@ d_um~10/seed~2:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 5.048187773461523e-05\nrun:\n  seed: 2\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
+    \ 0.01]\n  timeseries_interval_s: 5.048187773461523e-05\nrun:\n  seed: 2\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~10/seed~3:
   provenance:
     build_type: Release
@@ -647,7 +663,7 @@ d_um~10/seed~3:
       --set particles.diameter_m=1.000000e-05 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 15
@@ -660,7 +676,7 @@ d_um~10/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.4087415087535832e-12
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -668,7 +684,7 @@ d_um~10/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1565
     list_builds_unit: '1'
-    particle_steps_per_s: 5331182.671691845
+    particle_steps_per_s: 6147572.445191999
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.015144409799325662
     simulated_time_s_unit: s
@@ -710,15 +726,17 @@ d_um~10/seed~3:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 66.155317268
+    wall_time_s: 57.370082723
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -728,9 +746,10 @@ d_um~10/seed~3:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 5.048187773461523e-05\nrun:\n  seed: 3\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
+    \ 0.01]\n  timeseries_interval_s: 5.048187773461523e-05\nrun:\n  seed: 3\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~10/seed~4:
   provenance:
     build_type: Release
@@ -738,7 +757,7 @@ d_um~10/seed~4:
       --set particles.diameter_m=1.000000e-05 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 15
@@ -751,7 +770,7 @@ d_um~10/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.18642388861629e-12
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -759,7 +778,7 @@ d_um~10/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1548
     list_builds_unit: '1'
-    particle_steps_per_s: 5950337.748281359
+    particle_steps_per_s: 6806628.927728013
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.014134782479370618
     simulated_time_s_unit: s
@@ -801,15 +820,17 @@ d_um~10/seed~4:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 55.320304929
+    wall_time_s: 48.36099739
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -819,9 +840,10 @@ d_um~10/seed~4:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 5.048187773461523e-05\nrun:\n  seed: 4\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
+    \ 0.01]\n  timeseries_interval_s: 5.048187773461523e-05\nrun:\n  seed: 4\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~10/seed~5:
   provenance:
     build_type: Release
@@ -829,7 +851,7 @@ d_um~10/seed~5:
       --set particles.diameter_m=1.000000e-05 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 15
@@ -842,7 +864,7 @@ d_um~10/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.989126465829775e-12
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -850,7 +872,7 @@ d_um~10/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1554
     list_builds_unit: '1'
-    particle_steps_per_s: 5952217.248679193
+    particle_steps_per_s: 6722530.981375986
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.014134782479370618
     simulated_time_s_unit: s
@@ -892,15 +914,17 @@ d_um~10/seed~5:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 55.302879845
+    wall_time_s: 48.965967856
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 1e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 1e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -910,9 +934,10 @@ d_um~10/seed~5:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 5.048187773461523e-05\nrun:\n  seed: 5\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
+    \ 0.01]\n  timeseries_interval_s: 5.048187773461523e-05\nrun:\n  seed: 5\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~100/seed~1:
   provenance:
     build_type: Release
@@ -920,7 +945,7 @@ d_um~100/seed~1:
       --set particles.diameter_m=1.000000e-04 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 7
@@ -933,7 +958,7 @@ d_um~100/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 7.296529383223059e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -941,7 +966,7 @@ d_um~100/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1694
     list_builds_unit: '1'
-    particle_steps_per_s: 5151168.893621163
+    particle_steps_per_s: 6102018.645036307
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.07343025285745808
     simulated_time_s_unit: s
@@ -983,12 +1008,14 @@ d_um~100/seed~1:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 33.199440188
+    wall_time_s: 28.02631182
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -1001,9 +1028,10 @@ d_um~100/seed~1:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00015963771420352522\nrun:\n  seed: 1\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
+    \  timeseries_interval_s: 0.00015963771420352522\nrun:\n  seed: 1\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~100/seed~2:
   provenance:
     build_type: Release
@@ -1011,7 +1039,7 @@ d_um~100/seed~2:
       --set particles.diameter_m=1.000000e-04 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 7
@@ -1024,7 +1052,7 @@ d_um~100/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 4.134499777048423e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -1032,7 +1060,7 @@ d_um~100/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1650
     list_builds_unit: '1'
-    particle_steps_per_s: 5087386.179248999
+    particle_steps_per_s: 6130065.787296268
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.07343025285745808
     simulated_time_s_unit: s
@@ -1074,12 +1102,14 @@ d_um~100/seed~2:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 33.615663346
+    wall_time_s: 27.898024958
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -1092,9 +1122,10 @@ d_um~100/seed~2:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00015963771420352522\nrun:\n  seed: 2\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
+    \  timeseries_interval_s: 0.00015963771420352522\nrun:\n  seed: 2\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~100/seed~3:
   provenance:
     build_type: Release
@@ -1102,7 +1133,7 @@ d_um~100/seed~3:
       --set particles.diameter_m=1.000000e-04 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 7
@@ -1115,7 +1146,7 @@ d_um~100/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 5.960398557268551e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -1123,7 +1154,7 @@ d_um~100/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1677
     list_builds_unit: '1'
-    particle_steps_per_s: 5272574.318089325
+    particle_steps_per_s: 6544681.103185219
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.07023763316800338
     simulated_time_s_unit: s
@@ -1165,12 +1196,14 @@ d_um~100/seed~3:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 31.024867243
+    wall_time_s: 24.994634389
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -1183,9 +1216,10 @@ d_um~100/seed~3:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00015963771420352522\nrun:\n  seed: 3\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
+    \  timeseries_interval_s: 0.00015963771420352522\nrun:\n  seed: 3\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~100/seed~4:
   provenance:
     build_type: Release
@@ -1193,7 +1227,7 @@ d_um~100/seed~4:
       --set particles.diameter_m=1.000000e-04 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 7
@@ -1206,7 +1240,7 @@ d_um~100/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.1735054760464127e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -1214,7 +1248,7 @@ d_um~100/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1686
     list_builds_unit: '1'
-    particle_steps_per_s: 5607886.2120499965
+    particle_steps_per_s: 6797583.0917905485
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.06385239378909399
     simulated_time_s_unit: s
@@ -1256,12 +1290,14 @@ d_um~100/seed~4:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 26.518128332
+    wall_time_s: 21.877168766
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -1274,9 +1310,10 @@ d_um~100/seed~4:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00015963771420352522\nrun:\n  seed: 4\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
+    \  timeseries_interval_s: 0.00015963771420352522\nrun:\n  seed: 4\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~100/seed~5:
   provenance:
     build_type: Release
@@ -1284,7 +1321,7 @@ d_um~100/seed~5:
       --set particles.diameter_m=1.000000e-04 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 7
@@ -1297,7 +1334,7 @@ d_um~100/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 8.969197711668093e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -1305,7 +1342,7 @@ d_um~100/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1683
     list_builds_unit: '1'
-    particle_steps_per_s: 5376843.186351661
+    particle_steps_per_s: 6006135.753820248
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.06704501347854869
     simulated_time_s_unit: s
@@ -1347,12 +1384,14 @@ d_um~100/seed~5:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 29.040372678
+    wall_time_s: 25.997757688
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -1365,9 +1404,10 @@ d_um~100/seed~5:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00015963771420352522\nrun:\n  seed: 5\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
+    \  timeseries_interval_s: 0.00015963771420352522\nrun:\n  seed: 5\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~1000/seed~1:
   provenance:
     build_type: Release
@@ -1389,14 +1429,14 @@ d_um~1000/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.00021061669774811702
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 6.956659819585999e-06
     last_window_displacement_d_unit: '1'
     list_builds: 1875
     list_builds_unit: '1'
-    particle_steps_per_s: 12417200.708944948
+    particle_steps_per_s: 27254283.838835493
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.3028929887596594
     simulated_time_s_unit: s
@@ -1438,15 +1478,17 @@ d_um~1000/seed~1:
     time_step_s: 5.496152944287052e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 45.448150253
+    wall_time_s: 20.706968848
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 0.001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -1480,14 +1522,14 @@ d_um~1000/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.00019007923340320503
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 4.741302761024893e-05
     last_window_displacement_d_unit: '1'
     list_builds: 1846
     list_builds_unit: '1'
-    particle_steps_per_s: 12296449.047120642
+    particle_steps_per_s: 26793160.82804319
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.2927965558010041
     simulated_time_s_unit: s
@@ -1529,15 +1571,17 @@ d_um~1000/seed~2:
     time_step_s: 5.496152944287052e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 44.364694359
+    wall_time_s: 20.361257607
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 0.001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -1571,14 +1615,14 @@ d_um~1000/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.00011878232944323432
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 0.00018847875527316053
     last_window_displacement_d_unit: '1'
     list_builds: 1888
     list_builds_unit: '1'
-    particle_steps_per_s: 12437505.448465701
+    particle_steps_per_s: 27875434.03090951
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.3028929887596594
     simulated_time_s_unit: s
@@ -1620,15 +1664,17 @@ d_um~1000/seed~3:
     time_step_s: 5.496152944287052e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 45.373948313
+    wall_time_s: 20.245538895
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 0.001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -1662,14 +1708,14 @@ d_um~1000/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 8.287847329839271e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 0.00011338059004008544
     last_window_displacement_d_unit: '1'
     list_builds: 1842
     list_builds_unit: '1'
-    particle_steps_per_s: 12386367.597681308
+    particle_steps_per_s: 27323515.43472909
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.3028929887596594
     simulated_time_s_unit: s
@@ -1711,15 +1757,17 @@ d_um~1000/seed~4:
     time_step_s: 5.496152944287052e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 45.561284901
+    wall_time_s: 20.654752874
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 0.001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -1753,14 +1801,14 @@ d_um~1000/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.000202719667152866
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 5.661332844356532e-05
     last_window_displacement_d_unit: '1'
     list_builds: 1823
     list_builds_unit: '1'
-    particle_steps_per_s: 12140950.093055647
+    particle_steps_per_s: 27040304.888093174
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.3028929887596594
     simulated_time_s_unit: s
@@ -1802,15 +1850,17 @@ d_um~1000/seed~5:
     time_step_s: 5.496152944287052e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 46.482312398
+    wall_time_s: 20.870803102
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.001\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 0.001\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -1830,7 +1880,7 @@ d_um~2/seed~1:
       --set particles.diameter_m=2.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 23
@@ -1843,7 +1893,7 @@ d_um~2/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.9107425095553996e-06
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -1851,7 +1901,7 @@ d_um~2/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1383
     list_builds_unit: '1'
-    particle_steps_per_s: 6545487.434215126
+    particle_steps_per_s: 6858814.8609528
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
@@ -1893,15 +1943,17 @@ d_um~2/seed~1:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 104.40118698
+    wall_time_s: 99.631918912
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -1911,9 +1963,10 @@ d_um~2/seed~1:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 2.2576182049286543e-05\nrun:\n  seed: 1\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
+    \ 0.0045]\n  timeseries_interval_s: 2.2576182049286543e-05\nrun:\n  seed: 1\n\
+    \  threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~2/seed~2:
   provenance:
     build_type: Release
@@ -1921,7 +1974,7 @@ d_um~2/seed~2:
       --set particles.diameter_m=2.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 22
@@ -1934,7 +1987,7 @@ d_um~2/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 8.498052125070609e-07
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -1942,7 +1995,7 @@ d_um~2/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1412
     list_builds_unit: '1'
-    particle_steps_per_s: 6779878.641418059
+    particle_steps_per_s: 7501470.648288335
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
@@ -1984,15 +2037,17 @@ d_um~2/seed~2:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 100.791907743
+    wall_time_s: 91.096561606
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2002,9 +2057,10 @@ d_um~2/seed~2:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 2.2576182049286543e-05\nrun:\n  seed: 2\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
+    \ 0.0045]\n  timeseries_interval_s: 2.2576182049286543e-05\nrun:\n  seed: 2\n\
+    \  threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~2/seed~3:
   provenance:
     build_type: Release
@@ -2012,7 +2068,7 @@ d_um~2/seed~3:
       --set particles.diameter_m=2.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 24
@@ -2025,7 +2081,7 @@ d_um~2/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 3.356614699056519e-07
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -2033,7 +2089,7 @@ d_um~2/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1381
     list_builds_unit: '1'
-    particle_steps_per_s: 6663357.482272665
+    particle_steps_per_s: 7579523.233710554
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
@@ -2075,15 +2131,17 @@ d_um~2/seed~3:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 102.554482765
+    wall_time_s: 90.158522061
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2093,9 +2151,10 @@ d_um~2/seed~3:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 2.2576182049286543e-05\nrun:\n  seed: 3\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
+    \ 0.0045]\n  timeseries_interval_s: 2.2576182049286543e-05\nrun:\n  seed: 3\n\
+    \  threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~2/seed~4:
   provenance:
     build_type: Release
@@ -2103,7 +2162,7 @@ d_um~2/seed~4:
       --set particles.diameter_m=2.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 22
@@ -2116,7 +2175,7 @@ d_um~2/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 9.300097154503737e-06
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -2124,7 +2183,7 @@ d_um~2/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1390
     list_builds_unit: '1'
-    particle_steps_per_s: 6733407.554547157
+    particle_steps_per_s: 7747810.195099488
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
@@ -2166,15 +2225,17 @@ d_um~2/seed~4:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 101.48756689
+    wall_time_s: 88.200265867
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2184,9 +2245,10 @@ d_um~2/seed~4:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 2.2576182049286543e-05\nrun:\n  seed: 4\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
+    \ 0.0045]\n  timeseries_interval_s: 2.2576182049286543e-05\nrun:\n  seed: 4\n\
+    \  threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~2/seed~5:
   provenance:
     build_type: Release
@@ -2194,7 +2256,7 @@ d_um~2/seed~5:
       --set particles.diameter_m=2.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 23
@@ -2207,7 +2269,7 @@ d_um~2/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 5.489784680863501e-06
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -2215,7 +2277,7 @@ d_um~2/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1379
     list_builds_unit: '1'
-    particle_steps_per_s: 6746358.260187817
+    particle_steps_per_s: 7762105.526475945
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
@@ -2257,15 +2319,17 @@ d_um~2/seed~5:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 101.292799745
+    wall_time_s: 88.037727552
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2275,9 +2339,10 @@ d_um~2/seed~5:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 2.2576182049286543e-05\nrun:\n  seed: 5\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
+    \ 0.0045]\n  timeseries_interval_s: 2.2576182049286543e-05\nrun:\n  seed: 5\n\
+    \  threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~20/seed~1:
   provenance:
     build_type: Release
@@ -2285,7 +2350,7 @@ d_um~20/seed~1:
       --set particles.diameter_m=2.000000e-05 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 11
@@ -2298,7 +2363,7 @@ d_um~20/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 4.620085620768593e-11
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -2306,7 +2371,7 @@ d_um~20/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1572
     list_builds_unit: '1'
-    particle_steps_per_s: 5720401.2394518955
+    particle_steps_per_s: 6626325.450736097
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
@@ -2348,15 +2413,17 @@ d_um~20/seed~1:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 43.596715271
+    wall_time_s: 37.636402306
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2366,9 +2433,10 @@ d_um~20/seed~1:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 7.139215614635324e-05\nrun:\n  seed: 1\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
+    \  timeseries_interval_s: 7.139215614635324e-05\nrun:\n  seed: 1\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~20/seed~2:
   provenance:
     build_type: Release
@@ -2376,7 +2444,7 @@ d_um~20/seed~2:
       --set particles.diameter_m=2.000000e-05 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 11
@@ -2389,7 +2457,7 @@ d_um~20/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.156746837738011e-11
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -2397,7 +2465,7 @@ d_um~20/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1555
     list_builds_unit: '1'
-    particle_steps_per_s: 5584253.544475968
+    particle_steps_per_s: 6709346.958168611
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
@@ -2439,15 +2507,17 @@ d_um~20/seed~2:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 44.659612495
+    wall_time_s: 37.170725483
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2457,9 +2527,10 @@ d_um~20/seed~2:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 7.139215614635324e-05\nrun:\n  seed: 2\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
+    \  timeseries_interval_s: 7.139215614635324e-05\nrun:\n  seed: 2\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~20/seed~3:
   provenance:
     build_type: Release
@@ -2467,7 +2538,7 @@ d_um~20/seed~3:
       --set particles.diameter_m=2.000000e-05 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 11
@@ -2480,7 +2551,7 @@ d_um~20/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 9.372347508756081e-11
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -2488,7 +2559,7 @@ d_um~20/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1569
     list_builds_unit: '1'
-    particle_steps_per_s: 5670930.884169107
+    particle_steps_per_s: 6723184.454863154
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
@@ -2530,15 +2601,17 @@ d_um~20/seed~3:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 43.977015826
+    wall_time_s: 37.094186764
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2548,9 +2621,10 @@ d_um~20/seed~3:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 7.139215614635324e-05\nrun:\n  seed: 3\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
+    \  timeseries_interval_s: 7.139215614635324e-05\nrun:\n  seed: 3\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~20/seed~4:
   provenance:
     build_type: Release
@@ -2558,7 +2632,7 @@ d_um~20/seed~4:
       --set particles.diameter_m=2.000000e-05 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 11
@@ -2571,7 +2645,7 @@ d_um~20/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 6.733524324105346e-09
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -2579,7 +2653,7 @@ d_um~20/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1586
     list_builds_unit: '1'
-    particle_steps_per_s: 5137191.489324173
+    particle_steps_per_s: 6027617.256462746
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.022844857743957076
     simulated_time_s_unit: s
@@ -2621,15 +2695,17 @@ d_um~20/seed~4:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 51.782229151
+    wall_time_s: 44.132891479
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2639,9 +2715,10 @@ d_um~20/seed~4:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 7.139215614635324e-05\nrun:\n  seed: 4\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
+    \  timeseries_interval_s: 7.139215614635324e-05\nrun:\n  seed: 4\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~20/seed~5:
   provenance:
     build_type: Release
@@ -2649,7 +2726,7 @@ d_um~20/seed~5:
       --set particles.diameter_m=2.000000e-05 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 11
@@ -2662,7 +2739,7 @@ d_um~20/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 7.694212264540402e-11
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -2670,7 +2747,7 @@ d_um~20/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1566
     list_builds_unit: '1'
-    particle_steps_per_s: 5762013.666071512
+    particle_steps_per_s: 6744343.923110901
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
@@ -2712,15 +2789,17 @@ d_um~20/seed~5:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 43.281854026
+    wall_time_s: 36.977867756
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 2e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 2e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -2730,9 +2809,10 @@ d_um~20/seed~5:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 7.139215614635324e-05\nrun:\n  seed: 5\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
+    \  timeseries_interval_s: 7.139215614635324e-05\nrun:\n  seed: 5\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~200/seed~1:
   provenance:
     build_type: Release
@@ -2740,7 +2820,8 @@ d_um~200/seed~1:
       --set particles.diameter_m=2.000000e-04 --set run.seed=1 --set integrator.scheme=explicit
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
       --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --threads 1 --resume
+      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
+      0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
@@ -2753,14 +2834,14 @@ d_um~200/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 0.00011177790744786677
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 3.476166965400145e-06
     last_window_displacement_d_unit: '1'
     list_builds: 1763
     list_builds_unit: '1'
-    particle_steps_per_s: 12609994.655366028
+    particle_steps_per_s: 27693007.7952404
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.12642584072285312
     simulated_time_s_unit: s
@@ -2802,12 +2883,14 @@ d_um~200/seed~1:
     time_step_s: 1.099232787331959e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 93.397657277
+    wall_time_s: 42.529125488
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0002\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0002\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -2820,9 +2903,10 @@ d_um~200/seed~1:
     \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
     \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
     \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00022576182049286546\nrun:\n  seed: 1\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
+    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 1\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~200/seed~2:
   provenance:
     build_type: Release
@@ -2830,7 +2914,8 @@ d_um~200/seed~2:
       --set particles.diameter_m=2.000000e-04 --set run.seed=2 --set integrator.scheme=explicit
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
       --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --threads 1 --resume
+      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
+      0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
@@ -2843,14 +2928,14 @@ d_um~200/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 5.669429281749074e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 1.0064614895307462e-05
     last_window_displacement_d_unit: '1'
     list_builds: 1784
     list_builds_unit: '1'
-    particle_steps_per_s: 12980685.507192066
+    particle_steps_per_s: 28227624.54428589
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.12191063212560838
     simulated_time_s_unit: s
@@ -2892,12 +2977,14 @@ d_um~200/seed~2:
     time_step_s: 1.099232787331959e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 87.490165975
+    wall_time_s: 40.233528627
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0002\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0002\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -2910,9 +2997,10 @@ d_um~200/seed~2:
     \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
     \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
     \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00022576182049286546\nrun:\n  seed: 2\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
+    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 2\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~200/seed~3:
   provenance:
     build_type: Release
@@ -2920,7 +3008,8 @@ d_um~200/seed~3:
       --set particles.diameter_m=2.000000e-04 --set run.seed=3 --set integrator.scheme=explicit
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
       --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --threads 1 --resume
+      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
+      0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
@@ -2933,14 +3022,14 @@ d_um~200/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 4.26785167550307e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 4.608146608869571e-06
     last_window_displacement_d_unit: '1'
     list_builds: 1851
     list_builds_unit: '1'
-    particle_steps_per_s: 12631574.968783844
+    particle_steps_per_s: 27414631.83462255
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.12642584072285312
     simulated_time_s_unit: s
@@ -2982,12 +3071,14 @@ d_um~200/seed~3:
     time_step_s: 1.099232787331959e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 93.238086484
+    wall_time_s: 42.960900143
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0002\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0002\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -3000,9 +3091,10 @@ d_um~200/seed~3:
     \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
     \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
     \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00022576182049286546\nrun:\n  seed: 3\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
+    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 3\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~200/seed~4:
   provenance:
     build_type: Release
@@ -3010,7 +3102,8 @@ d_um~200/seed~4:
       --set particles.diameter_m=2.000000e-04 --set run.seed=4 --set integrator.scheme=explicit
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
       --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --threads 1 --resume
+      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
+      0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
@@ -3023,14 +3116,14 @@ d_um~200/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.825528782621291e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 0.00017318603665724723
     last_window_displacement_d_unit: '1'
     list_builds: 1786
     list_builds_unit: '1'
-    particle_steps_per_s: 10972709.227244142
+    particle_steps_per_s: 24778913.21683977
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.20318438687601398
     simulated_time_s_unit: s
@@ -3072,12 +3165,14 @@ d_um~200/seed~4:
     time_step_s: 1.099232787331959e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 172.500127728
+    wall_time_s: 76.387771061
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0002\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0002\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -3090,9 +3185,10 @@ d_um~200/seed~4:
     \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
     \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
     \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00022576182049286546\nrun:\n  seed: 4\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
+    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 4\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~200/seed~5:
   provenance:
     build_type: Release
@@ -3100,7 +3196,8 @@ d_um~200/seed~5:
       --set particles.diameter_m=2.000000e-04 --set run.seed=5 --set integrator.scheme=explicit
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
       --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --threads 1 --resume
+      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
+      0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 0
@@ -3113,14 +3210,14 @@ d_um~200/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 4.726427650368108e-05
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
       a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
     last_window_displacement_d: 7.418317673803809e-06
     last_window_displacement_d_unit: '1'
     list_builds: 1763
     list_builds_unit: '1'
-    particle_steps_per_s: 13255508.231507631
+    particle_steps_per_s: 29263066.403122675
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.11288021493111887
     simulated_time_s_unit: s
@@ -3162,12 +3259,14 @@ d_um~200/seed~5:
     time_step_s: 1.099232787331959e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 79.329971779
+    wall_time_s: 35.935165323
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 0.0002\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor:\
+    \  diameter_m: 0.0002\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
     \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
     \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
     \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
@@ -3180,9 +3279,10 @@ d_um~200/seed~5:
     \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
     \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
     \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00022576182049286546\nrun:\n  seed: 5\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
+    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 5\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~5/seed~1:
   provenance:
     build_type: Release
@@ -3190,7 +3290,7 @@ d_um~5/seed~1:
       --set particles.diameter_m=5.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 19
@@ -3203,7 +3303,7 @@ d_um~5/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.3483711369593796e-12
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3211,7 +3311,7 @@ d_um~5/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1509
     list_builds_unit: '1'
-    particle_steps_per_s: 6048947.103917366
+    particle_steps_per_s: 6916523.568383283
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
@@ -3253,15 +3353,17 @@ d_um~5/seed~1:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 76.955024278
+    wall_time_s: 67.302230407
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3271,9 +3373,10 @@ d_um~5/seed~1:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 3.569607807317662e-05\nrun:\n  seed: 1\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
+    \ 0.0075]\n  timeseries_interval_s: 3.569607807317662e-05\nrun:\n  seed: 1\n \
+    \ threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~5/seed~2:
   provenance:
     build_type: Release
@@ -3281,7 +3384,7 @@ d_um~5/seed~2:
       --set particles.diameter_m=5.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 20
@@ -3294,7 +3397,7 @@ d_um~5/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.5777418698440606e-09
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3302,7 +3405,7 @@ d_um~5/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1499
     list_builds_unit: '1'
-    particle_steps_per_s: 6005869.531147164
+    particle_steps_per_s: 6618820.578561879
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
@@ -3344,15 +3447,17 @@ d_um~5/seed~2:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 77.506982586
+    wall_time_s: 70.329374223
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3362,9 +3467,10 @@ d_um~5/seed~2:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 3.569607807317662e-05\nrun:\n  seed: 2\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
+    \ 0.0075]\n  timeseries_interval_s: 3.569607807317662e-05\nrun:\n  seed: 2\n \
+    \ threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~5/seed~3:
   provenance:
     build_type: Release
@@ -3372,7 +3478,7 @@ d_um~5/seed~3:
       --set particles.diameter_m=5.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 20
@@ -3385,7 +3491,7 @@ d_um~5/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 7.410622553297983e-12
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3393,7 +3499,7 @@ d_um~5/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1526
     list_builds_unit: '1'
-    particle_steps_per_s: 5898413.657220405
+    particle_steps_per_s: 5916874.640866413
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
@@ -3435,15 +3541,17 @@ d_um~5/seed~3:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 78.91897584
+    wall_time_s: 78.672712942
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3453,9 +3561,10 @@ d_um~5/seed~3:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 3.569607807317662e-05\nrun:\n  seed: 3\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
+    \ 0.0075]\n  timeseries_interval_s: 3.569607807317662e-05\nrun:\n  seed: 3\n \
+    \ threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~5/seed~4:
   provenance:
     build_type: Release
@@ -3463,7 +3572,7 @@ d_um~5/seed~4:
       --set particles.diameter_m=5.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 19
@@ -3476,7 +3585,7 @@ d_um~5/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 4.202798725968972e-12
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3484,7 +3593,7 @@ d_um~5/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1507
     list_builds_unit: '1'
-    particle_steps_per_s: 6011253.635863686
+    particle_steps_per_s: 6572680.071625262
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
@@ -3526,15 +3635,17 @@ d_um~5/seed~4:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 77.437867931
+    wall_time_s: 70.823020989
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3544,9 +3655,10 @@ d_um~5/seed~4:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 3.569607807317662e-05\nrun:\n  seed: 4\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
+    \ 0.0075]\n  timeseries_interval_s: 3.569607807317662e-05\nrun:\n  seed: 4\n \
+    \ threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~5/seed~5:
   provenance:
     build_type: Release
@@ -3554,7 +3666,7 @@ d_um~5/seed~5:
       --set particles.diameter_m=5.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 20
@@ -3567,7 +3679,7 @@ d_um~5/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 8.872190724742758e-09
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3575,7 +3687,7 @@ d_um~5/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1515
     list_builds_unit: '1'
-    particle_steps_per_s: 6018312.462326034
+    particle_steps_per_s: 6871768.09675502
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
@@ -3617,15 +3729,17 @@ d_um~5/seed~5:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 77.346701203
+    wall_time_s: 67.740535398
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-06\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-06\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3635,9 +3749,10 @@ d_um~5/seed~5:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 3.569607807317662e-05\nrun:\n  seed: 5\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
+    \ 0.0075]\n  timeseries_interval_s: 3.569607807317662e-05\nrun:\n  seed: 5\n \
+    \ threads: 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s:\
+    \ 300.0\n  allow_huge: false\n"
 d_um~50/seed~1:
   provenance:
     build_type: Release
@@ -3645,7 +3760,7 @@ d_um~50/seed~1:
       --set particles.diameter_m=5.000000e-05 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 8
@@ -3658,7 +3773,7 @@ d_um~50/seed~1:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 5.6209982835009114e-06
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3666,7 +3781,7 @@ d_um~50/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1625
     list_builds_unit: '1'
-    particle_steps_per_s: 5338762.9987714
+    particle_steps_per_s: 6431963.338667519
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.04289480339252774
     simulated_time_s_unit: s
@@ -3708,15 +3823,17 @@ d_um~50/seed~1:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 37.424124684
+    wall_time_s: 31.063526803
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3726,9 +3843,10 @@ d_um~50/seed~1:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00011288091024643273\nrun:\n  seed: 1\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
+    \  timeseries_interval_s: 0.00011288091024643273\nrun:\n  seed: 1\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~50/seed~2:
   provenance:
     build_type: Release
@@ -3736,7 +3854,7 @@ d_um~50/seed~2:
       --set particles.diameter_m=5.000000e-05 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 8
@@ -3749,7 +3867,7 @@ d_um~50/seed~2:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 2.3628837932894234e-06
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3757,7 +3875,7 @@ d_um~50/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1599
     list_builds_unit: '1'
-    particle_steps_per_s: 5990395.3215951
+    particle_steps_per_s: 7040586.545775277
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.03612193969897073
     simulated_time_s_unit: s
@@ -3799,15 +3917,17 @@ d_um~50/seed~2:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 28.087115208
+    wall_time_s: 23.897691882
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3817,9 +3937,10 @@ d_um~50/seed~2:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00011288091024643273\nrun:\n  seed: 2\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
+    \  timeseries_interval_s: 0.00011288091024643273\nrun:\n  seed: 2\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~50/seed~3:
   provenance:
     build_type: Release
@@ -3827,7 +3948,7 @@ d_um~50/seed~3:
       --set particles.diameter_m=5.000000e-05 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 8
@@ -3840,7 +3961,7 @@ d_um~50/seed~3:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 1.8005844511348525e-06
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3848,7 +3969,7 @@ d_um~50/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1600
     list_builds_unit: '1'
-    particle_steps_per_s: 5903622.748130954
+    particle_steps_per_s: 7059973.072090579
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.03612193969897073
     simulated_time_s_unit: s
@@ -3890,15 +4011,17 @@ d_um~50/seed~3:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 28.499971154
+    wall_time_s: 23.832095641
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3908,9 +4031,10 @@ d_um~50/seed~3:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00011288091024643273\nrun:\n  seed: 3\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
+    \  timeseries_interval_s: 0.00011288091024643273\nrun:\n  seed: 3\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~50/seed~4:
   provenance:
     build_type: Release
@@ -3918,7 +4042,7 @@ d_um~50/seed~4:
       --set particles.diameter_m=5.000000e-05 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 8
@@ -3931,7 +4055,7 @@ d_um~50/seed~4:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 4.3030348460826677e-07
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -3939,7 +4063,7 @@ d_um~50/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1617
     list_builds_unit: '1'
-    particle_steps_per_s: 5665266.548271885
+    particle_steps_per_s: 7183594.9503585445
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0383795609301564
     simulated_time_s_unit: s
@@ -3981,15 +4105,17 @@ d_um~50/seed~4:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 31.555094743
+    wall_time_s: 24.885753097
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -3999,9 +4125,10 @@ d_um~50/seed~4:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00011288091024643273\nrun:\n  seed: 4\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
+    \  timeseries_interval_s: 0.00011288091024643273\nrun:\n  seed: 4\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~50/seed~5:
   provenance:
     build_type: Release
@@ -4009,7 +4136,7 @@ d_um~50/seed~5:
       --set particles.diameter_m=5.000000e-05 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --threads 1 --resume
+      --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 8
@@ -4022,7 +4149,7 @@ d_um~50/seed~5:
     final_kinetic_energy_per_particle_mgd_unit: '1'
     final_speed_ratio: 9.442502201261173e-06
     final_speed_ratio_unit: '1'
-    git_revision: f60006a3450d
+    git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
@@ -4030,7 +4157,7 @@ d_um~50/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1614
     list_builds_unit: '1'
-    particle_steps_per_s: 6072904.237757056
+    particle_steps_per_s: 7279702.385282635
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.03612193969897073
     simulated_time_s_unit: s
@@ -4072,15 +4199,17 @@ d_um~50/seed~5:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 27.705493322
+    wall_time_s: 23.112747932
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
     \ normal_damping_s: 2e-05\n  hamaker_j: 6.5e-20\n  min_separation_m: 1e-09\nparticles:\n\
-    \  diameter_m: 5e-05\n  count: 1024\nbox:\n  width_diameters: 10.0\n  floor: true\n\
-    initial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity: true\n\
-    \  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n \
-    \   rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
+    \  diameter_m: 5e-05\n  count: 1024\n  size_distribution: monosized\n  lognormal:\n\
+    \    geometric_std: 1.5\n    truncation_std: 2.0\n  discrete:\n    diameter_ratios:\
+    \ [1.0]\n    number_fractions: [1.0]\nbox:\n  width_diameters: 10.0\n  floor:\
+    \ true\ninitial:\n  porosity: 0.94\n  random_speed_m_s: 0.0\nforces:\n  gravity:\
+    \ true\n  gravity_m_s2: 9.81\n  particle:\n    normal: true\n    tangential: true\n\
+    \    rolling: true\n    van_der_waals: true\n  floor:\n    normal: true\n    tangential:\
     \ true\n    rolling: true\n    van_der_waals: true\n  dashpot_tension: allow\n\
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
@@ -4090,6 +4219,7 @@ d_um~50/seed~5:
     \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
-    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: []\n  timeseries_interval_s:\
-    \ 0.00011288091024643273\nrun:\n  seed: 5\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
+    \  timeseries_interval_s: 0.00011288091024643273\nrun:\n  seed: 5\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
