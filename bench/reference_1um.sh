@@ -3,7 +3,7 @@
 # against, and its implicit counterpart on the same scene: resumable, one run per call.
 #
 #   bench/reference_1um.sh MODE SEED [OUTDIR]
-#         MODE: explicit[-winW][-spdS] | implicit[-sfF][-farK][-cold][-pwd][-winW][-spdS]
+#         MODE: explicit[-winW][-spdS] | implicit[-sfF][-farK][-cold][-pwd][-tolT][-winW][-spdS]
 #   environment: D_UM (default 1), COUNT (default 369), BOX_D (default 6): another size's
 #         reference, on a scene of COUNT spheres in a BOX_D d box (keep COUNT / BOX_D^2 at
 #         the paper's 1024 / 100, e.g. D_UM=2 COUNT=207 BOX_D=4.5)
@@ -15,7 +15,9 @@
 #   cold  the conjugate-gradient solve started from zero (integrator.dashpot_warm_start =
 #         false): the solver before the warm start existed, bit for bit;
 #   pwd   the contacts' velocity predicted with the dashpot impulses
-#         (integrator.contact_velocity = predicted_with_dashpot).
+#         (integrator.contact_velocity = predicted_with_dashpot);
+#   tolT  the conjugate-gradient solve stopped at tolerance T (integrator.dashpot_tolerance
+#         = T, default 1e-6), written without a minus sign, e.g. tol0.0001.
 # Both modes:
 #   winW  the at-rest window W sqrt(d/g) at the default's creep speed
 #         (end.window_sqrt_d_over_g = W, end.displacement_tolerance_diameters = 2e-4 W):
@@ -80,9 +82,12 @@ implicit_set() {  # the implicit setting, then MODE's options (implicit[-sfF][-f
             mode_set+=(--set van_der_waals.far_update_interval_steps="$k") ;;
       cold) mode_set+=(--set integrator.dashpot_warm_start=false) ;;
       pwd) mode_set+=(--set integrator.contact_velocity=predicted_with_dashpot) ;;
+      tol*) local t=${opt#tol}
+            [[ $t =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "reference_1um.sh: option tolT of MODE needs a tolerance T without a minus sign, e.g. tol0.0001, got '$opt'" >&2; exit 2; }
+            mode_set+=(--set integrator.dashpot_tolerance="$t") ;;
       win*) window_set "$opt" ;;
       spd*) speed_set "$opt" ;;
-      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (sfF, farK, cold, pwd, winW, spdS)" >&2; exit 2 ;;
+      *) echo "reference_1um.sh: unknown option '$opt' in MODE '$mode' (sfF, farK, cold, pwd, tolT, winW, spdS)" >&2; exit 2 ;;
     esac
   done
   mode_set+=(--set time_step.safety_factor="$f")
@@ -110,7 +115,7 @@ explicit_set() {  # the explicit scheme, then MODE's options (explicit[-winW][-s
 case $mode in
   explicit|explicit-*) explicit_set ;;
   implicit|implicit-*) implicit_set ;;
-  *) echo "reference_1um.sh: MODE must be explicit[-winW][-spdS] or implicit[-sfF][-farK][-cold][-pwd][-winW][-spdS], got '$mode'" >&2; exit 2 ;;
+  *) echo "reference_1um.sh: MODE must be explicit[-winW][-spdS] or implicit[-sfF][-farK][-cold][-pwd][-tolT][-winW][-spdS], got '$mode'" >&2; exit 2 ;;
 esac
 
 packsim=${PACKSIM:-$outdir/bin/packsim}

@@ -1,27 +1,28 @@
 # Table II and Figs. 2-12 in the recommended speed settings of the trade-off study
 # (docs/measurements.md §3), five seeds:
-# - 1 to 100 µm: the implicit dashpot (conjugate-gradient solve, warm started) at time-step
+# - every size: the implicit dashpot (conjugate-gradient solve, warm started) at time-step
 #   safety factor 0.4, the contacts' velocity predicted with the dashpot impulses
 #   (integrator.contact_velocity: predicted_with_dashpot). Measured against the paper's
 #   explicit scheme at 1 µm (bench/reference_1um.sh, N = 369), 2 and 5 µm (N = 207),
 #   10 µm (N = 256) and 20-100 µm (studies/step_convergence_coarse.yaml, N = 369), three
-#   seeds each, and against factor 0.05 at 2-10 µm (studies/step_convergence_fine.yaml):
-#   within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size, the largest ΔN̄ +0.081 at 5 µm and
-#   -0.078 at 20 µm (docs/measurements.md §3);
-# - 200 and 1000 µm: the paper's explicit scheme at its default factor 0.05 (cheap there; the
-#   implicit factor 0.4 is within 0.01 / 0.1 too, ΔN̄ +0.058 and -0.036, but outside the
-#   explicit seeds' std at both);
+#   seeds each, and at 200 and 1000 µm in this study's own scene (studies/coarse_scheme.yaml,
+#   N = 1024, five seeds): within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size;
+# - 1 to 10 µm: the conjugate-gradient solve stopped at tolerance 1e-3 (the default 1e-6
+#   elsewhere): 2-4 times fewer passes of the solve, measured against the explicit scheme
+#   on the same reference scenes (Δε -0.0012, -0.0029, -0.0001, +0.0072 and ΔN̄ +0.024,
+#   +0.057, +0.092, +0.049 at 1, 2, 5, 10 µm; the largest, 5 µm, is +0.081 at 1e-6: the
+#   tolerance moves N̄ less than the three seeds' standard error there);
 # - every size: the at-rest window 1 sqrt(d/g) at the default's creep speed (displacement
 #   2e-4 d per window): the window only decides when a run stops, and a settled bed no longer
 #   moves, so the runs end sooner in the same state (studies/rest_window.yaml).
-# Every other key as table2.yaml. Run time: docs/measurements.md §4.
+# Every other key as table2.yaml (the paper's explicit scheme at every size: the study to run
+# where the paper's own integrator matters). Run time: docs/measurements.md §4.
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, five seeds,
   N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.4 with the
-  dashpot-inclusive contact velocity from 1 to 100 µm, explicit (the paper's scheme, default
-  factor 0.05) at 200 and 1000 µm; an at-rest window of 1 sqrt(d/g) at the default's creep
-  speed.
+  dashpot-inclusive contact velocity at every size, the solve's tolerance 1e-3 from 1 to
+  10 µm; an at-rest window of 1 sqrt(d/g) at the default's creep speed.
 scene: scenes/paper.yaml
 
 grid:
@@ -43,27 +44,25 @@ overrides:
 overrides_by_size:
   - d_um: 1000
     set:
-      integrator.scheme: explicit
-      integrator.contact_velocity: predicted
-      time_step.safety_factor: 0.05
       output.snapshot_times_s: [0.0, 0.05, 0.1, 0.2]
   - d_um: 200
     set:
-      integrator.scheme: explicit
-      integrator.contact_velocity: predicted
-      time_step.safety_factor: 0.05
       output.snapshot_times_s: [0.0, 0.015, 0.03, 0.045]
   - d_um: 1
     set:
+      integrator.dashpot_tolerance: 1.0e-3
       output.snapshot_times_s: [0.0, 0.001, 0.002, 0.003]
   - d_um: 2
     set:
+      integrator.dashpot_tolerance: 1.0e-3
       output.snapshot_times_s: [0.0, 0.0015, 0.003, 0.0045]
   - d_um: 5
     set:
+      integrator.dashpot_tolerance: 1.0e-3
       output.snapshot_times_s: [0.0, 0.0025, 0.005, 0.0075]
   - d_um: 10
     set:
+      integrator.dashpot_tolerance: 1.0e-3
       output.snapshot_times_s: [0.0, 0.0035, 0.007, 0.01]
   - d_um: 20
     set:
