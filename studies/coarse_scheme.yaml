@@ -1,13 +1,13 @@
 # Which integrator at 200 and 1000 µm: the paper's explicit scheme (default safety factor
-# 0.05, table2_recommended's choice there) against the implicit dashpot at factor 0.4 with
-# the dashpot-inclusive contact velocity (its choice from 1 to 100 µm), in
-# table2_recommended's own scene (N = 1024, 10 d box) and five seeds, so the difference is
-# read at the size and seed count Table II is published with (docs/measurements.md §3).
+# 0.05) against the implicit dashpot at factor 0.4 with the dashpot-inclusive contact
+# velocity (table2_recommended's setting), in table2_recommended's own scene (N = 1024, 10 d
+# box, the short at-rest window) and five seeds, so the difference is read at the size and
+# seed count Table II is published with (docs/measurements.md §3.5). At N = 369 and three
+# seeds (studies/step_convergence_coarse.yaml) the implicit scheme's ΔN̄ at 200 µm, +0.058,
+# was 2.6 explicit seed std; here it is +0.016.
 #
-#   ./run.sh study studies/coarse_scheme.yaml
+#   ./run.sh study studies/coarse_scheme.yaml   # 20 runs, 585 run-seconds: 5 minutes on 2 cores
 #   bench/paired_difference.py results/coarse_scheme explicit implicit_sf0.4_pwd
-#
-# The explicit runs are table2_recommended's 200 and 1000 µm runs, bit for bit.
 name: coarse_scheme
 description: >
   The paper's explicit scheme against the implicit dashpot at safety factor 0.4 (dashpot-

@@ -6,9 +6,10 @@
 #   is proportional to H_a: x 10 at 10 µm stands where ~3 µm does, x 0.1 at 100 µm where
 #   ~300 µm does);
 # - the density rho x 0.25, x 0.5, x 1, x 2, x 4 at 10 and 100 µm (the ratio goes as 1/rho).
-# Speed settings as studies/table2_recommended.yaml (the implicit dashpot at safety factor
-# 0.4 from 1 to 100 µm, the paper's explicit scheme at 200 and 1000 µm, the at-rest window
-# of 1 sqrt(d/g)); N = 1024 as in the paper, so the size route is Table II's scene.
+# Speed settings: the implicit dashpot at safety factor 0.4 from 1 to 100 µm, the paper's
+# explicit scheme at 200 and 1000 µm, the at-rest window of 1 sqrt(d/g) (table2_recommended's
+# except its solve tolerance 1e-3 at 1-10 µm and its implicit scheme at 200 and 1000 µm, which
+# this published study predates); N = 1024 as in the paper, so the size route is Table II's scene.
 # Cost: 25 points, two seeds, 50 runs. From table2_recommended's wall times per run (one
 # core: 10.7 minutes a seed for the nine sizes) and the routes' 16 extra runs at 10 and
 # 100 µm (about 14 minutes a seed: a larger H_a costs what a finer size does, a smaller rho

@@ -1,10 +1,10 @@
 # The factors of the sensitivity screen (studies/sensitivity.yaml, docs/fidelity.md) that
 # moved N̄ by more than 0.1 or porosity by more than 0.01 at 20 or 100 µm (and mu_r x 2),
 # confirmed with three seeds at four sizes that span the pattern of Table II: 2 and 10 µm
-# (ours above the paper), 100 and 1000 µm (below). In table2_recommended's settings
-# (implicit dashpot, factor 0.4, the dashpot-inclusive contact velocity at 2-100 µm; explicit
-# at 1000 µm; the at-rest window 1 sqrt(d/g)), so that the baseline is table2_recommended's
-# seeds 1-3 at these sizes.
+# (ours above the paper), 100 and 1000 µm (below). In the speed settings table2_recommended
+# had when this study was published (implicit dashpot, factor 0.4, the dashpot-inclusive
+# contact velocity at 2-100 µm; explicit at 1000 µm; the at-rest window 1 sqrt(d/g); the
+# default solve tolerance), so that its baseline is that study's seeds 1-3 at these sizes.
 # friction_load_net (|F_n| of Eqs. 6-7 the net force with cohesion), the screen's largest
 # effect, runs at 100 and 1000 µm only: under it the friction of a contact held by van der
 # Waals vanishes, and a 2 µm bed does not come to rest (seed 1 ran 2.6 times the column's

@@ -105,7 +105,7 @@ reference:
     - quantity: porosity
       known_disagreements:
         - d_um: 5
-          measured: 0.6496
+          measured: 0.6495
           tolerance: 0.014
           reason: >-
             0.650 against the paper's 0.674 with five seeds (seed std 0.007); with three
@@ -126,25 +126,25 @@ reference:
           (expected one-seed scatter for N = 1024; the paper gives no uncertainty)
     - quantity: coordination_mean
       # Ours falls smoothly with d; the paper's is not monotone (its 20 µm value lies 0.44
-      # below its own Eq. 10). Higher than the paper's below 50 µm, lower from 50 µm up.
+      # below its own Eq. 10). Higher than the paper's below 50 µm, lower from 50 µm up; at 1
+      # and 1000 µm within the tolerance (1000 µm: 0.12 below it, tolerance 0.22).
       known_disagreements:
-        - d_um: 1
-          measured: 2.2345
-          tolerance: 0.013
+        - d_um: 2
+          measured: 2.5701
+          tolerance: 0.041
           reason: &coordination_gap >-
-            the mean coordination at c = 1.005 differs from the paper's Table II at every
-            size, ours falling smoothly with d where the paper's is not monotone; the
+            the mean coordination at c = 1.005 differs from the paper's Table II from 2 to
+            200 µm (at 1 µm it lies 0.0999 above the paper's, inside the tolerance of 0.1 by
+            a hair), ours falling smoothly with d where the paper's is not monotone; the
             sensitivity screen and its confirmation with three seeds (docs/fidelity.md)
             find no reading of the paper's text that closes it at every size, and the
             comparison rests on c = 1.005 matching the paper's unstated counting rule.
-        - {d_um: 2, measured: 2.5697, tolerance: 0.050, reason: *coordination_gap}
-        - {d_um: 5, measured: 3.5806, tolerance: 0.026, reason: *coordination_gap}
-        - {d_um: 10, measured: 4.3708, tolerance: 0.080, reason: *coordination_gap}
+        - {d_um: 5, measured: 3.5873, tolerance: 0.028, reason: *coordination_gap}
+        - {d_um: 10, measured: 4.3716, tolerance: 0.075, reason: *coordination_gap}
         - {d_um: 20, measured: 4.7880, tolerance: 0.020, reason: *coordination_gap}
         - {d_um: 50, measured: 4.9763, tolerance: 0.066, reason: *coordination_gap}
         - {d_um: 100, measured: 5.1946, tolerance: 0.099, reason: *coordination_gap}
-        - {d_um: 200, measured: 5.4676, tolerance: 0.064, reason: *coordination_gap}
-        - {d_um: 1000, measured: 5.8438, tolerance: 0.071, reason: *coordination_gap}
+        - {d_um: 200, measured: 5.4833, tolerance: 0.114, reason: *coordination_gap}
       tolerance:
         abs: 0.1
         seed_spread_factor: 3

@@ -5,32 +5,33 @@ d_um~1/seed~1:
       --set particles.diameter_m=1.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 23
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 7.1635946420123915
+    dashpot_mean_sweeps: 1.727039902448434
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 6.116987949113099e-11
+    final_kinetic_energy_per_particle_mgd: 1.1439398201335925e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.6415709156460413e-05
+    final_speed_ratio: 2.1741778297195254e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 7.777198917280082e-06
+    last_window_displacement_d: 8.60016684198022e-06
     last_window_displacement_d_unit: '1'
     list_builds: 1217
     list_builds_unit: '1'
-    particle_steps_per_s: 7474797.1439762255
+    particle_steps_per_s: 11713600.444993507
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
-    state_hash: 2f94007d82c62c9d
+    state_hash: 3d65a9cdfd2f5af2
     steps: 870924
     steps_unit: '1'
     stop_reason: settled
@@ -68,7 +69,7 @@ d_um~1/seed~1:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 119.313571916
+    wall_time_s: 76.138441615
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -85,7 +86,7 @@ d_um~1/seed~1:
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
@@ -99,32 +100,33 @@ d_um~1/seed~2:
       --set particles.diameter_m=1.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 20
+    dashpot_max_sweeps: 11
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 6.613482921586729
+    dashpot_mean_sweeps: 1.6940220960726768
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 9.990416700150315e-11
+    final_kinetic_energy_per_particle_mgd: 2.689539511906235e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.5400310243997035e-05
+    final_speed_ratio: 5.340134704348869e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.3415073308933684e-05
+    last_window_displacement_d: 1.9859873833119153e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1275
+    list_builds: 1273
     list_builds_unit: '1'
-    particle_steps_per_s: 7440653.081307947
+    particle_steps_per_s: 11787913.535759335
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
-    state_hash: d41086b86de0caef
+    state_hash: 5f89478b83cd8102
     steps: 870924
     steps_unit: '1'
     stop_reason: settled
@@ -162,7 +164,7 @@ d_um~1/seed~2:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 119.861188228
+    wall_time_s: 75.658521539
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -179,7 +181,7 @@ d_um~1/seed~2:
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
@@ -193,32 +195,33 @@ d_um~1/seed~3:
       --set particles.diameter_m=1.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 22
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 6.629169709412072
+    dashpot_mean_sweeps: 1.6981120051807046
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.5843777269771877e-09
+    final_kinetic_energy_per_particle_mgd: 4.761136188039711e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.0001054870411266053
+    final_speed_ratio: 0.00017144818935695773
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.2938369338722097e-05
+    last_window_displacement_d: 3.326483185191469e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1294
+    list_builds: 1293
     list_builds_unit: '1'
-    particle_steps_per_s: 7877876.0259488765
+    particle_steps_per_s: 11570941.245001117
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
-    state_hash: e790a8ad825cee8f
+    state_hash: 02f8d4cb6eea6d67
     steps: 870924
     steps_unit: '1'
     stop_reason: settled
@@ -256,7 +259,7 @@ d_um~1/seed~3:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 113.20922257
+    wall_time_s: 77.07761932
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -273,7 +276,7 @@ d_um~1/seed~3:
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
@@ -287,32 +290,33 @@ d_um~1/seed~4:
       --set particles.diameter_m=1.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 22
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 6.752487013792249
+    dashpot_mean_sweeps: 1.6957467012046976
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.3878604046853213e-09
+    final_kinetic_energy_per_particle_mgd: 2.859756749257362e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00017845291005522506
+    final_speed_ratio: 0.0002228973944735553
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 4.024175839150067e-05
+    last_window_displacement_d: 4.410135788477736e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1331
+    list_builds: 1330
     list_builds_unit: '1'
-    particle_steps_per_s: 7592025.103391314
+    particle_steps_per_s: 11391348.61073713
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
-    state_hash: 9dae490a2a8addeb
+    state_hash: b4b9da95a35f91e0
     steps: 870924
     steps_unit: '1'
     stop_reason: settled
@@ -350,7 +354,7 @@ d_um~1/seed~4:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 117.471514419
+    wall_time_s: 78.292385663
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -367,7 +371,7 @@ d_um~1/seed~4:
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
@@ -381,32 +385,33 @@ d_um~1/seed~5:
       --set particles.diameter_m=1.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.001, 0.002, 0.003] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 21
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 6.576515287212202
+    dashpot_mean_sweeps: 1.7174741998153684
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.726579104255222e-09
+    final_kinetic_energy_per_particle_mgd: 3.635466012608322e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00011148965779852363
+    final_speed_ratio: 0.00015116276324405386
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.2869506559299102e-05
+    last_window_displacement_d: 2.9296019007298043e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1297
+    list_builds: 1302
     list_builds_unit: '1'
-    particle_steps_per_s: 6287957.218370815
+    particle_steps_per_s: 11541990.592685977
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0038312994170073443
     simulated_time_s_unit: s
-    state_hash: 65fa72ad5a2e6fee
+    state_hash: ddf42ac31e13a89e
     steps: 870924
     steps_unit: '1'
     stop_reason: settled
@@ -444,7 +449,7 @@ d_um~1/seed~5:
     time_step_s: 4.3991202642335546e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 141.83452417
+    wall_time_s: 77.270677831
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -461,7 +466,7 @@ d_um~1/seed~5:
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.001, 0.002, 0.003]\n\
@@ -475,32 +480,33 @@ d_um~10/seed~1:
       --set particles.diameter_m=1.000000e-05 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 15
+    dashpot_max_sweeps: 8
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.469942822301169
+    dashpot_mean_sweeps: 3.1348948838714095
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.719081258885365e-24
+    final_kinetic_energy_per_particle_mgd: 4.508678404804059e-25
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.891838144281562e-12
+    final_speed_ratio: 1.954184867099668e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 6.58786674187158e-08
+    last_window_displacement_d: 8.161260359292148e-08
     last_window_displacement_d_unit: '1'
-    list_builds: 1550
+    list_builds: 1553
     list_builds_unit: '1'
-    particle_steps_per_s: 6952520.581252131
+    particle_steps_per_s: 10887074.311986364
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.014134782479370618
     simulated_time_s_unit: s
-    state_hash: 059162fe4851786c
+    state_hash: 8e18abe12c99b694
     steps: 321454
     steps_unit: '1'
     stop_reason: settled
@@ -538,7 +544,7 @@ d_um~10/seed~1:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 47.346236437
+    wall_time_s: 30.236358526
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -555,7 +561,7 @@ d_um~10/seed~1:
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
@@ -569,33 +575,34 @@ d_um~10/seed~2:
       --set particles.diameter_m=1.000000e-05 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 15
+    dashpot_max_sweeps: 8
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.427042956897928
+    dashpot_mean_sweeps: 3.103139173878689
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 5.203699176133188e-27
+    final_kinetic_energy_per_particle_mgd: 3.082666436547436e-26
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.7369439114171932e-12
+    final_speed_ratio: 2.268299453249408e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 8.864352565200757e-14
+    last_window_displacement_d: 6.144887003440543e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1549
+    list_builds: 1538
     list_builds_unit: '1'
-    particle_steps_per_s: 6398085.698898481
+    particle_steps_per_s: 10948408.233523939
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.015144409799325662
+    simulated_time_s: 0.014134782479370618
     simulated_time_s_unit: s
-    state_hash: 3a344c54cdbd941c
-    steps: 344415
+    state_hash: 2e8fbbc20d38eadb
+    steps: 321454
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -632,7 +639,7 @@ d_um~10/seed~2:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 55.123852061
+    wall_time_s: 30.066417453
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -649,7 +656,7 @@ d_um~10/seed~2:
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
@@ -663,32 +670,33 @@ d_um~10/seed~3:
       --set particles.diameter_m=1.000000e-05 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 15
+    dashpot_max_sweeps: 8
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.65807383534399
+    dashpot_mean_sweeps: 3.2326306926237245
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.401977883299443e-26
+    final_kinetic_energy_per_particle_mgd: 1.2566560211917383e-26
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.4087415087535832e-12
+    final_speed_ratio: 2.7199157456911434e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 5.366313542427453e-11
+    last_window_displacement_d: 3.8117581218579407e-11
     last_window_displacement_d_unit: '1'
-    list_builds: 1565
+    list_builds: 1562
     list_builds_unit: '1'
-    particle_steps_per_s: 6147572.445191999
+    particle_steps_per_s: 10020123.427176194
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.015144409799325662
     simulated_time_s_unit: s
-    state_hash: 2f41288c51388fd2
+    state_hash: 3703f4f061bff6d7
     steps: 344415
     steps_unit: '1'
     stop_reason: settled
@@ -726,7 +734,7 @@ d_um~10/seed~3:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 57.370082723
+    wall_time_s: 35.198176531
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -743,7 +751,7 @@ d_um~10/seed~3:
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
@@ -757,32 +765,33 @@ d_um~10/seed~4:
       --set particles.diameter_m=1.000000e-05 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 15
+    dashpot_max_sweeps: 8
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.424650183229948
+    dashpot_mean_sweeps: 3.1076017097314077
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 6.241745096424537e-26
+    final_kinetic_energy_per_particle_mgd: 1.3876963698270942e-23
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.18642388861629e-12
+    final_speed_ratio: 8.638724131943047e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.518480743849381e-08
+    last_window_displacement_d: 3.222164902354721e-07
     last_window_displacement_d_unit: '1'
-    list_builds: 1548
+    list_builds: 1558
     list_builds_unit: '1'
-    particle_steps_per_s: 6806628.927728013
+    particle_steps_per_s: 10975810.85735771
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.014134782479370618
     simulated_time_s_unit: s
-    state_hash: 7ea513402663b73f
+    state_hash: 3b00b30bdd2338be
     steps: 321454
     steps_unit: '1'
     stop_reason: settled
@@ -820,7 +829,7 @@ d_um~10/seed~4:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 48.36099739
+    wall_time_s: 29.991347474
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -837,7 +846,7 @@ d_um~10/seed~4:
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
@@ -851,33 +860,34 @@ d_um~10/seed~5:
       --set particles.diameter_m=1.000000e-05 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 15
+    dashpot_max_sweeps: 8
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.416745475246847
+    dashpot_mean_sweeps: 3.0268861693015694
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.511911674063561e-25
+    final_kinetic_energy_per_particle_mgd: 4.113633394753967e-27
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.989126465829775e-12
+    final_speed_ratio: 1.1932929551979197e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.7697436105465545e-08
+    last_window_displacement_d: 6.877907531704919e-14
     last_window_displacement_d_unit: '1'
-    list_builds: 1554
+    list_builds: 1556
     list_builds_unit: '1'
-    particle_steps_per_s: 6722530.981375986
+    particle_steps_per_s: 10577933.653844057
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.014134782479370618
+    simulated_time_s: 0.015144409799325662
     simulated_time_s_unit: s
-    state_hash: 32b0b4ca15507a7a
-    steps: 321454
+    state_hash: 3c223ba398015c9b
+    steps: 344415
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -914,7 +924,7 @@ d_um~10/seed~5:
     time_step_s: 4.3971400198381786e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 48.965967856
+    wall_time_s: 33.342119023
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -931,7 +941,7 @@ d_um~10/seed~5:
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0035, 0.007,\
@@ -966,7 +976,7 @@ d_um~100/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1694
     list_builds_unit: '1'
-    particle_steps_per_s: 6102018.645036307
+    particle_steps_per_s: 6450386.717256861
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.07343025285745808
     simulated_time_s_unit: s
@@ -1008,7 +1018,7 @@ d_um~100/seed~1:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 28.02631182
+    wall_time_s: 26.512655301
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1060,7 +1070,7 @@ d_um~100/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1650
     list_builds_unit: '1'
-    particle_steps_per_s: 6130065.787296268
+    particle_steps_per_s: 6471292.038878639
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.07343025285745808
     simulated_time_s_unit: s
@@ -1102,7 +1112,7 @@ d_um~100/seed~2:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 27.898024958
+    wall_time_s: 26.426990957
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1154,7 +1164,7 @@ d_um~100/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1677
     list_builds_unit: '1'
-    particle_steps_per_s: 6544681.103185219
+    particle_steps_per_s: 6637514.353390562
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.07023763316800338
     simulated_time_s_unit: s
@@ -1196,7 +1206,7 @@ d_um~100/seed~3:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 24.994634389
+    wall_time_s: 24.645038489
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1248,7 +1258,7 @@ d_um~100/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1686
     list_builds_unit: '1'
-    particle_steps_per_s: 6797583.0917905485
+    particle_steps_per_s: 6956178.492252309
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.06385239378909399
     simulated_time_s_unit: s
@@ -1290,7 +1300,7 @@ d_um~100/seed~4:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 21.877168766
+    wall_time_s: 21.378341592
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1342,7 +1352,7 @@ d_um~100/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1683
     list_builds_unit: '1'
-    particle_steps_per_s: 6006135.753820248
+    particle_steps_per_s: 6873487.129166842
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.06704501347854869
     simulated_time_s_unit: s
@@ -1384,7 +1394,7 @@ d_um~100/seed~5:
     time_step_s: 4.3969421422045163e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 25.997757688
+    wall_time_s: 22.717239321
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1412,36 +1422,36 @@ d_um~1000/seed~1:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~1/packing.h5
-      --set particles.diameter_m=1.000000e-03 --set run.seed=1 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.05, 0.1, 0.2] --threads 1 --resume
+      --set particles.diameter_m=1.000000e-03 --set run.seed=1 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 3.224287580886013
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 8.355378566226915e-09
+    final_kinetic_energy_per_particle_mgd: 6.0075231177349485e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00021061669774811702
+    final_speed_ratio: 0.00017649575239351239
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 6.956659819585999e-06
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 1.1615171926341871e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1875
+    list_builds: 1849
     list_builds_unit: '1'
-    particle_steps_per_s: 27254283.838835493
+    particle_steps_per_s: 6392793.434404926
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.3028929887596594
+    simulated_time_s: 0.2826693443858608
     simulated_time_s_unit: s
-    state_hash: 724ea3bee0236415
-    steps: 551100
+    state_hash: 35ad0ef1bf21dbb7
+    steps: 64288
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1458,7 +1468,7 @@ d_um~1000/seed~1:
 
       dashpot_s: 2.395789124544471e-06
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 2.397893637947007e-05
 
@@ -1466,19 +1476,19 @@ d_um~1000/seed~1:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 5.496152944287052e-07
+      automatic_s: 4.3969223554296415e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 5.496152944287052e-07
+      chosen_s: 4.3969223554296415e-06
 
       '
-    time_step_s: 5.496152944287052e-07
+    time_step_s: 4.3969223554296415e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 20.706968848
+    wall_time_s: 10.298631732
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1493,48 +1503,49 @@ d_um~1000/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 5.496152944287052e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n  timeseries_interval_s:\
-    \ 0.0005048187773461523\nrun:\n  seed: 1\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
+    \  timeseries_interval_s: 0.0005048187773461523\nrun:\n  seed: 1\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~1000/seed~2:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~2/packing.h5
-      --set particles.diameter_m=1.000000e-03 --set run.seed=2 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.05, 0.1, 0.2] --threads 1 --resume
+      --set particles.diameter_m=1.000000e-03 --set run.seed=2 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 3.261580699352912
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 6.237547326441799e-09
+    final_kinetic_energy_per_particle_mgd: 2.0610262266736788e-08
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00019007923340320503
+    final_speed_ratio: 0.00031163211061820226
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 4.741302761024893e-05
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 3.193619120440194e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1846
+    list_builds: 1933
     list_builds_unit: '1'
-    particle_steps_per_s: 26793160.82804319
+    particle_steps_per_s: 6191327.821363239
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.2927965558010041
+    simulated_time_s: 0.2826693443858608
     simulated_time_s_unit: s
-    state_hash: a51e5a225f953470
-    steps: 532730
+    state_hash: 4d5bd24b070e198b
+    steps: 64288
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1551,7 +1562,7 @@ d_um~1000/seed~2:
 
       dashpot_s: 2.395789124544471e-06
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 2.397893637947007e-05
 
@@ -1559,19 +1570,19 @@ d_um~1000/seed~2:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 5.496152944287052e-07
+      automatic_s: 4.3969223554296415e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 5.496152944287052e-07
+      chosen_s: 4.3969223554296415e-06
 
       '
-    time_step_s: 5.496152944287052e-07
+    time_step_s: 4.3969223554296415e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 20.361257607
+    wall_time_s: 10.633709923
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1586,48 +1597,49 @@ d_um~1000/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 5.496152944287052e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n  timeseries_interval_s:\
-    \ 0.0005048187773461523\nrun:\n  seed: 2\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
+    \  timeseries_interval_s: 0.0005048187773461523\nrun:\n  seed: 2\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~1000/seed~3:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~3/packing.h5
-      --set particles.diameter_m=1.000000e-03 --set run.seed=3 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.05, 0.1, 0.2] --threads 1 --resume
+      --set particles.diameter_m=1.000000e-03 --set run.seed=3 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 3.210458240946046
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.5267220029922758e-09
+    final_kinetic_energy_per_particle_mgd: 1.2973524031148528e-08
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00011878232944323432
+    final_speed_ratio: 0.00024164591068901028
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 0.00018847875527316053
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 6.907384597820788e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1888
+    list_builds: 1971
     list_builds_unit: '1'
-    particle_steps_per_s: 27875434.03090951
+    particle_steps_per_s: 5895891.475149805
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.3028929887596594
+    simulated_time_s: 0.33314601302619307
     simulated_time_s_unit: s
-    state_hash: 145114a56a9adf85
-    steps: 551100
+    state_hash: 0f5504e681d13ed9
+    steps: 75768
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1644,7 +1656,7 @@ d_um~1000/seed~3:
 
       dashpot_s: 2.395789124544471e-06
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 2.397893637947007e-05
 
@@ -1652,19 +1664,19 @@ d_um~1000/seed~3:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 5.496152944287052e-07
+      automatic_s: 4.3969223554296415e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 5.496152944287052e-07
+      chosen_s: 4.3969223554296415e-06
 
       '
-    time_step_s: 5.496152944287052e-07
+    time_step_s: 4.3969223554296415e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 20.245538895
+    wall_time_s: 13.160349557
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1679,48 +1691,49 @@ d_um~1000/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 5.496152944287052e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n  timeseries_interval_s:\
-    \ 0.0005048187773461523\nrun:\n  seed: 3\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
+    \  timeseries_interval_s: 0.0005048187773461523\nrun:\n  seed: 3\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~1000/seed~4:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~4/packing.h5
-      --set particles.diameter_m=1.000000e-03 --set run.seed=4 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.05, 0.1, 0.2] --threads 1 --resume
+      --set particles.diameter_m=1.000000e-03 --set run.seed=4 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 3.2055000544425085
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 7.865857202807641e-10
+    final_kinetic_energy_per_particle_mgd: 2.5427944976592963e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 8.287847329839271e-05
+    final_speed_ratio: 0.00011696874551835451
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 0.00011338059004008544
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 1.8446781206415054e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1842
+    list_builds: 1811
     list_builds_unit: '1'
-    particle_steps_per_s: 27323515.43472909
+    particle_steps_per_s: 6211409.873649739
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.3028929887596594
+    simulated_time_s: 0.32305067929812664
     simulated_time_s_unit: s
-    state_hash: f8d38a3313e9e389
-    steps: 551100
+    state_hash: 2919f33d15e69c0a
+    steps: 73472
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1737,7 +1750,7 @@ d_um~1000/seed~4:
 
       dashpot_s: 2.395789124544471e-06
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 2.397893637947007e-05
 
@@ -1745,19 +1758,19 @@ d_um~1000/seed~4:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 5.496152944287052e-07
+      automatic_s: 4.3969223554296415e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 5.496152944287052e-07
+      chosen_s: 4.3969223554296415e-06
 
       '
-    time_step_s: 5.496152944287052e-07
+    time_step_s: 4.3969223554296415e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 20.654752874
+    wall_time_s: 12.113388602
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1772,48 +1785,49 @@ d_um~1000/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 5.496152944287052e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n  timeseries_interval_s:\
-    \ 0.0005048187773461523\nrun:\n  seed: 4\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
+    \  timeseries_interval_s: 0.0005048187773461523\nrun:\n  seed: 4\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~1000/seed~5:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~5/packing.h5
-      --set particles.diameter_m=1.000000e-03 --set run.seed=5 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.05, 0.1, 0.2] --threads 1 --resume
+      --set particles.diameter_m=1.000000e-03 --set run.seed=5 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 3.2081228222996514
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 8.148375248730753e-09
+    final_kinetic_energy_per_particle_mgd: 1.2007617023504027e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.000202719667152866
+    final_speed_ratio: 7.54190549449121e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 5.661332844356532e-05
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 2.9075305140732738e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1823
+    list_builds: 1790
     list_builds_unit: '1'
-    particle_steps_per_s: 27040304.888093174
+    particle_steps_per_s: 6223914.491179819
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.3028929887596594
+    simulated_time_s: 0.3028600118419937
     simulated_time_s_unit: s
-    state_hash: 2812cec59e0a0255
-    steps: 551100
+    state_hash: 284c32a62ecd016c
+    steps: 68880
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1830,7 +1844,7 @@ d_um~1000/seed~5:
 
       dashpot_s: 2.395789124544471e-06
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 2.397893637947007e-05
 
@@ -1838,19 +1852,19 @@ d_um~1000/seed~5:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 5.496152944287052e-07
+      automatic_s: 4.3969223554296415e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 5.496152944287052e-07
+      chosen_s: 4.3969223554296415e-06
 
       '
-    time_step_s: 5.496152944287052e-07
+    time_step_s: 4.3969223554296415e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 20.870803102
+    wall_time_s: 11.333530852
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1865,14 +1879,15 @@ d_um~1000/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 5.496152944287052e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n  timeseries_interval_s:\
-    \ 0.0005048187773461523\nrun:\n  seed: 5\n  threads: 1\n  progress_interval_wall_s:\
-    \ 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge: false\n"
+    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
+    \  timeseries_interval_s: 0.0005048187773461523\nrun:\n  seed: 5\n  threads: 1\n\
+    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
+    \ false\n"
 d_um~2/seed~1:
   provenance:
     build_type: Release
@@ -1880,32 +1895,33 @@ d_um~2/seed~1:
       --set particles.diameter_m=2.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 23
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.247470887673098
+    dashpot_mean_sweeps: 1.9060763131828529
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 9.194288048277463e-13
+    final_kinetic_energy_per_particle_mgd: 4.2466330066438496e-14
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.9107425095553996e-06
+    final_speed_ratio: 4.1435806361160165e-07
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 4.676385855435957e-06
+    last_window_displacement_d: 5.472659159920628e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1383
+    list_builds: 1384
     list_builds_unit: '1'
-    particle_steps_per_s: 6858814.8609528
+    particle_steps_per_s: 13438077.933312813
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
-    state_hash: 40003b250f361094
+    state_hash: 3d6ef2278245ae16
     steps: 667329
     steps_unit: '1'
     stop_reason: settled
@@ -1943,7 +1959,7 @@ d_um~2/seed~1:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 99.631918912
+    wall_time_s: 50.853114755
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1960,7 +1976,7 @@ d_um~2/seed~1:
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
@@ -1974,32 +1990,33 @@ d_um~2/seed~2:
       --set particles.diameter_m=2.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 22
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 7.965304220257175
+    dashpot_mean_sweeps: 1.9150201774536997
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.8689689440996499e-13
+    final_kinetic_energy_per_particle_mgd: 4.373645713749681e-14
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 8.498052125070609e-07
+    final_speed_ratio: 4.2525799204688074e-07
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.7558978838867294e-06
+    last_window_displacement_d: 1.2739113886640885e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1412
+    list_builds: 1417
     list_builds_unit: '1'
-    particle_steps_per_s: 7501470.648288335
+    particle_steps_per_s: 13272375.48858296
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
-    state_hash: c8e3a2e811ee8f90
+    state_hash: 0bc148d36319dd36
     steps: 667329
     steps_unit: '1'
     stop_reason: settled
@@ -2037,7 +2054,7 @@ d_um~2/seed~2:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 91.096561606
+    wall_time_s: 51.487958281
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2054,7 +2071,7 @@ d_um~2/seed~2:
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
@@ -2068,32 +2085,33 @@ d_um~2/seed~3:
       --set particles.diameter_m=2.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 24
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.200766788195928
+    dashpot_mean_sweeps: 1.883185804902829
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.6626662359848953e-14
+    final_kinetic_energy_per_particle_mgd: 2.606344815794794e-13
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 3.356614699056519e-07
+    final_speed_ratio: 1.0633957756735533e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.5064073408411892e-06
+    last_window_displacement_d: 6.012915393164795e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1381
+    list_builds: 1382
     list_builds_unit: '1'
-    particle_steps_per_s: 7579523.233710554
+    particle_steps_per_s: 13383146.268681934
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
-    state_hash: c77b76a022e24f1a
+    state_hash: d34a71681fca8998
     steps: 667329
     steps_unit: '1'
     stop_reason: settled
@@ -2131,7 +2149,7 @@ d_um~2/seed~3:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 90.158522061
+    wall_time_s: 51.061860513
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2148,7 +2166,7 @@ d_um~2/seed~3:
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
@@ -2162,32 +2180,33 @@ d_um~2/seed~4:
       --set particles.diameter_m=2.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 22
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.061057589285046
+    dashpot_mean_sweeps: 1.8812946837317126
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.0812081680962093e-11
+    final_kinetic_energy_per_particle_mgd: 8.43965593986893e-12
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 9.300097154503737e-06
+    final_speed_ratio: 5.896294813267151e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 7.096341910556152e-06
+    last_window_displacement_d: 1.4809501488735773e-05
     last_window_displacement_d_unit: '1'
     list_builds: 1390
     list_builds_unit: '1'
-    particle_steps_per_s: 7747810.195099488
+    particle_steps_per_s: 13390513.207824485
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
-    state_hash: 0719200d30657a26
+    state_hash: 6e6f95dbe6bc940b
     steps: 667329
     steps_unit: '1'
     stop_reason: settled
@@ -2225,7 +2244,7 @@ d_um~2/seed~4:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 88.200265867
+    wall_time_s: 51.033761874
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2242,7 +2261,7 @@ d_um~2/seed~4:
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
@@ -2256,32 +2275,33 @@ d_um~2/seed~5:
       --set particles.diameter_m=2.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0015, 0.003, 0.0045] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 23
+    dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 8.13158502028235
+    dashpot_mean_sweeps: 1.9056664703616957
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.1530828715330466e-13
+    final_kinetic_energy_per_particle_mgd: 1.462994600903249e-12
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 5.489784680863501e-06
+    final_speed_ratio: 1.2637654444918797e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.0253046111598373e-06
+    last_window_displacement_d: 3.7231330467426368e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1379
+    list_builds: 1380
     list_builds_unit: '1'
-    particle_steps_per_s: 7762105.526475945
+    particle_steps_per_s: 13471226.196023827
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.005869852309935967
     simulated_time_s_unit: s
-    state_hash: 39a2fa14f3898759
+    state_hash: 3a86716cff016e19
     steps: 667329
     steps_unit: '1'
     stop_reason: settled
@@ -2319,7 +2339,7 @@ d_um~2/seed~5:
     time_step_s: 8.796039599561785e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 88.037727552
+    wall_time_s: 50.727970896
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2336,7 +2356,7 @@ d_um~2/seed~5:
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0015, 0.003,\
@@ -2371,7 +2391,7 @@ d_um~20/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1572
     list_builds_unit: '1'
-    particle_steps_per_s: 6626325.450736097
+    particle_steps_per_s: 6832440.817557119
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
@@ -2413,7 +2433,7 @@ d_um~20/seed~1:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 37.636402306
+    wall_time_s: 36.501223508
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2465,7 +2485,7 @@ d_um~20/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1555
     list_builds_unit: '1'
-    particle_steps_per_s: 6709346.958168611
+    particle_steps_per_s: 6840298.507901177
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
@@ -2507,7 +2527,7 @@ d_um~20/seed~2:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 37.170725483
+    wall_time_s: 36.459081657
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2559,7 +2579,7 @@ d_um~20/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1569
     list_builds_unit: '1'
-    particle_steps_per_s: 6723184.454863154
+    particle_steps_per_s: 6708231.678766899
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
@@ -2601,7 +2621,7 @@ d_um~20/seed~3:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 37.094186764
+    wall_time_s: 37.176857508
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2653,7 +2673,7 @@ d_um~20/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1586
     list_builds_unit: '1'
-    particle_steps_per_s: 6027617.256462746
+    particle_steps_per_s: 6442417.122107693
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.022844857743957076
     simulated_time_s_unit: s
@@ -2695,7 +2715,7 @@ d_um~20/seed~4:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 44.132891479
+    wall_time_s: 41.29139017
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2747,7 +2767,7 @@ d_um~20/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1566
     list_builds_unit: '1'
-    particle_steps_per_s: 6744343.923110901
+    particle_steps_per_s: 6845281.095896747
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
@@ -2789,7 +2809,7 @@ d_um~20/seed~5:
     time_step_s: 8.794060168744254e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 36.977867756
+    wall_time_s: 36.432553764
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2817,36 +2837,36 @@ d_um~200/seed~1:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~1/packing.h5
-      --set particles.diameter_m=2.000000e-04 --set run.seed=1 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.015, 0.03, 0.045] --threads 1 --resume
+      --set particles.diameter_m=2.000000e-04 --set run.seed=1 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 6
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 4.012740618680248
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.931013759311044e-09
+    final_kinetic_energy_per_particle_mgd: 3.779415506356379e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00011177790744786677
+    final_speed_ratio: 4.086102753508759e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 3.476166965400145e-06
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 8.206687302761093e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1763
+    list_builds: 1748
     list_builds_unit: '1'
-    particle_steps_per_s: 27693007.7952404
+    particle_steps_per_s: 6505553.954737898
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.12642584072285312
+    simulated_time_s: 0.11740685554935187
     simulated_time_s_unit: s
-    state_hash: 1df8ba67097c56ea
-    steps: 1150128
+    state_hash: 90e80424a692a1e0
+    steps: 133510
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2863,7 +2883,7 @@ d_um~200/seed~1:
 
       dashpot_s: 1.3222163723102332e-07
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 5.633222251557771e-06
 
@@ -2871,19 +2891,19 @@ d_um~200/seed~1:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 1.099232787331959e-07
+      automatic_s: 8.793862298655672e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 1.099232787331959e-07
+      chosen_s: 8.793862298655672e-07
 
       '
-    time_step_s: 1.099232787331959e-07
+    time_step_s: 8.793862298655672e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 42.529125488
+    wall_time_s: 21.015918608
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2898,49 +2918,49 @@ d_um~200/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 1.099232787331959e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
-    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 1\n  threads: 1\n\
-    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
-    \ false\n"
+    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
+    \  timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 1\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~200/seed~2:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~2/packing.h5
-      --set particles.diameter_m=2.000000e-04 --set run.seed=2 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.015, 0.03, 0.045] --threads 1 --resume
+      --set particles.diameter_m=2.000000e-04 --set run.seed=2 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 6
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 4.0345741891993105
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 6.213539893686999e-10
+    final_kinetic_energy_per_particle_mgd: 5.354679536526765e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 5.669429281749074e-05
+    final_speed_ratio: 4.780872964881453e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 1.0064614895307462e-05
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 3.831564386851586e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1784
+    list_builds: 1721
     list_builds_unit: '1'
-    particle_steps_per_s: 28227624.54428589
+    particle_steps_per_s: 6434480.011295779
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.12191063212560838
+    simulated_time_s: 0.11740685554935187
     simulated_time_s_unit: s
-    state_hash: 466eafcdef63b6a1
-    steps: 1109052
+    state_hash: 508f61d3070de1bb
+    steps: 133510
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2957,7 +2977,7 @@ d_um~200/seed~2:
 
       dashpot_s: 1.3222163723102332e-07
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 5.633222251557771e-06
 
@@ -2965,19 +2985,19 @@ d_um~200/seed~2:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 1.099232787331959e-07
+      automatic_s: 8.793862298655672e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 1.099232787331959e-07
+      chosen_s: 8.793862298655672e-07
 
       '
-    time_step_s: 1.099232787331959e-07
+    time_step_s: 8.793862298655672e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 40.233528627
+    wall_time_s: 21.248041801
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2992,49 +3012,49 @@ d_um~200/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 1.099232787331959e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
-    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 2\n  threads: 1\n\
-    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
-    \ false\n"
+    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
+    \  timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 2\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~200/seed~3:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~3/packing.h5
-      --set particles.diameter_m=2.000000e-04 --set run.seed=3 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.015, 0.03, 0.045] --threads 1 --resume
+      --set particles.diameter_m=2.000000e-04 --set run.seed=3 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 6
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 4.018389685390995
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.193245624919853e-10
+    final_kinetic_energy_per_particle_mgd: 1.6943852528463468e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.26785167550307e-05
+    final_speed_ratio: 8.489919439116609e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 4.608146608869571e-06
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 9.778413953760264e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1851
+    list_builds: 1796
     list_builds_unit: '1'
-    particle_steps_per_s: 27414631.83462255
+    particle_steps_per_s: 6205628.37025709
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.12642584072285312
+    simulated_time_s: 0.13095380042043095
     simulated_time_s_unit: s
-    state_hash: 1877d528d32ace2e
-    steps: 1150128
+    state_hash: 2ed0a937c4bca254
+    steps: 148915
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3051,7 +3071,7 @@ d_um~200/seed~3:
 
       dashpot_s: 1.3222163723102332e-07
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 5.633222251557771e-06
 
@@ -3059,19 +3079,19 @@ d_um~200/seed~3:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 1.099232787331959e-07
+      automatic_s: 8.793862298655672e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 1.099232787331959e-07
+      chosen_s: 8.793862298655672e-07
 
       '
-    time_step_s: 1.099232787331959e-07
+    time_step_s: 8.793862298655672e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 42.960900143
+    wall_time_s: 24.573634031
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3086,49 +3106,49 @@ d_um~200/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 1.099232787331959e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
-    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 3\n  threads: 1\n\
-    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
-    \ false\n"
+    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
+    \  timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 3\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~200/seed~4:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~4/packing.h5
-      --set particles.diameter_m=2.000000e-04 --set run.seed=4 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.015, 0.03, 0.045] --threads 1 --resume
+      --set particles.diameter_m=2.000000e-04 --set run.seed=4 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 6
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 4.022683694105311
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.2076591783046654e-10
+    final_kinetic_energy_per_particle_mgd: 2.2673922396149996e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.825528782621291e-05
+    final_speed_ratio: 0.00010119762258145654
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 0.00017318603665724723
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 6.024411987327923e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1786
+    list_builds: 1755
     list_builds_unit: '1'
-    particle_steps_per_s: 24778913.21683977
+    particle_steps_per_s: 6466858.71147262
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.20318438687601398
+    simulated_time_s: 0.11740685554935187
     simulated_time_s_unit: s
-    state_hash: c30f9cf435dfa8f8
-    steps: 1848420
+    state_hash: a9e5cf36085e4d61
+    steps: 133510
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3145,7 +3165,7 @@ d_um~200/seed~4:
 
       dashpot_s: 1.3222163723102332e-07
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 5.633222251557771e-06
 
@@ -3153,19 +3173,19 @@ d_um~200/seed~4:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 1.099232787331959e-07
+      automatic_s: 8.793862298655672e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 1.099232787331959e-07
+      chosen_s: 8.793862298655672e-07
 
       '
-    time_step_s: 1.099232787331959e-07
+    time_step_s: 8.793862298655672e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 76.387771061
+    wall_time_s: 21.141663582
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3180,49 +3200,49 @@ d_um~200/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 1.099232787331959e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
-    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 4\n  threads: 1\n\
-    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
-    \ false\n"
+    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
+    \  timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 4\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~200/seed~5:
   provenance:
     build_type: Release
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~5/packing.h5
-      --set particles.diameter_m=2.000000e-04 --set run.seed=5 --set integrator.scheme=explicit
-      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted
-      --set time_step.safety_factor=0.05 --set end.window_sqrt_d_over_g=1.0 --set
-      end.displacement_tolerance_diameters=0.0002 --set output.snapshot_times_s=[0.0,
-      0.015, 0.03, 0.045] --threads 1 --resume
+      --set particles.diameter_m=2.000000e-04 --set run.seed=5 --set integrator.scheme=implicit_dashpot
+      --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
+      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 0
+    dashpot_max_sweeps: 6
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 0.0
+    dashpot_mean_sweeps: 4.016194881068299
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 5.20127731159275e-10
+    final_kinetic_energy_per_particle_mgd: 2.592701209825746e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.726427650368108e-05
+    final_speed_ratio: 3.35443076153386e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
-    integrator: velocity Verlet; contact velocity predicted (v* = v(t+dt/2) + dt/2
-      a(t)); rolling friction as a non-reversing brake; normal dashpot explicit
-    last_window_displacement_d: 7.418317673803809e-06
+    integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
+      - v(t), the dashpot impulses included); rolling friction as a non-reversing
+      brake; normal dashpot as implicit (backward-Euler) impulses after the kick
+    last_window_displacement_d: 9.087025154167196e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1763
+    list_builds: 1747
     list_builds_unit: '1'
-    particle_steps_per_s: 29263066.403122675
+    particle_steps_per_s: 6284021.524235817
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.11288021493111887
+    simulated_time_s: 0.12643815213007126
     simulated_time_s_unit: s
-    state_hash: 14485f5240b606ba
-    steps: 1026900
+    state_hash: a755d5c5bfcf267b
+    steps: 143780
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3239,7 +3259,7 @@ d_um~200/seed~5:
 
       dashpot_s: 1.3222163723102332e-07
 
-      dashpot_binds: true
+      dashpot_binds: false
 
       normal_elastic_s: 5.633222251557771e-06
 
@@ -3247,19 +3267,19 @@ d_um~200/seed~5:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 1.099232787331959e-07
+      automatic_s: 8.793862298655672e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 1.099232787331959e-07
+      chosen_s: 8.793862298655672e-07
 
       '
-    time_step_s: 1.099232787331959e-07
+    time_step_s: 8.793862298655672e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 35.935165323
+    wall_time_s: 23.430316471
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3274,15 +3294,15 @@ d_um~200/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 1.099232787331959e-07\n  safety_factor: 0.05\n  max_overlap_fraction:\
-    \ 0.3\nintegrator:\n  scheme: explicit\n  contact_velocity: predicted\n  dashpot_tolerance:\
-    \ 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start: true\nneighbour:\n\
-    \  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n  window_sqrt_d_over_g:\
-    \ 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance: 0.001\n\
-    \  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n \
-    \ timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 5\n  threads: 1\n\
-    \  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n  allow_huge:\
-    \ false\n"
+    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
+    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
+    \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
+    \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
+    \  timeseries_interval_s: 0.00022576182049286546\nrun:\n  seed: 5\n  threads:\
+    \ 1\n  progress_interval_wall_s: 10.0\n  checkpoint_interval_wall_s: 300.0\n \
+    \ allow_huge: false\n"
 d_um~5/seed~1:
   provenance:
     build_type: Release
@@ -3290,32 +3310,33 @@ d_um~5/seed~1:
       --set particles.diameter_m=5.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 19
+    dashpot_max_sweeps: 10
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 9.308735536099256
+    dashpot_mean_sweeps: 2.6112125478463635
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 7.294997162119659e-25
+    final_kinetic_energy_per_particle_mgd: 5.589990901845494e-24
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.3483711369593796e-12
+    final_speed_ratio: 4.929770849929182e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.936958647123427e-09
+    last_window_displacement_d: 4.7054245960565e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1509
+    list_builds: 1508
     list_builds_unit: '1'
-    particle_steps_per_s: 6916523.568383283
+    particle_steps_per_s: 12180565.69949564
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
-    state_hash: 3fe05244538a0686
+    state_hash: cd73530936458691
     steps: 454580
     steps_unit: '1'
     stop_reason: settled
@@ -3353,7 +3374,7 @@ d_um~5/seed~1:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 67.302230407
+    wall_time_s: 38.216876684
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3370,7 +3391,7 @@ d_um~5/seed~1:
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
@@ -3384,32 +3405,33 @@ d_um~5/seed~2:
       --set particles.diameter_m=5.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 20
+    dashpot_max_sweeps: 10
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 9.310741783624444
+    dashpot_mean_sweeps: 2.6693486295041575
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 8.039770252181868e-21
+    final_kinetic_energy_per_particle_mgd: 9.090352656150123e-21
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.5777418698440606e-09
+    final_speed_ratio: 1.7042207431746457e-09
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.1662875437284405e-09
+    last_window_displacement_d: 2.8884365458502737e-09
     last_window_displacement_d_unit: '1'
     list_builds: 1499
     list_builds_unit: '1'
-    particle_steps_per_s: 6618820.578561879
+    particle_steps_per_s: 12182345.125812927
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
-    state_hash: 9fe140a2ab5fa258
+    state_hash: 2e5fd25f4f32afd8
     steps: 454580
     steps_unit: '1'
     stop_reason: settled
@@ -3447,7 +3469,7 @@ d_um~5/seed~2:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 70.329374223
+    wall_time_s: 38.211257557
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3464,7 +3486,7 @@ d_um~5/seed~2:
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
@@ -3478,32 +3500,33 @@ d_um~5/seed~3:
       --set particles.diameter_m=5.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 20
+    dashpot_max_sweeps: 10
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 9.302458313168199
+    dashpot_mean_sweeps: 2.6262187073782393
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.326526584977323e-23
+    final_kinetic_energy_per_particle_mgd: 1.0287830962656387e-25
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 7.410622553297983e-12
+    final_speed_ratio: 3.5919527817642826e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.58758538018236e-08
+    last_window_displacement_d: 3.387090745604091e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1526
+    list_builds: 1522
     list_builds_unit: '1'
-    particle_steps_per_s: 5916874.640866413
+    particle_steps_per_s: 12215309.427089943
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
-    state_hash: 28e727756c6cbef8
+    state_hash: a5427fb8b22fb6b8
     steps: 454580
     steps_unit: '1'
     stop_reason: settled
@@ -3541,7 +3564,7 @@ d_um~5/seed~3:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 78.672712942
+    wall_time_s: 38.108132592
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3558,7 +3581,7 @@ d_um~5/seed~3:
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
@@ -3572,32 +3595,33 @@ d_um~5/seed~4:
       --set particles.diameter_m=5.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 19
+    dashpot_max_sweeps: 10
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 9.12215011659114
+    dashpot_mean_sweeps: 2.6907508029389766
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 3.36615145068009e-24
+    final_kinetic_energy_per_particle_mgd: 9.897624479081483e-25
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.202798725968972e-12
+    final_speed_ratio: 3.6075568421618783e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.6832908833876291e-09
+    last_window_displacement_d: 5.203975240735159e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1507
+    list_builds: 1518
     list_builds_unit: '1'
-    particle_steps_per_s: 6572680.071625262
+    particle_steps_per_s: 12171232.269094057
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
-    state_hash: 167f2c536f2997db
+    state_hash: 83d3d87df88d9c8d
     steps: 454580
     steps_unit: '1'
     stop_reason: settled
@@ -3635,7 +3659,7 @@ d_um~5/seed~4:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 70.823020989
+    wall_time_s: 38.246161343
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3652,7 +3676,7 @@ d_um~5/seed~4:
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
@@ -3666,32 +3690,33 @@ d_um~5/seed~5:
       --set particles.diameter_m=5.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
       --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 20
+    dashpot_max_sweeps: 10
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 9.24444432223151
+    dashpot_mean_sweeps: 2.641678032469532
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.1354096332530077e-19
+    final_kinetic_energy_per_particle_mgd: 4.863799608000884e-18
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 8.872190724742758e-09
+    final_speed_ratio: 5.8258160172458326e-08
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 4.490165123511746e-08
+    last_window_displacement_d: 2.7500946925037755e-08
     last_window_displacement_d_unit: '1'
-    list_builds: 1515
+    list_builds: 1517
     list_builds_unit: '1'
-    particle_steps_per_s: 6871768.09675502
+    particle_steps_per_s: 12451347.716969144
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.009994759351352526
     simulated_time_s_unit: s
-    state_hash: 815f33aaf85dd47e
+    state_hash: cae375c2f5d2254d
     steps: 454580
     steps_unit: '1'
     stop_reason: settled
@@ -3729,7 +3754,7 @@ d_um~5/seed~5:
     time_step_s: 2.1986799576207764e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 67.740535398
+    wall_time_s: 37.38573601
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3746,7 +3771,7 @@ d_um~5/seed~5:
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
     \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.0025, 0.005,\
@@ -3781,7 +3806,7 @@ d_um~50/seed~1:
     last_window_displacement_d_unit: '1'
     list_builds: 1625
     list_builds_unit: '1'
-    particle_steps_per_s: 6431963.338667519
+    particle_steps_per_s: 6570558.24573725
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.04289480339252774
     simulated_time_s_unit: s
@@ -3823,7 +3848,7 @@ d_um~50/seed~1:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 31.063526803
+    wall_time_s: 30.408274403
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3875,7 +3900,7 @@ d_um~50/seed~2:
     last_window_displacement_d_unit: '1'
     list_builds: 1599
     list_builds_unit: '1'
-    particle_steps_per_s: 7040586.545775277
+    particle_steps_per_s: 7406143.185552012
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.03612193969897073
     simulated_time_s_unit: s
@@ -3917,7 +3942,7 @@ d_um~50/seed~2:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 23.897691882
+    wall_time_s: 22.718116283
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3969,7 +3994,7 @@ d_um~50/seed~3:
     last_window_displacement_d_unit: '1'
     list_builds: 1600
     list_builds_unit: '1'
-    particle_steps_per_s: 7059973.072090579
+    particle_steps_per_s: 7339912.720164111
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.03612193969897073
     simulated_time_s_unit: s
@@ -4011,7 +4036,7 @@ d_um~50/seed~3:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 23.832095641
+    wall_time_s: 22.923115416
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -4063,7 +4088,7 @@ d_um~50/seed~4:
     last_window_displacement_d_unit: '1'
     list_builds: 1617
     list_builds_unit: '1'
-    particle_steps_per_s: 7183594.9503585445
+    particle_steps_per_s: 7150146.258535915
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.0383795609301564
     simulated_time_s_unit: s
@@ -4105,7 +4130,7 @@ d_um~50/seed~4:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 24.885753097
+    wall_time_s: 25.002135033
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -4157,7 +4182,7 @@ d_um~50/seed~5:
     last_window_displacement_d_unit: '1'
     list_builds: 1614
     list_builds_unit: '1'
-    particle_steps_per_s: 7279702.385282635
+    particle_steps_per_s: 7429195.570838435
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.03612193969897073
     simulated_time_s_unit: s
@@ -4199,7 +4224,7 @@ d_um~50/seed~5:
     time_step_s: 2.1984820636728704e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 23.112747932
+    wall_time_s: 22.647624716
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
