@@ -7,11 +7,14 @@
 #   10 µm (N = 256) and 20-100 µm (studies/step_convergence_coarse.yaml, N = 369), three
 #   seeds each, and at 200 and 1000 µm in this study's own scene (studies/coarse_scheme.yaml,
 #   N = 1024, five seeds): within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size;
-# - 1 to 10 µm: the conjugate-gradient solve stopped at tolerance 1e-3 (the default 1e-6
-#   elsewhere): 2-4 times fewer passes of the solve, measured against the explicit scheme
-#   on the same reference scenes (Δε -0.0012, -0.0029, -0.0001, +0.0072 and ΔN̄ +0.024,
-#   +0.057, +0.092, +0.049 at 1, 2, 5, 10 µm; the largest, 5 µm, is +0.081 at 1e-6: the
-#   tolerance moves N̄ less than the three seeds' standard error there);
+# - every size: the conjugate-gradient solve stopped at tolerance 1e-3 (default 1e-6): 2-4
+#   times fewer passes of the solve, measured against the explicit scheme on the same scenes
+#   (docs/measurements.md §3.4, §3.5): Δε within 0.0072 and ΔN̄ within 0.092 at every size (the
+#   largest, 5 µm, is +0.081 at 1e-6: the tolerance moves N̄ less than three seeds resolve);
+# - 1 and 2 µm: the far pairs' van der Waals sum held for 4 steps
+#   (van_der_waals.far_update_interval_steps; at 1 µm the far pairs are 10 of a sphere's 12
+#   listed pairs): against the explicit scheme on the same scenes Δε -0.0015 / -0.0023, ΔN̄
+#   +0.019 / +0.035 (docs/measurements.md §3.6);
 # - every size: the at-rest window 1 sqrt(d/g) at the default's creep speed (displacement
 #   2e-4 d per window): the window only decides when a run stops, and a settled bed no longer
 #   moves, so the runs end sooner in the same state (studies/rest_window.yaml).
@@ -21,8 +24,8 @@ name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, five seeds,
   N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.4 with the
-  dashpot-inclusive contact velocity at every size, the solve's tolerance 1e-3 from 1 to
-  10 µm; an at-rest window of 1 sqrt(d/g) at the default's creep speed.
+  dashpot-inclusive contact velocity and the solve's tolerance 1e-3 at every size, the far
+  pairs' van der Waals held for 4 steps at 1 and 2 µm; an at-rest window of 1 sqrt(d/g) at the default's creep speed.
 scene: scenes/paper.yaml
 
 grid:
@@ -34,6 +37,7 @@ overrides:
   integrator.dashpot_solver: conjugate_gradient
   integrator.contact_velocity: predicted_with_dashpot
   time_step.safety_factor: 0.4
+  integrator.dashpot_tolerance: 1.0e-3
   end.window_sqrt_d_over_g: 1.0
   end.displacement_tolerance_diameters: 2.0e-4
 
@@ -50,19 +54,17 @@ overrides_by_size:
       output.snapshot_times_s: [0.0, 0.015, 0.03, 0.045]
   - d_um: 1
     set:
-      integrator.dashpot_tolerance: 1.0e-3
+      van_der_waals.far_update_interval_steps: 4
       output.snapshot_times_s: [0.0, 0.001, 0.002, 0.003]
   - d_um: 2
     set:
-      integrator.dashpot_tolerance: 1.0e-3
+      van_der_waals.far_update_interval_steps: 4
       output.snapshot_times_s: [0.0, 0.0015, 0.003, 0.0045]
   - d_um: 5
     set:
-      integrator.dashpot_tolerance: 1.0e-3
       output.snapshot_times_s: [0.0, 0.0025, 0.005, 0.0075]
   - d_um: 10
     set:
-      integrator.dashpot_tolerance: 1.0e-3
       output.snapshot_times_s: [0.0, 0.0035, 0.007, 0.01]
   - d_um: 20
     set:

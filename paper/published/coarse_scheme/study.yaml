@@ -36,6 +36,13 @@ variants:
     value: 0.4
     set: {integrator.scheme: implicit_dashpot, integrator.dashpot_solver: conjugate_gradient,
           time_step.safety_factor: 0.4, integrator.contact_velocity: predicted_with_dashpot}
+  - name: implicit_sf0.4_pwd_tol1e-3
+    description: the same, its solve stopped at tolerance 1e-3 (table2_recommended's setting)
+    knob: integrator.dashpot_tolerance (implicit, factor 0.4, predicted_with_dashpot)
+    value: 0.001
+    set: {integrator.scheme: implicit_dashpot, integrator.dashpot_solver: conjugate_gradient,
+          time_step.safety_factor: 0.4, integrator.contact_velocity: predicted_with_dashpot,
+          integrator.dashpot_tolerance: 1.0e-3}
 
 tradeoff:
   reference: explicit
