@@ -43,6 +43,13 @@ variants:
     set: {integrator.scheme: implicit_dashpot, integrator.dashpot_solver: conjugate_gradient,
           time_step.safety_factor: 0.4, integrator.contact_velocity: predicted_with_dashpot,
           integrator.dashpot_tolerance: 1.0e-3}
+  - name: implicit_sf0.6_pwd_tol1e-3
+    description: the same at safety factor 0.6
+    knob: time_step.safety_factor (implicit, predicted_with_dashpot, tolerance 1e-3)
+    value: 0.6
+    set: {integrator.scheme: implicit_dashpot, integrator.dashpot_solver: conjugate_gradient,
+          time_step.safety_factor: 0.6, integrator.contact_velocity: predicted_with_dashpot,
+          integrator.dashpot_tolerance: 1.0e-3}
 
 tradeoff:
   reference: explicit

@@ -1,20 +1,18 @@
 # Table II and Figs. 2-12 in the recommended speed settings of the trade-off study
 # (docs/measurements.md §3), five seeds:
-# - every size: the implicit dashpot (conjugate-gradient solve, warm started) at time-step
-#   safety factor 0.4, the contacts' velocity predicted with the dashpot impulses
-#   (integrator.contact_velocity: predicted_with_dashpot). Measured against the paper's
-#   explicit scheme at 1 µm (bench/reference_1um.sh, N = 369), 2 and 5 µm (N = 207),
-#   10 µm (N = 256) and 20-100 µm (studies/step_convergence_coarse.yaml, N = 369), three
-#   seeds each, and at 200 and 1000 µm in this study's own scene (studies/coarse_scheme.yaml,
-#   N = 1024, five seeds): within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size;
-# - every size: the conjugate-gradient solve stopped at tolerance 1e-3 (default 1e-6): 2-4
-#   times fewer passes of the solve, measured against the explicit scheme on the same scenes
-#   (docs/measurements.md §3.4, §3.5): Δε within 0.0072 and ΔN̄ within 0.092 at every size (the
-#   largest, 5 µm, is +0.081 at 1e-6: the tolerance moves N̄ less than three seeds resolve);
+# - every size: the implicit dashpot (conjugate-gradient solve, warm started, stopped at
+#   tolerance 1e-3 where the default is 1e-6) at time-step safety factor 0.6, the contacts'
+#   velocity predicted with the dashpot impulses (integrator.contact_velocity:
+#   predicted_with_dashpot);
 # - 1 and 2 µm: the far pairs' van der Waals sum held for 4 steps
 #   (van_der_waals.far_update_interval_steps; at 1 µm the far pairs are 10 of a sphere's 12
-#   listed pairs): against the explicit scheme on the same scenes Δε -0.0015 / -0.0023, ΔN̄
-#   +0.019 / +0.035 (docs/measurements.md §3.6);
+#   listed pairs).
+#   The combination, measured against the paper's explicit scheme (docs/measurements.md §3.7)
+#   at 1 µm (bench/reference_1um.sh, N = 369), 2 and 5 µm (N = 207), 10 µm (N = 256) and
+#   20-100 µm (N = 369), three seeds each, and at 200 and 1000 µm in this study's own scene
+#   (studies/coarse_scheme.yaml, N = 1024, five seeds): within |Δε| <= 0.01 and |ΔN̄| <= 0.1
+#   at every size, the largest ΔN̄ +0.096 at 10 µm and -0.084 at 20 µm. Factor 0.6 is the
+#   largest of 0.4, 0.6 and 0.8 within those bounds at every size (0.8: +0.103 at 10 µm);
 # - every size: the at-rest window 1 sqrt(d/g) at the default's creep speed (displacement
 #   2e-4 d per window): the window only decides when a run stops, and a settled bed no longer
 #   moves, so the runs end sooner in the same state (studies/rest_window.yaml).
@@ -23,7 +21,7 @@
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, five seeds,
-  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.4 with the
+  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.6 with the
   dashpot-inclusive contact velocity and the solve's tolerance 1e-3 at every size, the far
   pairs' van der Waals held for 4 steps at 1 and 2 µm; an at-rest window of 1 sqrt(d/g) at the default's creep speed.
 scene: scenes/paper.yaml
@@ -36,7 +34,7 @@ overrides:
   integrator.scheme: implicit_dashpot
   integrator.dashpot_solver: conjugate_gradient
   integrator.contact_velocity: predicted_with_dashpot
-  time_step.safety_factor: 0.4
+  time_step.safety_factor: 0.6
   integrator.dashpot_tolerance: 1.0e-3
   end.window_sqrt_d_over_g: 1.0
   end.displacement_tolerance_diameters: 2.0e-4
