@@ -3,7 +3,7 @@
 #   ./run.sh quick   the quick study end to end (engine -> packstat -> figures -> report -> check)
 #   ./run.sh test    the unit and end-to-end tests (ctest), the workflow lint and dry run
 #   ./run.sh full    the full reproduction in the recommended settings (studies/table2_recommended.yaml;
-#                    about 16 minutes on 2 cores)
+#                    about 10 minutes on 2 cores)
 #   ./run.sh full-explicit   the same in the paper's explicit scheme (studies/table2.yaml; days)
 #   ./run.sh study studies/NAME.yaml   any study
 #   ./run.sh publish NAME              copy a finished study's report, tables and figures (no HDF5)

@@ -105,17 +105,17 @@ reference:
     - quantity: porosity
       known_disagreements:
         - d_um: 5
-          measured: 0.6495
+          measured: 0.6492
           tolerance: 0.014
           reason: >-
-            0.650 against the paper's 0.674 with five seeds (seed std 0.007); with three
+            0.649 against the paper's 0.674 with five seeds (seed std 0.007); with three
             seeds the spread was larger and it passed. No setting of the sensitivity screen
             moves 5 µm alone (docs/fidelity.md); nothing is tuned toward the paper.
         - d_um: 50
-          measured: 0.4717
-          tolerance: 0.006
+          measured: 0.4708
+          tolerance: 0.007
           reason: >-
-            our 50 µm beds are 0.015 looser than the paper's 0.457 (seed std 0.003), while
+            our 50 µm beds are 0.014 looser than the paper's 0.457 (seed std 0.004), while
             20 and 100 µm agree; the sensitivity screen finds no reading of the paper's text
             that closes it (docs/fidelity.md).
       tolerance:
@@ -126,25 +126,25 @@ reference:
           (expected one-seed scatter for N = 1024; the paper gives no uncertainty)
     - quantity: coordination_mean
       # Ours falls smoothly with d; the paper's is not monotone (its 20 µm value lies 0.44
-      # below its own Eq. 10). Higher than the paper's below 50 µm, lower from 50 µm up; at 1
-      # and 1000 µm within the tolerance (1000 µm: 0.12 below it, tolerance 0.22).
+      # below its own Eq. 10). Higher than the paper's below 50 µm, lower from 50 µm up.
       known_disagreements:
-        - d_um: 2
-          measured: 2.5701
-          tolerance: 0.041
+        - d_um: 1
+          measured: 2.2349
+          tolerance: 0.033
           reason: &coordination_gap >-
-            the mean coordination at c = 1.005 differs from the paper's Table II from 2 to
-            200 µm (at 1 µm it lies 0.0999 above the paper's, inside the tolerance of 0.1 by
-            a hair), ours falling smoothly with d where the paper's is not monotone; the
+            the mean coordination at c = 1.005 differs from the paper's Table II at every
+            size, ours falling smoothly with d where the paper's is not monotone; the
             sensitivity screen and its confirmation with three seeds (docs/fidelity.md)
             find no reading of the paper's text that closes it at every size, and the
             comparison rests on c = 1.005 matching the paper's unstated counting rule.
-        - {d_um: 5, measured: 3.5873, tolerance: 0.028, reason: *coordination_gap}
-        - {d_um: 10, measured: 4.3716, tolerance: 0.075, reason: *coordination_gap}
-        - {d_um: 20, measured: 4.7880, tolerance: 0.020, reason: *coordination_gap}
-        - {d_um: 50, measured: 4.9763, tolerance: 0.066, reason: *coordination_gap}
-        - {d_um: 100, measured: 5.1946, tolerance: 0.099, reason: *coordination_gap}
-        - {d_um: 200, measured: 5.4833, tolerance: 0.114, reason: *coordination_gap}
+        - {d_um: 2, measured: 2.5698, tolerance: 0.036, reason: *coordination_gap}
+        - {d_um: 5, measured: 3.5860, tolerance: 0.030, reason: *coordination_gap}
+        - {d_um: 10, measured: 4.3916, tolerance: 0.075, reason: *coordination_gap}
+        - {d_um: 20, measured: 4.7772, tolerance: 0.034, reason: *coordination_gap}
+        - {d_um: 50, measured: 4.9746, tolerance: 0.083, reason: *coordination_gap}
+        - {d_um: 100, measured: 5.2326, tolerance: 0.088, reason: *coordination_gap}
+        - {d_um: 200, measured: 5.4797, tolerance: 0.109, reason: *coordination_gap}
+        - {d_um: 1000, measured: 5.8290, tolerance: 0.042, reason: *coordination_gap}
       tolerance:
         abs: 0.1
         seed_spread_factor: 3

@@ -1,17 +1,18 @@
 # Table II and Figs. 2-12 in the recommended speed settings of the trade-off study
 # (docs/measurements.md §3), five seeds:
-# - every size: the implicit dashpot (conjugate-gradient solve, warm started) at time-step
-#   safety factor 0.4, the contacts' velocity predicted with the dashpot impulses
-#   (integrator.contact_velocity: predicted_with_dashpot). Measured against the paper's
-#   explicit scheme at 1 µm (bench/reference_1um.sh, N = 369), 2 and 5 µm (N = 207),
-#   10 µm (N = 256) and 20-100 µm (studies/step_convergence_coarse.yaml, N = 369), three
-#   seeds each, and at 200 and 1000 µm in this study's own scene (studies/coarse_scheme.yaml,
-#   N = 1024, five seeds): within |Δε| <= 0.01 and |ΔN̄| <= 0.1 at every size;
-# - 1 to 10 µm: the conjugate-gradient solve stopped at tolerance 1e-3 (the default 1e-6
-#   elsewhere): 2-4 times fewer passes of the solve, measured against the explicit scheme
-#   on the same reference scenes (Δε -0.0012, -0.0029, -0.0001, +0.0072 and ΔN̄ +0.024,
-#   +0.057, +0.092, +0.049 at 1, 2, 5, 10 µm; the largest, 5 µm, is +0.081 at 1e-6: the
-#   tolerance moves N̄ less than the three seeds' standard error there);
+# - every size: the implicit dashpot (conjugate-gradient solve, warm started, stopped at
+#   tolerance 1e-3 where the default is 1e-6) at time-step safety factor 0.6, the contacts'
+#   velocity predicted with the dashpot impulses (integrator.contact_velocity:
+#   predicted_with_dashpot);
+# - 1 and 2 µm: the far pairs' van der Waals sum held for 4 steps
+#   (van_der_waals.far_update_interval_steps; at 1 µm the far pairs are 10 of a sphere's 12
+#   listed pairs).
+#   The combination, measured against the paper's explicit scheme (docs/measurements.md §3.7)
+#   at 1 µm (bench/reference_1um.sh, N = 369), 2 and 5 µm (N = 207), 10 µm (N = 256) and
+#   20-100 µm (N = 369), three seeds each, and at 200 and 1000 µm in this study's own scene
+#   (studies/coarse_scheme.yaml, N = 1024, five seeds): within |Δε| <= 0.01 and |ΔN̄| <= 0.1
+#   at every size, the largest ΔN̄ +0.096 at 10 µm and -0.084 at 20 µm. Factor 0.6 is the
+#   largest of 0.4, 0.6 and 0.8 within those bounds at every size (0.8: +0.103 at 10 µm);
 # - every size: the at-rest window 1 sqrt(d/g) at the default's creep speed (displacement
 #   2e-4 d per window): the window only decides when a run stops, and a settled bed no longer
 #   moves, so the runs end sooner in the same state (studies/rest_window.yaml).
@@ -20,9 +21,9 @@
 name: table2_recommended
 description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, five seeds,
-  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.4 with the
-  dashpot-inclusive contact velocity at every size, the solve's tolerance 1e-3 from 1 to
-  10 µm; an at-rest window of 1 sqrt(d/g) at the default's creep speed.
+  N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.6 with the
+  dashpot-inclusive contact velocity and the solve's tolerance 1e-3 at every size, the far
+  pairs' van der Waals held for 4 steps at 1 and 2 µm; an at-rest window of 1 sqrt(d/g) at the default's creep speed.
 scene: scenes/paper.yaml
 
 grid:
@@ -33,7 +34,8 @@ overrides:
   integrator.scheme: implicit_dashpot
   integrator.dashpot_solver: conjugate_gradient
   integrator.contact_velocity: predicted_with_dashpot
-  time_step.safety_factor: 0.4
+  time_step.safety_factor: 0.6
+  integrator.dashpot_tolerance: 1.0e-3
   end.window_sqrt_d_over_g: 1.0
   end.displacement_tolerance_diameters: 2.0e-4
 
@@ -50,19 +52,17 @@ overrides_by_size:
       output.snapshot_times_s: [0.0, 0.015, 0.03, 0.045]
   - d_um: 1
     set:
-      integrator.dashpot_tolerance: 1.0e-3
+      van_der_waals.far_update_interval_steps: 4
       output.snapshot_times_s: [0.0, 0.001, 0.002, 0.003]
   - d_um: 2
     set:
-      integrator.dashpot_tolerance: 1.0e-3
+      van_der_waals.far_update_interval_steps: 4
       output.snapshot_times_s: [0.0, 0.0015, 0.003, 0.0045]
   - d_um: 5
     set:
-      integrator.dashpot_tolerance: 1.0e-3
       output.snapshot_times_s: [0.0, 0.0025, 0.005, 0.0075]
   - d_um: 10
     set:
-      integrator.dashpot_tolerance: 1.0e-3
       output.snapshot_times_s: [0.0, 0.0035, 0.007, 0.01]
   - d_um: 20
     set:
@@ -105,17 +105,17 @@ reference:
     - quantity: porosity
       known_disagreements:
         - d_um: 5
-          measured: 0.6495
+          measured: 0.6492
           tolerance: 0.014
           reason: >-
-            0.650 against the paper's 0.674 with five seeds (seed std 0.007); with three
+            0.649 against the paper's 0.674 with five seeds (seed std 0.007); with three
             seeds the spread was larger and it passed. No setting of the sensitivity screen
             moves 5 µm alone (docs/fidelity.md); nothing is tuned toward the paper.
         - d_um: 50
-          measured: 0.4717
-          tolerance: 0.006
+          measured: 0.4708
+          tolerance: 0.007
           reason: >-
-            our 50 µm beds are 0.015 looser than the paper's 0.457 (seed std 0.003), while
+            our 50 µm beds are 0.014 looser than the paper's 0.457 (seed std 0.004), while
             20 and 100 µm agree; the sensitivity screen finds no reading of the paper's text
             that closes it (docs/fidelity.md).
       tolerance:
@@ -126,25 +126,25 @@ reference:
           (expected one-seed scatter for N = 1024; the paper gives no uncertainty)
     - quantity: coordination_mean
       # Ours falls smoothly with d; the paper's is not monotone (its 20 µm value lies 0.44
-      # below its own Eq. 10). Higher than the paper's below 50 µm, lower from 50 µm up; at 1
-      # and 1000 µm within the tolerance (1000 µm: 0.12 below it, tolerance 0.22).
+      # below its own Eq. 10). Higher than the paper's below 50 µm, lower from 50 µm up.
       known_disagreements:
-        - d_um: 2
-          measured: 2.5701
-          tolerance: 0.041
+        - d_um: 1
+          measured: 2.2349
+          tolerance: 0.033
           reason: &coordination_gap >-
-            the mean coordination at c = 1.005 differs from the paper's Table II from 2 to
-            200 µm (at 1 µm it lies 0.0999 above the paper's, inside the tolerance of 0.1 by
-            a hair), ours falling smoothly with d where the paper's is not monotone; the
+            the mean coordination at c = 1.005 differs from the paper's Table II at every
+            size, ours falling smoothly with d where the paper's is not monotone; the
             sensitivity screen and its confirmation with three seeds (docs/fidelity.md)
             find no reading of the paper's text that closes it at every size, and the
             comparison rests on c = 1.005 matching the paper's unstated counting rule.
-        - {d_um: 5, measured: 3.5873, tolerance: 0.028, reason: *coordination_gap}
-        - {d_um: 10, measured: 4.3716, tolerance: 0.075, reason: *coordination_gap}
-        - {d_um: 20, measured: 4.7880, tolerance: 0.020, reason: *coordination_gap}
-        - {d_um: 50, measured: 4.9763, tolerance: 0.066, reason: *coordination_gap}
-        - {d_um: 100, measured: 5.1946, tolerance: 0.099, reason: *coordination_gap}
-        - {d_um: 200, measured: 5.4833, tolerance: 0.114, reason: *coordination_gap}
+        - {d_um: 2, measured: 2.5698, tolerance: 0.036, reason: *coordination_gap}
+        - {d_um: 5, measured: 3.5860, tolerance: 0.030, reason: *coordination_gap}
+        - {d_um: 10, measured: 4.3916, tolerance: 0.075, reason: *coordination_gap}
+        - {d_um: 20, measured: 4.7772, tolerance: 0.034, reason: *coordination_gap}
+        - {d_um: 50, measured: 4.9746, tolerance: 0.083, reason: *coordination_gap}
+        - {d_um: 100, measured: 5.2326, tolerance: 0.088, reason: *coordination_gap}
+        - {d_um: 200, measured: 5.4797, tolerance: 0.109, reason: *coordination_gap}
+        - {d_um: 1000, measured: 5.8290, tolerance: 0.042, reason: *coordination_gap}
       tolerance:
         abs: 0.1
         seed_spread_factor: 3

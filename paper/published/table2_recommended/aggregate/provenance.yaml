@@ -4,35 +4,36 @@ d_um~1/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1/seed~1/packing.h5
       --set particles.diameter_m=1.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 12
+    dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.727039902448434
+    dashpot_mean_sweeps: 1.7770831180462265
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.1439398201335925e-10
+    final_kinetic_energy_per_particle_mgd: 2.811795431526538e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.1741778297195254e-05
+    final_speed_ratio: 3.845569103806308e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 8.60016684198022e-06
+    last_window_displacement_d: 1.0893246566416917e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1217
+    list_builds: 1230
     list_builds_unit: '1'
-    particle_steps_per_s: 11713600.444993507
+    particle_steps_per_s: 13296993.648504227
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.0038312994170073443
+    simulated_time_s: 0.0038313258117289293
     simulated_time_s_unit: s
-    state_hash: 3d65a9cdfd2f5af2
-    steps: 870924
+    state_hash: b663e4cb0f96fc9e
+    steps: 580620
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -57,19 +58,19 @@ d_um~1/seed~1:
 
       vdw_well_s: 1.0997800660583886e-08
 
-      automatic_s: 4.3991202642335546e-09
+      automatic_s: 6.598680396350331e-09
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3991202642335546e-09
+      chosen_s: 6.598680396350331e-09
 
       '
-    time_step_s: 4.3991202642335546e-09
+    time_step_s: 6.598680396350331e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 76.138441615
+    wall_time_s: 44.715949924
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -84,7 +85,7 @@ d_um~1/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 6.598680396350331e-09\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
@@ -99,35 +100,36 @@ d_um~1/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1/seed~2/packing.h5
       --set particles.diameter_m=1.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 11
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.6940220960726768
+    dashpot_mean_sweeps: 1.797284799007957
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.689539511906235e-10
+    final_kinetic_energy_per_particle_mgd: 3.274803119229012e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 5.340134704348869e-05
+    final_speed_ratio: 9.728435833838761e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.9859873833119153e-05
+    last_window_displacement_d: 2.0721102486004726e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1273
+    list_builds: 1271
     list_builds_unit: '1'
-    particle_steps_per_s: 11787913.535759335
+    particle_steps_per_s: 13468777.045713935
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.0038312994170073443
+    simulated_time_s: 0.0038313258117289293
     simulated_time_s_unit: s
-    state_hash: 5f89478b83cd8102
-    steps: 870924
+    state_hash: 82dbf34fc49d60c2
+    steps: 580620
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -152,19 +154,19 @@ d_um~1/seed~2:
 
       vdw_well_s: 1.0997800660583886e-08
 
-      automatic_s: 4.3991202642335546e-09
+      automatic_s: 6.598680396350331e-09
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3991202642335546e-09
+      chosen_s: 6.598680396350331e-09
 
       '
-    time_step_s: 4.3991202642335546e-09
+    time_step_s: 6.598680396350331e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 75.658521539
+    wall_time_s: 44.145689707
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -179,7 +181,7 @@ d_um~1/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 6.598680396350331e-09\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
@@ -194,35 +196,36 @@ d_um~1/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1/seed~3/packing.h5
       --set particles.diameter_m=1.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 12
+    dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.6981120051807046
+    dashpot_mean_sweeps: 1.7484180703386036
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.761136188039711e-09
+    final_kinetic_energy_per_particle_mgd: 4.4380534067856884e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00017144818935695773
+    final_speed_ratio: 4.5517658722420975e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.326483185191469e-05
+    last_window_displacement_d: 3.880192839020088e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1293
+    list_builds: 1294
     list_builds_unit: '1'
-    particle_steps_per_s: 11570941.245001117
+    particle_steps_per_s: 13322926.694382861
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.0038312994170073443
+    simulated_time_s: 0.0038313258117289293
     simulated_time_s_unit: s
-    state_hash: 02f8d4cb6eea6d67
-    steps: 870924
+    state_hash: e7317f96076934f5
+    steps: 580620
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -247,19 +250,19 @@ d_um~1/seed~3:
 
       vdw_well_s: 1.0997800660583886e-08
 
-      automatic_s: 4.3991202642335546e-09
+      automatic_s: 6.598680396350331e-09
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3991202642335546e-09
+      chosen_s: 6.598680396350331e-09
 
       '
-    time_step_s: 4.3991202642335546e-09
+    time_step_s: 6.598680396350331e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 77.07761932
+    wall_time_s: 44.62932096
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -274,7 +277,7 @@ d_um~1/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 6.598680396350331e-09\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
@@ -289,35 +292,36 @@ d_um~1/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1/seed~4/packing.h5
       --set particles.diameter_m=1.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 12
+    dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.6957467012046976
+    dashpot_mean_sweeps: 1.7592349557369709
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.859756749257362e-09
+    final_kinetic_energy_per_particle_mgd: 1.0338630567395596e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.0002228973944735553
+    final_speed_ratio: 7.365185321608472e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 4.410135788477736e-05
+    last_window_displacement_d: 5.001413909842182e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1330
+    list_builds: 1336
     list_builds_unit: '1'
-    particle_steps_per_s: 11391348.61073713
+    particle_steps_per_s: 13634670.038615465
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.0038312994170073443
+    simulated_time_s: 0.0038313258117289293
     simulated_time_s_unit: s
-    state_hash: b4b9da95a35f91e0
-    steps: 870924
+    state_hash: f24f78a39d05559e
+    steps: 580620
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -342,19 +346,19 @@ d_um~1/seed~4:
 
       vdw_well_s: 1.0997800660583886e-08
 
-      automatic_s: 4.3991202642335546e-09
+      automatic_s: 6.598680396350331e-09
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3991202642335546e-09
+      chosen_s: 6.598680396350331e-09
 
       '
-    time_step_s: 4.3991202642335546e-09
+    time_step_s: 6.598680396350331e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 78.292385663
+    wall_time_s: 43.608693908
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -369,7 +373,7 @@ d_um~1/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 6.598680396350331e-09\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
@@ -384,35 +388,36 @@ d_um~1/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1/seed~5/packing.h5
       --set particles.diameter_m=1.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.001, 0.002, 0.003] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 12
+    dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.7174741998153684
+    dashpot_mean_sweeps: 1.780482932038166
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 3.635466012608322e-09
+    final_kinetic_energy_per_particle_mgd: 1.1918015156191831e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00015116276324405386
+    final_speed_ratio: 0.00010828916456057973
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.9296019007298043e-05
+    last_window_displacement_d: 1.0042302164336414e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1302
+    list_builds: 1309
     list_builds_unit: '1'
-    particle_steps_per_s: 11541990.592685977
+    particle_steps_per_s: 13702582.575603593
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.0038312994170073443
+    simulated_time_s: 0.0038313258117289293
     simulated_time_s_unit: s
-    state_hash: ddf42ac31e13a89e
-    steps: 870924
+    state_hash: '2993309387381367'
+    steps: 580620
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -437,19 +442,19 @@ d_um~1/seed~5:
 
       vdw_well_s: 1.0997800660583886e-08
 
-      automatic_s: 4.3991202642335546e-09
+      automatic_s: 6.598680396350331e-09
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3991202642335546e-09
+      chosen_s: 6.598680396350331e-09
 
       '
-    time_step_s: 4.3991202642335546e-09
+    time_step_s: 6.598680396350331e-09
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 77.270677831
+    wall_time_s: 43.392652777
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -464,7 +469,7 @@ d_um~1/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.728479827375077e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3991202642335546e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 6.598680396350331e-09\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00031927542840705044\n\
@@ -479,35 +484,35 @@ d_um~10/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~10/seed~1/packing.h5
       --set particles.diameter_m=1.000000e-05 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0035, 0.007, 0.01] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 9
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.1348948838714095
+    dashpot_mean_sweeps: 3.5872733296624326
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.508678404804059e-25
+    final_kinetic_energy_per_particle_mgd: 2.7356625252432016e-23
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.954184867099668e-12
+    final_speed_ratio: 1.1651731436867533e-11
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 8.161260359292148e-08
+    last_window_displacement_d: 3.610370909637846e-07
     last_window_displacement_d_unit: '1'
-    list_builds: 1553
+    list_builds: 1550
     list_builds_unit: '1'
-    particle_steps_per_s: 10887074.311986364
+    particle_steps_per_s: 10288618.321966104
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.014134782479370618
+    simulated_time_s: 0.014134474679569228
     simulated_time_s_unit: s
-    state_hash: 8e18abe12c99b694
-    steps: 321454
+    state_hash: c5eb2b1f890a55a0
+    steps: 214298
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -532,19 +537,19 @@ d_um~10/seed~1:
 
       vdw_well_s: 1.0992850049595446e-07
 
-      automatic_s: 4.3971400198381786e-08
+      automatic_s: 6.595710029757267e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3971400198381786e-08
+      chosen_s: 6.595710029757267e-08
 
       '
-    time_step_s: 4.3971400198381786e-08
+    time_step_s: 6.595710029757267e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 30.236358526
+    wall_time_s: 21.329469665
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -559,7 +564,7 @@ d_um~10/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595710029757267e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
@@ -574,35 +579,35 @@ d_um~10/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~10/seed~2/packing.h5
       --set particles.diameter_m=1.000000e-05 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0035, 0.007, 0.01] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 9
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.103139173878689
+    dashpot_mean_sweeps: 3.560716852233805
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 3.082666436547436e-26
+    final_kinetic_energy_per_particle_mgd: 1.6835044564485132e-26
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.268299453249408e-12
+    final_speed_ratio: 2.2471870540675025e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 6.144887003440543e-09
+    last_window_displacement_d: 1.1427917867575554e-08
     last_window_displacement_d_unit: '1'
     list_builds: 1538
     list_builds_unit: '1'
-    particle_steps_per_s: 10948408.233523939
+    particle_steps_per_s: 10259216.87214155
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.014134782479370618
+    simulated_time_s: 0.014134474679569228
     simulated_time_s_unit: s
-    state_hash: 2e8fbbc20d38eadb
-    steps: 321454
+    state_hash: 9dd6152563fad200
+    steps: 214298
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -627,19 +632,19 @@ d_um~10/seed~2:
 
       vdw_well_s: 1.0992850049595446e-07
 
-      automatic_s: 4.3971400198381786e-08
+      automatic_s: 6.595710029757267e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3971400198381786e-08
+      chosen_s: 6.595710029757267e-08
 
       '
-    time_step_s: 4.3971400198381786e-08
+    time_step_s: 6.595710029757267e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 30.066417453
+    wall_time_s: 21.390634736
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -654,7 +659,7 @@ d_um~10/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595710029757267e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
@@ -669,35 +674,35 @@ d_um~10/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~10/seed~3/packing.h5
       --set particles.diameter_m=1.000000e-05 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0035, 0.007, 0.01] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 9
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.2326306926237245
+    dashpot_mean_sweeps: 3.579016136408179
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.2566560211917383e-26
+    final_kinetic_energy_per_particle_mgd: 6.551328114176491e-24
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.7199157456911434e-12
+    final_speed_ratio: 6.751925793923525e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.8117581218579407e-11
+    last_window_displacement_d: 5.543083509206852e-08
     last_window_displacement_d_unit: '1'
-    list_builds: 1562
+    list_builds: 1549
     list_builds_unit: '1'
-    particle_steps_per_s: 10020123.427176194
+    particle_steps_per_s: 10090742.440257171
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.015144409799325662
+    simulated_time_s: 0.014134474679569228
     simulated_time_s_unit: s
-    state_hash: 3703f4f061bff6d7
-    steps: 344415
+    state_hash: c9bf6f6f73558f9c
+    steps: 214298
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -722,19 +727,19 @@ d_um~10/seed~3:
 
       vdw_well_s: 1.0992850049595446e-07
 
-      automatic_s: 4.3971400198381786e-08
+      automatic_s: 6.595710029757267e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3971400198381786e-08
+      chosen_s: 6.595710029757267e-08
 
       '
-    time_step_s: 4.3971400198381786e-08
+    time_step_s: 6.595710029757267e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 35.198176531
+    wall_time_s: 21.747706793
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -749,7 +754,7 @@ d_um~10/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595710029757267e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
@@ -764,35 +769,35 @@ d_um~10/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~10/seed~4/packing.h5
       --set particles.diameter_m=1.000000e-05 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0035, 0.007, 0.01] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 9
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.1076017097314077
+    dashpot_mean_sweeps: 3.5133141699875874
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.3876963698270942e-23
+    final_kinetic_energy_per_particle_mgd: 7.218450153147267e-27
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 8.638724131943047e-12
+    final_speed_ratio: 2.583602599629615e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.222164902354721e-07
+    last_window_displacement_d: 5.759824041329242e-14
     last_window_displacement_d_unit: '1'
-    list_builds: 1558
+    list_builds: 1550
     list_builds_unit: '1'
-    particle_steps_per_s: 10975810.85735771
+    particle_steps_per_s: 10138306.796678092
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.014134782479370618
+    simulated_time_s: 0.015144080013824173
     simulated_time_s_unit: s
-    state_hash: 3b00b30bdd2338be
-    steps: 321454
+    state_hash: 3e7d8ff83ccfd6a0
+    steps: 229605
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -817,19 +822,19 @@ d_um~10/seed~4:
 
       vdw_well_s: 1.0992850049595446e-07
 
-      automatic_s: 4.3971400198381786e-08
+      automatic_s: 6.595710029757267e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3971400198381786e-08
+      chosen_s: 6.595710029757267e-08
 
       '
-    time_step_s: 4.3971400198381786e-08
+    time_step_s: 6.595710029757267e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 29.991347474
+    wall_time_s: 23.191727918
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -844,7 +849,7 @@ d_um~10/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595710029757267e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
@@ -859,35 +864,35 @@ d_um~10/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~10/seed~5/packing.h5
       --set particles.diameter_m=1.000000e-05 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0035, 0.007, 0.01] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0035, 0.007, 0.01] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 9
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.0268861693015694
+    dashpot_mean_sweeps: 3.626499080719372
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.113633394753967e-27
+    final_kinetic_energy_per_particle_mgd: 1.581940290737452e-23
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.1932929551979197e-12
+    final_speed_ratio: 1.0226513305288e-11
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 6.877907531704919e-14
+    last_window_displacement_d: 3.041290656934192e-07
     last_window_displacement_d_unit: '1'
-    list_builds: 1556
+    list_builds: 1553
     list_builds_unit: '1'
-    particle_steps_per_s: 10577933.653844057
+    particle_steps_per_s: 10443625.611585487
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.015144409799325662
+    simulated_time_s: 0.014134474679569228
     simulated_time_s_unit: s
-    state_hash: 3c223ba398015c9b
-    steps: 344415
+    state_hash: fc3c00d151f3fe0d
+    steps: 214298
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -912,19 +917,19 @@ d_um~10/seed~5:
 
       vdw_well_s: 1.0992850049595446e-07
 
-      automatic_s: 4.3971400198381786e-08
+      automatic_s: 6.595710029757267e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3971400198381786e-08
+      chosen_s: 6.595710029757267e-08
 
       '
-    time_step_s: 4.3971400198381786e-08
+    time_step_s: 6.595710029757267e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 33.342119023
+    wall_time_s: 21.012862841
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -939,7 +944,7 @@ d_um~10/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.1635504027350175e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3971400198381786e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595710029757267e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0010096375546923045\n\
@@ -954,34 +959,35 @@ d_um~100/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~100/seed~1/packing.h5
       --set particles.diameter_m=1.000000e-04 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 7
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.512900965850913
+    dashpot_mean_sweeps: 2.690198306135096
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.3114043651143978e-09
+    final_kinetic_energy_per_particle_mgd: 2.1393915991569314e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 7.296529383223059e-05
+    final_speed_ratio: 9.384658503630706e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 4.682707842995128e-06
+    last_window_displacement_d: 2.0758310124929896e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1694
+    list_builds: 1668
     list_builds_unit: '1'
-    particle_steps_per_s: 6450386.717256861
+    particle_steps_per_s: 8064255.889232027
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.07343025285745808
+    simulated_time_s: 0.06385679073123618
     simulated_time_s_unit: s
-    state_hash: 0ef6cb076b48acf4
-    steps: 167003
+    state_hash: b0ff6f26476f2771
+    steps: 96820
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1006,19 +1012,19 @@ d_um~100/seed~1:
 
       vdw_well_s: 1.099235535551129e-06
 
-      automatic_s: 4.3969421422045163e-07
+      automatic_s: 6.595413213306774e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969421422045163e-07
+      chosen_s: 6.595413213306774e-07
 
       '
-    time_step_s: 4.3969421422045163e-07
+    time_step_s: 6.595413213306774e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 26.512655301
+    wall_time_s: 12.295157312
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1033,9 +1039,9 @@ d_um~100/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.448072329071987e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969421422045163e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595413213306774e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
@@ -1048,34 +1054,35 @@ d_um~100/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~100/seed~2/packing.h5
       --set particles.diameter_m=1.000000e-04 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 7
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.560181553624785
+    dashpot_mean_sweeps: 2.7254404343848675
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.069920517347412e-10
+    final_kinetic_energy_per_particle_mgd: 1.1667265344116607e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.134499777048423e-05
+    final_speed_ratio: 2.1750311541520842e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.328163874172918e-06
+    last_window_displacement_d: 1.4838887484159624e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1650
+    list_builds: 1652
     list_builds_unit: '1'
-    particle_steps_per_s: 6471292.038878639
+    particle_steps_per_s: 8080418.817022754
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.07343025285745808
+    simulated_time_s: 0.06704963026779799
     simulated_time_s_unit: s
-    state_hash: 36657ffcb32994d6
-    steps: 167003
+    state_hash: 194cb16dffdae35a
+    steps: 101661
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1100,19 +1107,19 @@ d_um~100/seed~2:
 
       vdw_well_s: 1.099235535551129e-06
 
-      automatic_s: 4.3969421422045163e-07
+      automatic_s: 6.595413213306774e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969421422045163e-07
+      chosen_s: 6.595413213306774e-07
 
       '
-    time_step_s: 4.3969421422045163e-07
+    time_step_s: 6.595413213306774e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 26.426990957
+    wall_time_s: 12.883997404
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1127,9 +1134,9 @@ d_um~100/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.448072329071987e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969421422045163e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595413213306774e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
@@ -1142,34 +1149,35 @@ d_um~100/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~100/seed~3/packing.h5
       --set particles.diameter_m=1.000000e-04 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 7
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.474505765546945
+    dashpot_mean_sweeps: 2.7304430902706054
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 8.215877999181564e-10
+    final_kinetic_energy_per_particle_mgd: 1.1738841252997186e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 5.960398557268551e-05
+    final_speed_ratio: 2.2112672860707135e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.781000153084953e-06
+    last_window_displacement_d: 1.0764923741298936e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1677
+    list_builds: 1649
     list_builds_unit: '1'
-    particle_steps_per_s: 6637514.353390562
+    particle_steps_per_s: 7923084.350208693
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.07023763316800338
+    simulated_time_s: 0.06385679073123618
     simulated_time_s_unit: s
-    state_hash: 599caaf87a58b86b
-    steps: 159742
+    state_hash: bc43ca239a33d0a8
+    steps: 96820
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1194,19 +1202,19 @@ d_um~100/seed~3:
 
       vdw_well_s: 1.099235535551129e-06
 
-      automatic_s: 4.3969421422045163e-07
+      automatic_s: 6.595413213306774e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969421422045163e-07
+      chosen_s: 6.595413213306774e-07
 
       '
-    time_step_s: 4.3969421422045163e-07
+    time_step_s: 6.595413213306774e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 24.645038489
+    wall_time_s: 12.514274449
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1221,9 +1229,9 @@ d_um~100/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.448072329071987e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969421422045163e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595413213306774e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
@@ -1236,34 +1244,35 @@ d_um~100/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~100/seed~4/packing.h5
       --set particles.diameter_m=1.000000e-04 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 7
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.442232474865721
+    dashpot_mean_sweeps: 2.7082099658013727
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 3.3657491955482344e-11
+    final_kinetic_energy_per_particle_mgd: 2.908049252051207e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.1735054760464127e-05
+    final_speed_ratio: 0.00011086243930790938
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.6964391354480173e-06
+    last_window_displacement_d: 8.215531789430164e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1686
+    list_builds: 1640
     list_builds_unit: '1'
-    particle_steps_per_s: 6956178.492252309
+    particle_steps_per_s: 8495217.409779351
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.06385239378909399
+    simulated_time_s: 0.05747111165811257
     simulated_time_s_unit: s
-    state_hash: 7a8fc4b58a6d454e
-    steps: 145220
+    state_hash: 0a47b5a36e7e5e3c
+    steps: 87138
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1288,19 +1297,19 @@ d_um~100/seed~4:
 
       vdw_well_s: 1.099235535551129e-06
 
-      automatic_s: 4.3969421422045163e-07
+      automatic_s: 6.595413213306774e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969421422045163e-07
+      chosen_s: 6.595413213306774e-07
 
       '
-    time_step_s: 4.3969421422045163e-07
+    time_step_s: 6.595413213306774e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 21.378341592
+    wall_time_s: 10.504414018
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1315,9 +1324,9 @@ d_um~100/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.448072329071987e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969421422045163e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595413213306774e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
@@ -1330,34 +1339,35 @@ d_um~100/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~100/seed~5/packing.h5
       --set particles.diameter_m=1.000000e-04 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.011, 0.022, 0.033] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 7
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.508978167771723
+    dashpot_mean_sweeps: 2.696642711923374
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.987258318286339e-09
+    final_kinetic_energy_per_particle_mgd: 9.472119377655137e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 8.969197711668093e-05
+    final_speed_ratio: 6.31997159038961e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 4.2277397793526535e-06
+    last_window_displacement_d: 3.0427176289423213e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1683
+    list_builds: 1662
     list_builds_unit: '1'
-    particle_steps_per_s: 6873487.129166842
+    particle_steps_per_s: 8522898.141252754
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.06704501347854869
+    simulated_time_s: 0.060663951194674375
     simulated_time_s_unit: s
-    state_hash: 2ec82a3fbcdeb825
-    steps: 152481
+    state_hash: 88ff4215e38f105f
+    steps: 91979
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1382,19 +1392,19 @@ d_um~100/seed~5:
 
       vdw_well_s: 1.099235535551129e-06
 
-      automatic_s: 4.3969421422045163e-07
+      automatic_s: 6.595413213306774e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969421422045163e-07
+      chosen_s: 6.595413213306774e-07
 
       '
-    time_step_s: 4.3969421422045163e-07
+    time_step_s: 6.595413213306774e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 22.717239321
+    wall_time_s: 11.051907245
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1409,9 +1419,9 @@ d_um~100/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.448072329071987e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969421422045163e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595413213306774e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0031927542840705044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.011, 0.022, 0.033]\n\
@@ -1424,34 +1434,35 @@ d_um~1000/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~1/packing.h5
       --set particles.diameter_m=1.000000e-03 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 5
+    dashpot_max_sweeps: 3
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.224287580886013
+    dashpot_mean_sweeps: 2.1327097135392368
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 6.0075231177349485e-09
+    final_kinetic_energy_per_particle_mgd: 6.40953625787453e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00017649575239351239
+    final_speed_ratio: 0.0001733654101315799
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.1615171926341871e-05
+    last_window_displacement_d: 1.5971057242482184e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1849
+    list_builds: 1733
     list_builds_unit: '1'
-    particle_steps_per_s: 6392793.434404926
+    particle_steps_per_s: 6548793.240268721
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.2826693443858608
+    simulated_time_s: 0.28273090129883677
     simulated_time_s_unit: s
-    state_hash: 35ad0ef1bf21dbb7
-    steps: 64288
+    state_hash: 8046a8e91f8ee02b
+    steps: 42868
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1476,19 +1487,19 @@ d_um~1000/seed~1:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 4.3969223554296415e-06
+      automatic_s: 6.595383533144461e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969223554296415e-06
+      chosen_s: 6.595383533144461e-06
 
       '
-    time_step_s: 4.3969223554296415e-06
+    time_step_s: 6.595383533144461e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 10.298631732
+    wall_time_s: 6.703988715
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1503,9 +1514,9 @@ d_um~1000/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595383533144461e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
@@ -1518,34 +1529,35 @@ d_um~1000/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~2/packing.h5
       --set particles.diameter_m=1.000000e-03 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 5
+    dashpot_max_sweeps: 3
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.261580699352912
+    dashpot_mean_sweeps: 2.1367978445460483
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.0610262266736788e-08
+    final_kinetic_energy_per_particle_mgd: 1.2489725454864385e-08
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00031163211061820226
+    final_speed_ratio: 0.00025306498005327215
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.193619120440194e-05
+    last_window_displacement_d: 1.5034379472792297e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1933
+    list_builds: 1756
     list_builds_unit: '1'
-    particle_steps_per_s: 6191327.821363239
+    particle_steps_per_s: 6324673.652537002
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.2826693443858608
+    simulated_time_s: 0.32312103005581344
     simulated_time_s_unit: s
-    state_hash: 4d5bd24b070e198b
-    steps: 64288
+    state_hash: cd314179cfe3b74b
+    steps: 48992
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1570,19 +1582,19 @@ d_um~1000/seed~2:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 4.3969223554296415e-06
+      automatic_s: 6.595383533144461e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969223554296415e-06
+      chosen_s: 6.595383533144461e-06
 
       '
-    time_step_s: 4.3969223554296415e-06
+    time_step_s: 6.595383533144461e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 10.633709923
+    wall_time_s: 7.933068104
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1597,9 +1609,9 @@ d_um~1000/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595383533144461e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
@@ -1612,34 +1624,35 @@ d_um~1000/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~3/packing.h5
       --set particles.diameter_m=1.000000e-03 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 5
+    dashpot_max_sweeps: 3
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.210458240946046
+    dashpot_mean_sweeps: 2.135252402724643
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.2973524031148528e-08
+    final_kinetic_energy_per_particle_mgd: 5.719031785440216e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00024164591068901028
+    final_speed_ratio: 0.0001663358114086677
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 6.907384597820788e-05
+    last_window_displacement_d: 8.888211553620759e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1971
+    list_builds: 1738
     list_builds_unit: '1'
-    particle_steps_per_s: 5895891.475149805
+    particle_steps_per_s: 6752047.16121662
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.33314601302619307
+    simulated_time_s: 0.28273090129883677
     simulated_time_s_unit: s
-    state_hash: 0f5504e681d13ed9
-    steps: 75768
+    state_hash: ff4776f0a5cf5f8b
+    steps: 42868
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1664,19 +1677,19 @@ d_um~1000/seed~3:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 4.3969223554296415e-06
+      automatic_s: 6.595383533144461e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969223554296415e-06
+      chosen_s: 6.595383533144461e-06
 
       '
-    time_step_s: 4.3969223554296415e-06
+    time_step_s: 6.595383533144461e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 13.160349557
+    wall_time_s: 6.502194634
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1691,9 +1704,9 @@ d_um~1000/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595383533144461e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
@@ -1706,34 +1719,35 @@ d_um~1000/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~4/packing.h5
       --set particles.diameter_m=1.000000e-03 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 5
+    dashpot_max_sweeps: 4
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.2055000544425085
+    dashpot_mean_sweeps: 2.1044982639485714
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.5427944976592963e-09
+    final_kinetic_energy_per_particle_mgd: 1.2818169371405186e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00011696874551835451
+    final_speed_ratio: 0.00011039332182762371
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.8446781206415054e-05
+    last_window_displacement_d: 0.0001264608925618183
     last_window_displacement_d_unit: '1'
-    list_builds: 1811
+    list_builds: 1769
     list_builds_unit: '1'
-    particle_steps_per_s: 6211409.873649739
+    particle_steps_per_s: 6185565.394637013
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.32305067929812664
+    simulated_time_s: 0.38370622319127845
     simulated_time_s_unit: s
-    state_hash: 2919f33d15e69c0a
-    steps: 73472
+    state_hash: f4e9c148efee3dc7
+    steps: 58178
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1758,19 +1772,19 @@ d_um~1000/seed~4:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 4.3969223554296415e-06
+      automatic_s: 6.595383533144461e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969223554296415e-06
+      chosen_s: 6.595383533144461e-06
 
       '
-    time_step_s: 4.3969223554296415e-06
+    time_step_s: 6.595383533144461e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 12.113388602
+    wall_time_s: 9.632148803
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1785,9 +1799,9 @@ d_um~1000/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595383533144461e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
@@ -1800,34 +1814,35 @@ d_um~1000/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~1000/seed~5/packing.h5
       --set particles.diameter_m=1.000000e-03 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.05, 0.1, 0.2] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 5
+    dashpot_max_sweeps: 3
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 3.2081228222996514
+    dashpot_mean_sweeps: 2.1177384557528254
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.2007617023504027e-09
+    final_kinetic_energy_per_particle_mgd: 7.139085090733577e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 7.54190549449121e-05
+    final_speed_ratio: 7.830968585140387e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.9075305140732738e-05
+    last_window_displacement_d: 7.289515321206951e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1790
+    list_builds: 1814
     list_builds_unit: '1'
-    particle_steps_per_s: 6223914.491179819
+    particle_steps_per_s: 6252467.056713197
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.3028600118419937
+    simulated_time_s: 0.33321856224505764
     simulated_time_s_unit: s
-    state_hash: 284c32a62ecd016c
-    steps: 68880
+    state_hash: 2c120a8adcdb22df
+    steps: 50523
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1852,19 +1867,19 @@ d_um~1000/seed~5:
 
       vdw_well_s: 1.0992305888574103e-05
 
-      automatic_s: 4.3969223554296415e-06
+      automatic_s: 6.595383533144461e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 4.3969223554296415e-06
+      chosen_s: 6.595383533144461e-06
 
       '
-    time_step_s: 4.3969223554296415e-06
+    time_step_s: 6.595383533144461e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 11.333530852
+    wall_time_s: 8.275387797
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1879,9 +1894,9 @@ d_um~1000/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.4522273929721141e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 4.3969223554296415e-06\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 6.595383533144461e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.010096375546923044\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.05, 0.1, 0.2]\n\
@@ -1894,35 +1909,36 @@ d_um~2/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~2/seed~1/packing.h5
       --set particles.diameter_m=2.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 12
+    dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.9060763131828529
+    dashpot_mean_sweeps: 2.06478738373426
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.2466330066438496e-14
+    final_kinetic_energy_per_particle_mgd: 4.719767635173518e-14
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.1435806361160165e-07
+    final_speed_ratio: 4.249416624213576e-07
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 5.472659159920628e-06
+    last_window_displacement_d: 3.3772546082042467e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1384
+    list_builds: 1383
     list_builds_unit: '1'
-    particle_steps_per_s: 13438077.933312813
+    particle_steps_per_s: 14642548.566312468
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.005869852309935967
+    simulated_time_s: 0.005869852309935966
     simulated_time_s_unit: s
-    state_hash: 3d6ef2278245ae16
-    steps: 667329
+    state_hash: 7716ab20c2b1692e
+    steps: 444886
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -1947,19 +1963,19 @@ d_um~2/seed~1:
 
       vdw_well_s: 2.199009899890446e-08
 
-      automatic_s: 8.796039599561785e-09
+      automatic_s: 1.3194059399342676e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.796039599561785e-09
+      chosen_s: 1.3194059399342676e-08
 
       '
-    time_step_s: 8.796039599561785e-09
+    time_step_s: 1.3194059399342676e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 50.853114755
+    wall_time_s: 31.114005252
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -1974,7 +1990,7 @@ d_um~2/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 1.3194059399342676e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
@@ -1989,35 +2005,36 @@ d_um~2/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~2/seed~2/packing.h5
       --set particles.diameter_m=2.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 12
+    dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.9150201774536997
+    dashpot_mean_sweeps: 2.025796496181044
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.373645713749681e-14
+    final_kinetic_energy_per_particle_mgd: 7.15781804206652e-13
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.2525799204688074e-07
+    final_speed_ratio: 1.6504294796359528e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.2739113886640885e-06
+    last_window_displacement_d: 3.2509431672949374e-06
     last_window_displacement_d_unit: '1'
     list_builds: 1417
     list_builds_unit: '1'
-    particle_steps_per_s: 13272375.48858296
+    particle_steps_per_s: 14079522.409050647
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.005869852309935967
+    simulated_time_s: 0.005869852309935966
     simulated_time_s_unit: s
-    state_hash: 0bc148d36319dd36
-    steps: 667329
+    state_hash: 21b0a5ac36f19d15
+    steps: 444886
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2042,19 +2059,19 @@ d_um~2/seed~2:
 
       vdw_well_s: 2.199009899890446e-08
 
-      automatic_s: 8.796039599561785e-09
+      automatic_s: 1.3194059399342676e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.796039599561785e-09
+      chosen_s: 1.3194059399342676e-08
 
       '
-    time_step_s: 8.796039599561785e-09
+    time_step_s: 1.3194059399342676e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 51.487958281
+    wall_time_s: 32.358203626
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2069,7 +2086,7 @@ d_um~2/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 1.3194059399342676e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
@@ -2084,35 +2101,36 @@ d_um~2/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~2/seed~3/packing.h5
       --set particles.diameter_m=2.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 12
+    dashpot_max_sweeps: 14
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.883185804902829
+    dashpot_mean_sweeps: 2.032113844895097
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.606344815794794e-13
+    final_kinetic_energy_per_particle_mgd: 3.091522209532366e-14
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.0633957756735533e-06
+    final_speed_ratio: 3.671165043693485e-07
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 6.012915393164795e-06
+    last_window_displacement_d: 3.7734806317464437e-06
     last_window_displacement_d_unit: '1'
     list_builds: 1382
     list_builds_unit: '1'
-    particle_steps_per_s: 13383146.268681934
+    particle_steps_per_s: 14257640.011012243
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.005869852309935967
+    simulated_time_s: 0.005869852309935966
     simulated_time_s_unit: s
-    state_hash: d34a71681fca8998
-    steps: 667329
+    state_hash: 0fac90240a2411cf
+    steps: 444886
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2137,19 +2155,19 @@ d_um~2/seed~3:
 
       vdw_well_s: 2.199009899890446e-08
 
-      automatic_s: 8.796039599561785e-09
+      automatic_s: 1.3194059399342676e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.796039599561785e-09
+      chosen_s: 1.3194059399342676e-08
 
       '
-    time_step_s: 8.796039599561785e-09
+    time_step_s: 1.3194059399342676e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 51.061860513
+    wall_time_s: 31.95400905
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2164,7 +2182,7 @@ d_um~2/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 1.3194059399342676e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
@@ -2179,35 +2197,36 @@ d_um~2/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~2/seed~4/packing.h5
       --set particles.diameter_m=2.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 12
+    dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.8812946837317126
+    dashpot_mean_sweeps: 2.0107982719168507
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 8.43965593986893e-12
+    final_kinetic_energy_per_particle_mgd: 6.656004439984038e-12
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 5.896294813267151e-06
+    final_speed_ratio: 5.238388994836923e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.4809501488735773e-05
+    last_window_displacement_d: 1.5240444177120497e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1390
+    list_builds: 1391
     list_builds_unit: '1'
-    particle_steps_per_s: 13390513.207824485
+    particle_steps_per_s: 14727948.702763401
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.005869852309935967
+    simulated_time_s: 0.005869852309935966
     simulated_time_s_unit: s
-    state_hash: 6e6f95dbe6bc940b
-    steps: 667329
+    state_hash: 1aaac835cd9b0d45
+    steps: 444886
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2232,19 +2251,19 @@ d_um~2/seed~4:
 
       vdw_well_s: 2.199009899890446e-08
 
-      automatic_s: 8.796039599561785e-09
+      automatic_s: 1.3194059399342676e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.796039599561785e-09
+      chosen_s: 1.3194059399342676e-08
 
       '
-    time_step_s: 8.796039599561785e-09
+    time_step_s: 1.3194059399342676e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 51.033761874
+    wall_time_s: 30.933723859
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2259,7 +2278,7 @@ d_um~2/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 1.3194059399342676e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
@@ -2274,35 +2293,36 @@ d_um~2/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~2/seed~5/packing.h5
       --set particles.diameter_m=2.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set van_der_waals.far_update_interval_steps=4 --set output.snapshot_times_s=[0.0,
       0.0015, 0.003, 0.0045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
     dashpot_max_sweeps: 13
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 1.9056664703616957
+    dashpot_mean_sweeps: 2.026856318247821
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.462994600903249e-12
+    final_kinetic_energy_per_particle_mgd: 3.328878757459084e-14
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.2637654444918797e-05
+    final_speed_ratio: 1.703428798234607e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.7231330467426368e-06
+    last_window_displacement_d: 4.3375099229521385e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1380
+    list_builds: 1378
     list_builds_unit: '1'
-    particle_steps_per_s: 13471226.196023827
+    particle_steps_per_s: 14805622.64026022
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.005869852309935967
+    simulated_time_s: 0.005869852309935966
     simulated_time_s_unit: s
-    state_hash: 3a86716cff016e19
-    steps: 667329
+    state_hash: 6933ed951f53b91f
+    steps: 444886
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2327,19 +2347,19 @@ d_um~2/seed~5:
 
       vdw_well_s: 2.199009899890446e-08
 
-      automatic_s: 8.796039599561785e-09
+      automatic_s: 1.3194059399342676e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.796039599561785e-09
+      chosen_s: 1.3194059399342676e-08
 
       '
-    time_step_s: 8.796039599561785e-09
+    time_step_s: 1.3194059399342676e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 50.727970896
+    wall_time_s: 30.771277301
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2354,7 +2374,7 @@ d_um~2/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.8544026031059405e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.796039599561785e-09\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 4\ntime_step:\n  value_s: 1.3194059399342676e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.00045152364098573086\n\
@@ -2369,34 +2389,35 @@ d_um~20/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~20/seed~1/packing.h5
       --set particles.diameter_m=2.000000e-05 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 11
+    dashpot_max_sweeps: 7
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 7.099905559661657
+    dashpot_mean_sweeps: 3.6550135501355014
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 5.208713020675515e-22
+    final_kinetic_energy_per_particle_mgd: 3.214354246640834e-20
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.620085620768593e-11
+    final_speed_ratio: 3.4925723662982077e-10
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.935262728460712e-09
+    last_window_displacement_d: 1.5912493667195348e-08
     last_window_displacement_d_unit: '1'
-    list_builds: 1572
+    list_builds: 1579
     list_builds_unit: '1'
-    particle_steps_per_s: 6832440.817557119
+    particle_steps_per_s: 9070991.803839725
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
-    state_hash: bccc195e82cf915a
-    steps: 243540
+    state_hash: 18cde7df9eb845e8
+    steps: 162360
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2421,19 +2442,19 @@ d_um~20/seed~1:
 
       vdw_well_s: 2.1985150421860634e-07
 
-      automatic_s: 8.794060168744254e-08
+      automatic_s: 1.319109025311638e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.794060168744254e-08
+      chosen_s: 1.319109025311638e-07
 
       '
-    time_step_s: 8.794060168744254e-08
+    time_step_s: 1.319109025311638e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 36.501223508
+    wall_time_s: 18.329287219
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2448,9 +2469,9 @@ d_um~20/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 6.791289154110714e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.794060168744254e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.319109025311638e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
@@ -2463,34 +2484,35 @@ d_um~20/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~20/seed~2/packing.h5
       --set particles.diameter_m=2.000000e-05 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 11
+    dashpot_max_sweeps: 7
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 7.112361419068736
+    dashpot_mean_sweeps: 3.611258930771126
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.1268829454524002e-22
+    final_kinetic_energy_per_particle_mgd: 1.005052277704046e-21
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.156746837738011e-11
+    final_speed_ratio: 6.213926297486388e-11
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.226244135043488e-10
+    last_window_displacement_d: 1.6587574627949908e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1555
+    list_builds: 1557
     list_builds_unit: '1'
-    particle_steps_per_s: 6840298.507901177
+    particle_steps_per_s: 9102204.453850044
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
-    state_hash: ad13657c75b6c607
-    steps: 243540
+    state_hash: 7edff1374380257b
+    steps: 162360
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2515,19 +2537,19 @@ d_um~20/seed~2:
 
       vdw_well_s: 2.1985150421860634e-07
 
-      automatic_s: 8.794060168744254e-08
+      automatic_s: 1.319109025311638e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.794060168744254e-08
+      chosen_s: 1.319109025311638e-07
 
       '
-    time_step_s: 8.794060168744254e-08
+    time_step_s: 1.319109025311638e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 36.459081657
+    wall_time_s: 18.266410434
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2542,9 +2564,9 @@ d_um~20/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 6.791289154110714e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.794060168744254e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.319109025311638e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
@@ -2557,34 +2579,35 @@ d_um~20/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~20/seed~3/packing.h5
       --set particles.diameter_m=2.000000e-05 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 11
+    dashpot_max_sweeps: 7
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 7.083550956721688
+    dashpot_mean_sweeps: 3.599809066272481
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.2381375576831658e-21
+    final_kinetic_energy_per_particle_mgd: 2.22375200122701e-21
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 9.372347508756081e-11
+    final_speed_ratio: 9.371057253675036e-11
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.4375150586481526e-09
+    last_window_displacement_d: 4.830040251756334e-10
     last_window_displacement_d_unit: '1'
-    list_builds: 1569
+    list_builds: 1574
     list_builds_unit: '1'
-    particle_steps_per_s: 6708231.678766899
+    particle_steps_per_s: 9230328.837583985
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
-    state_hash: 73e625a67a16af0c
-    steps: 243540
+    state_hash: 00bd90819ba5ace6
+    steps: 162360
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2609,19 +2632,19 @@ d_um~20/seed~3:
 
       vdw_well_s: 2.1985150421860634e-07
 
-      automatic_s: 8.794060168744254e-08
+      automatic_s: 1.319109025311638e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.794060168744254e-08
+      chosen_s: 1.319109025311638e-07
 
       '
-    time_step_s: 8.794060168744254e-08
+    time_step_s: 1.319109025311638e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 37.176857508
+    wall_time_s: 18.012895596
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2636,9 +2659,9 @@ d_um~20/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 6.791289154110714e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.794060168744254e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.319109025311638e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
@@ -2651,34 +2674,35 @@ d_um~20/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~20/seed~4/packing.h5
       --set particles.diameter_m=2.000000e-05 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 11
+    dashpot_max_sweeps: 7
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 7.258919222714955
+    dashpot_mean_sweeps: 3.5823663463907365
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.1494405645951115e-17
+    final_kinetic_energy_per_particle_mgd: 1.5942914951684192e-20
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 6.733524324105346e-09
+    final_speed_ratio: 2.545560427865864e-10
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.6964519938365175e-07
+    last_window_displacement_d: 5.764838096479395e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1586
+    list_builds: 1577
     list_builds_unit: '1'
-    particle_steps_per_s: 6442417.122107693
+    particle_steps_per_s: 9402503.206413968
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.022844857743957076
+    simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
-    state_hash: d8c3f01a82dd7b8d
-    steps: 259776
+    state_hash: 320e52b4c9a4add3
+    steps: 162360
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2703,19 +2727,19 @@ d_um~20/seed~4:
 
       vdw_well_s: 2.1985150421860634e-07
 
-      automatic_s: 8.794060168744254e-08
+      automatic_s: 1.319109025311638e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.794060168744254e-08
+      chosen_s: 1.319109025311638e-07
 
       '
-    time_step_s: 8.794060168744254e-08
+    time_step_s: 1.319109025311638e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 41.29139017
+    wall_time_s: 17.683025515
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2730,9 +2754,9 @@ d_um~20/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 6.791289154110714e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.794060168744254e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.319109025311638e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
@@ -2745,34 +2769,35 @@ d_um~20/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~20/seed~5/packing.h5
       --set particles.diameter_m=2.000000e-05 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.005, 0.01, 0.015] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 11
+    dashpot_max_sweeps: 7
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 7.035975609756098
+    dashpot_mean_sweeps: 3.6580007390983003
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.4537617699303958e-21
+    final_kinetic_energy_per_particle_mgd: 2.468340513980949e-19
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 7.694212264540402e-11
+    final_speed_ratio: 9.725953026873771e-10
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.345815088462771e-09
+    last_window_displacement_d: 5.31204648907368e-08
     last_window_displacement_d_unit: '1'
-    list_builds: 1566
+    list_builds: 1576
     list_builds_unit: '1'
-    particle_steps_per_s: 6845281.095896747
+    particle_steps_per_s: 8980051.348055271
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.021417054134959757
     simulated_time_s_unit: s
-    state_hash: f171280c7cbcf52a
-    steps: 243540
+    state_hash: 60771b7a885a1e81
+    steps: 162360
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2797,19 +2822,19 @@ d_um~20/seed~5:
 
       vdw_well_s: 2.1985150421860634e-07
 
-      automatic_s: 8.794060168744254e-08
+      automatic_s: 1.319109025311638e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.794060168744254e-08
+      chosen_s: 1.319109025311638e-07
 
       '
-    time_step_s: 8.794060168744254e-08
+    time_step_s: 1.319109025311638e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 36.432553764
+    wall_time_s: 18.514918976
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2824,9 +2849,9 @@ d_um~20/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 6.791289154110714e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.794060168744254e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.319109025311638e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0014278431229270646\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.005, 0.01, 0.015]\n\
@@ -2839,34 +2864,35 @@ d_um~200/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~1/packing.h5
       --set particles.diameter_m=2.000000e-04 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 6
+    dashpot_max_sweeps: 4
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.012740618680248
+    dashpot_mean_sweeps: 2.4433245690914402
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 3.779415506356379e-10
+    final_kinetic_energy_per_particle_mgd: 1.8529178439627285e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.086102753508759e-05
+    final_speed_ratio: 2.899876037948555e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 8.206687302761093e-06
+    last_window_displacement_d: 1.0809101698774638e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1748
+    list_builds: 1757
     list_builds_unit: '1'
-    particle_steps_per_s: 6505553.954737898
+    particle_steps_per_s: 7436047.41655043
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.11740685554935187
+    simulated_time_s: 0.11288021493111887
     simulated_time_s_unit: s
-    state_hash: 90e80424a692a1e0
-    steps: 133510
+    state_hash: 877f885023c16f0b
+    steps: 85575
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2891,19 +2917,19 @@ d_um~200/seed~1:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 8.793862298655672e-07
+      automatic_s: 1.3190793447983508e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.793862298655672e-07
+      chosen_s: 1.3190793447983508e-06
 
       '
-    time_step_s: 8.793862298655672e-07
+    time_step_s: 1.3190793447983508e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 21.015918608
+    wall_time_s: 11.785288548
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -2918,9 +2944,9 @@ d_um~200/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.3190793447983508e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
@@ -2933,34 +2959,35 @@ d_um~200/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~2/packing.h5
       --set particles.diameter_m=2.000000e-04 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 6
+    dashpot_max_sweeps: 4
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.0345741891993105
+    dashpot_mean_sweeps: 2.457066034775646
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 5.354679536526765e-10
+    final_kinetic_energy_per_particle_mgd: 7.133962825832297e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.780872964881453e-05
+    final_speed_ratio: 5.538888532989738e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.831564386851586e-06
+    last_window_displacement_d: 6.561608647430886e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1721
+    list_builds: 1734
     list_builds_unit: '1'
-    particle_steps_per_s: 6434480.011295779
+    particle_steps_per_s: 7268137.015638143
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.11740685554935187
+    simulated_time_s: 0.12191063212560838
     simulated_time_s_unit: s
-    state_hash: 508f61d3070de1bb
-    steps: 133510
+    state_hash: ac1c452850e432b0
+    steps: 92421
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -2985,19 +3012,19 @@ d_um~200/seed~2:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 8.793862298655672e-07
+      automatic_s: 1.3190793447983508e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.793862298655672e-07
+      chosen_s: 1.3190793447983508e-06
 
       '
-    time_step_s: 8.793862298655672e-07
+    time_step_s: 1.3190793447983508e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 21.248041801
+    wall_time_s: 13.022036403
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3012,9 +3039,9 @@ d_um~200/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.3190793447983508e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
@@ -3027,34 +3054,35 @@ d_um~200/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~3/packing.h5
       --set particles.diameter_m=2.000000e-04 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 6
+    dashpot_max_sweeps: 4
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.018389685390995
+    dashpot_mean_sweeps: 2.4278017483538954
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.6943852528463468e-09
+    final_kinetic_energy_per_particle_mgd: 4.395114297783391e-09
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 8.489919439116609e-05
+    final_speed_ratio: 0.0001348268515156798
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 9.778413953760264e-06
+    last_window_displacement_d: 9.503749407330703e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1796
+    list_builds: 1741
     list_builds_unit: '1'
-    particle_steps_per_s: 6205628.37025709
+    particle_steps_per_s: 7095885.113427517
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.13095380042043095
+    simulated_time_s: 0.11739542352836363
     simulated_time_s_unit: s
-    state_hash: 2ed0a937c4bca254
-    steps: 148915
+    state_hash: 5f9541f26b0804ca
+    steps: 88998
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3079,19 +3107,19 @@ d_um~200/seed~3:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 8.793862298655672e-07
+      automatic_s: 1.3190793447983508e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.793862298655672e-07
+      chosen_s: 1.3190793447983508e-06
 
       '
-    time_step_s: 8.793862298655672e-07
+    time_step_s: 1.3190793447983508e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 24.573634031
+    wall_time_s: 12.844155679
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3106,9 +3134,9 @@ d_um~200/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.3190793447983508e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
@@ -3121,34 +3149,35 @@ d_um~200/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~4/packing.h5
       --set particles.diameter_m=2.000000e-04 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 6
+    dashpot_max_sweeps: 4
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.022683694105311
+    dashpot_mean_sweeps: 2.4346144274569634
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.2673922396149996e-09
+    final_kinetic_energy_per_particle_mgd: 8.197303264031026e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 0.00010119762258145654
+    final_speed_ratio: 5.9276841853490733e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 6.024411987327923e-05
+    last_window_displacement_d: 1.0006846982123087e-05
     last_window_displacement_d_unit: '1'
-    list_builds: 1755
+    list_builds: 1746
     list_builds_unit: '1'
-    particle_steps_per_s: 6466858.71147262
+    particle_steps_per_s: 7293515.592509358
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.11740685554935187
+    simulated_time_s: 0.12191063212560838
     simulated_time_s_unit: s
-    state_hash: a9e5cf36085e4d61
-    steps: 133510
+    state_hash: dbf0b2dbbe35d244
+    steps: 92421
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3173,19 +3202,19 @@ d_um~200/seed~4:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 8.793862298655672e-07
+      automatic_s: 1.3190793447983508e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.793862298655672e-07
+      chosen_s: 1.3190793447983508e-06
 
       '
-    time_step_s: 8.793862298655672e-07
+    time_step_s: 1.3190793447983508e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 21.141663582
+    wall_time_s: 12.976728836
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3200,9 +3229,9 @@ d_um~200/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.3190793447983508e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
@@ -3215,34 +3244,35 @@ d_um~200/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~200/seed~5/packing.h5
       --set particles.diameter_m=2.000000e-04 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.015, 0.03, 0.045] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 6
+    dashpot_max_sweeps: 4
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 4.016194881068299
+    dashpot_mean_sweeps: 2.458527157913661
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.592701209825746e-10
+    final_kinetic_energy_per_particle_mgd: 8.265987795704575e-10
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 3.35443076153386e-05
+    final_speed_ratio: 5.832031816131599e-05
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 9.087025154167196e-06
+    last_window_displacement_d: 9.240707923556042e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1747
+    list_builds: 1777
     list_builds_unit: '1'
-    particle_steps_per_s: 6284021.524235817
+    particle_steps_per_s: 7345259.267648762
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.12643815213007126
+    simulated_time_s: 0.11739542352836363
     simulated_time_s_unit: s
-    state_hash: a755d5c5bfcf267b
-    steps: 143780
+    state_hash: 7b2f4ab619a5ffe7
+    steps: 88998
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3267,19 +3297,19 @@ d_um~200/seed~5:
 
       vdw_well_s: 2.198465574663918e-06
 
-      automatic_s: 8.793862298655672e-07
+      automatic_s: 1.3190793447983508e-06
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 8.793862298655672e-07
+      chosen_s: 1.3190793447983508e-06
 
       '
-    time_step_s: 8.793862298655672e-07
+    time_step_s: 1.3190793447983508e-06
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 23.430316471
+    wall_time_s: 12.408113304
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3294,9 +3324,9 @@ d_um~200/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 7.256081716311028e-08\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 8.793862298655672e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 1.3190793447983508e-06\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.004515236409857309\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.015, 0.03, 0.045]\n\
@@ -3309,35 +3339,35 @@ d_um~5/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~5/seed~1/packing.h5
       --set particles.diameter_m=5.000000e-06 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 10
+    dashpot_max_sweeps: 11
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 2.6112125478463635
+    dashpot_mean_sweeps: 2.874157751981469
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 5.589990901845494e-24
+    final_kinetic_energy_per_particle_mgd: 6.486252658881274e-26
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.929770849929182e-12
+    final_speed_ratio: 1.76237031439609e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 4.7054245960565e-09
+    last_window_displacement_d: 1.4465378111531293e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1508
+    list_builds: 1509
     list_builds_unit: '1'
-    particle_steps_per_s: 12180565.69949564
+    particle_steps_per_s: 12172506.754167767
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.009994759351352526
+    simulated_time_s: 0.009994913258949557
     simulated_time_s_unit: s
-    state_hash: cd73530936458691
-    steps: 454580
+    state_hash: f63c3c38f1378fed
+    steps: 303058
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3362,19 +3392,19 @@ d_um~5/seed~1:
 
       vdw_well_s: 5.49669989405194e-08
 
-      automatic_s: 2.1986799576207764e-08
+      automatic_s: 3.298019936431164e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1986799576207764e-08
+      chosen_s: 3.298019936431164e-08
 
       '
-    time_step_s: 2.1986799576207764e-08
+    time_step_s: 3.298019936431164e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 38.216876684
+    wall_time_s: 25.495505221
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3389,7 +3419,7 @@ d_um~5/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.298019936431164e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
@@ -3404,35 +3434,35 @@ d_um~5/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~5/seed~2/packing.h5
       --set particles.diameter_m=5.000000e-06 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 10
+    dashpot_max_sweeps: 12
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 2.6693486295041575
+    dashpot_mean_sweeps: 2.942420262787981
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 9.090352656150123e-21
+    final_kinetic_energy_per_particle_mgd: 1.2338053629048972e-21
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.7042207431746457e-09
+    final_speed_ratio: 6.504715820319342e-10
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.8884365458502737e-09
+    last_window_displacement_d: 2.580327679710255e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1499
+    list_builds: 1492
     list_builds_unit: '1'
-    particle_steps_per_s: 12182345.125812927
+    particle_steps_per_s: 11968240.500592906
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.009994759351352526
+    simulated_time_s: 0.009994913258949557
     simulated_time_s_unit: s
-    state_hash: 2e5fd25f4f32afd8
-    steps: 454580
+    state_hash: fcd21795cde0cd5a
+    steps: 303058
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3457,19 +3487,19 @@ d_um~5/seed~2:
 
       vdw_well_s: 5.49669989405194e-08
 
-      automatic_s: 2.1986799576207764e-08
+      automatic_s: 3.298019936431164e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1986799576207764e-08
+      chosen_s: 3.298019936431164e-08
 
       '
-    time_step_s: 2.1986799576207764e-08
+    time_step_s: 3.298019936431164e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 38.211257557
+    wall_time_s: 25.930615809
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3484,7 +3514,7 @@ d_um~5/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.298019936431164e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
@@ -3499,35 +3529,35 @@ d_um~5/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~5/seed~3/packing.h5
       --set particles.diameter_m=5.000000e-06 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 10
+    dashpot_max_sweeps: 11
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 2.6262187073782393
+    dashpot_mean_sweeps: 2.8978198892621214
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.0287830962656387e-25
+    final_kinetic_energy_per_particle_mgd: 9.406123870150486e-26
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 3.5919527817642826e-12
+    final_speed_ratio: 2.1168928107680897e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 3.387090745604091e-09
+    last_window_displacement_d: 2.1787945098621695e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1522
+    list_builds: 1518
     list_builds_unit: '1'
-    particle_steps_per_s: 12215309.427089943
+    particle_steps_per_s: 11567030.70355366
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.009994759351352526
+    simulated_time_s: 0.009994913258949557
     simulated_time_s_unit: s
-    state_hash: a5427fb8b22fb6b8
-    steps: 454580
+    state_hash: 1ac681f9c007921d
+    steps: 303058
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3552,19 +3582,19 @@ d_um~5/seed~3:
 
       vdw_well_s: 5.49669989405194e-08
 
-      automatic_s: 2.1986799576207764e-08
+      automatic_s: 3.298019936431164e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1986799576207764e-08
+      chosen_s: 3.298019936431164e-08
 
       '
-    time_step_s: 2.1986799576207764e-08
+    time_step_s: 3.298019936431164e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 38.108132592
+    wall_time_s: 26.830068604
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3579,7 +3609,7 @@ d_um~5/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.298019936431164e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
@@ -3594,35 +3624,35 @@ d_um~5/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~5/seed~4/packing.h5
       --set particles.diameter_m=5.000000e-06 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 10
+    dashpot_max_sweeps: 11
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 2.6907508029389766
+    dashpot_mean_sweeps: 2.9230889796672583
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 9.897624479081483e-25
+    final_kinetic_energy_per_particle_mgd: 2.0177136730458488e-23
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 3.6075568421618783e-12
+    final_speed_ratio: 9.446462879063825e-12
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 5.203975240735159e-09
+    last_window_displacement_d: 5.33490095518895e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1518
+    list_builds: 1514
     list_builds_unit: '1'
-    particle_steps_per_s: 12171232.269094057
+    particle_steps_per_s: 12009572.38322667
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.009994759351352526
+    simulated_time_s: 0.009994913258949557
     simulated_time_s_unit: s
-    state_hash: 83d3d87df88d9c8d
-    steps: 454580
+    state_hash: 197ac9b7cf943d66
+    steps: 303058
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3647,19 +3677,19 @@ d_um~5/seed~4:
 
       vdw_well_s: 5.49669989405194e-08
 
-      automatic_s: 2.1986799576207764e-08
+      automatic_s: 3.298019936431164e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1986799576207764e-08
+      chosen_s: 3.298019936431164e-08
 
       '
-    time_step_s: 2.1986799576207764e-08
+    time_step_s: 3.298019936431164e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 38.246161343
+    wall_time_s: 25.841356518
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3674,7 +3704,7 @@ d_um~5/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.298019936431164e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
@@ -3689,35 +3719,35 @@ d_um~5/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~5/seed~5/packing.h5
       --set particles.diameter_m=5.000000e-06 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
-      --set integrator.dashpot_tolerance=0.001 --set output.snapshot_times_s=[0.0,
-      0.0025, 0.005, 0.0075] --threads 1 --resume
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set output.snapshot_times_s=[0.0, 0.0025, 0.005, 0.0075] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 10
+    dashpot_max_sweeps: 11
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 2.641678032469532
+    dashpot_mean_sweeps: 2.910756356868982
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.863799608000884e-18
+    final_kinetic_energy_per_particle_mgd: 5.837924187163133e-21
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 5.8258160172458326e-08
+    final_speed_ratio: 2.0054311951210333e-09
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.7500946925037755e-08
+    last_window_displacement_d: 6.9184361444751486e-09
     last_window_displacement_d_unit: '1'
-    list_builds: 1517
+    list_builds: 1510
     list_builds_unit: '1'
-    particle_steps_per_s: 12451347.716969144
+    particle_steps_per_s: 11756635.381614273
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.009994759351352526
+    simulated_time_s: 0.009994913258949557
     simulated_time_s_unit: s
-    state_hash: cae375c2f5d2254d
-    steps: 454580
+    state_hash: e0d736cd5e50a91f
+    steps: 303058
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3742,19 +3772,19 @@ d_um~5/seed~5:
 
       vdw_well_s: 5.49669989405194e-08
 
-      automatic_s: 2.1986799576207764e-08
+      automatic_s: 3.298019936431164e-08
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1986799576207764e-08
+      chosen_s: 3.298019936431164e-08
 
       '
-    time_step_s: 2.1986799576207764e-08
+    time_step_s: 3.298019936431164e-08
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 37.38573601
+    wall_time_s: 26.397378382
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3769,7 +3799,7 @@ d_um~5/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 1.6337207544822584e-06\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1986799576207764e-08\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.298019936431164e-08\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
     \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0007139215614635323\n\
@@ -3784,34 +3814,35 @@ d_um~50/seed~1:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~50/seed~1/packing.h5
       --set particles.diameter_m=5.000000e-05 --set run.seed=1 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 5.459341093018845
+    dashpot_mean_sweeps: 3.131455036002131
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 8.04495781969423e-12
+    final_kinetic_energy_per_particle_mgd: 2.5163006583846278e-11
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 5.6209982835009114e-06
+    final_speed_ratio: 9.938333339340651e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 1.4828010710257328e-06
+    last_window_displacement_d: 1.1610714025523362e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1625
+    list_builds: 1616
     list_builds_unit: '1'
-    particle_steps_per_s: 6570558.24573725
+    particle_steps_per_s: 8500922.44893466
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.04289480339252774
+    simulated_time_s: 0.038379560930156396
     simulated_time_s_unit: s
-    state_hash: 658b000c8afa1081
-    steps: 195111
+    state_hash: c963fd3d14bb4198
+    steps: 116382
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3836,19 +3867,19 @@ d_um~50/seed~1:
 
       vdw_well_s: 5.496205159182176e-07
 
-      automatic_s: 2.1984820636728704e-07
+      automatic_s: 3.2977230955093054e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1984820636728704e-07
+      chosen_s: 3.2977230955093054e-07
 
       '
-    time_step_s: 2.1984820636728704e-07
+    time_step_s: 3.2977230955093054e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 30.408274403
+    wall_time_s: 14.019965267
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3863,9 +3894,9 @@ d_um~50/seed~1:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 2.871451599046924e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1984820636728704e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.2977230955093054e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
@@ -3878,34 +3909,35 @@ d_um~50/seed~2:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~50/seed~2/packing.h5
       --set particles.diameter_m=5.000000e-05 --set run.seed=2 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 5.365374549615347
+    dashpot_mean_sweeps: 3.085528958515922
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 1.4572202287936676e-12
+    final_kinetic_energy_per_particle_mgd: 1.4108962157098546e-12
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 2.3628837932894234e-06
+    final_speed_ratio: 2.3582721142000275e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 5.308886476349491e-07
+    last_window_displacement_d: 7.040369393254724e-07
     last_window_displacement_d_unit: '1'
-    list_builds: 1599
+    list_builds: 1592
     list_builds_unit: '1'
-    particle_steps_per_s: 7406143.185552012
+    particle_steps_per_s: 8806657.855607035
     particle_steps_per_s_unit: 1/s
     simulated_time_s: 0.03612193969897073
     simulated_time_s_unit: s
-    state_hash: 0ee45902b9afc627
-    steps: 164304
+    state_hash: 421e265e3c654a0e
+    steps: 109536
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -3930,19 +3962,19 @@ d_um~50/seed~2:
 
       vdw_well_s: 5.496205159182176e-07
 
-      automatic_s: 2.1984820636728704e-07
+      automatic_s: 3.2977230955093054e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1984820636728704e-07
+      chosen_s: 3.2977230955093054e-07
 
       '
-    time_step_s: 2.1984820636728704e-07
+    time_step_s: 3.2977230955093054e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 22.718116283
+    wall_time_s: 12.737260635
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -3957,9 +3989,9 @@ d_um~50/seed~2:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 2.871451599046924e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1984820636728704e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.2977230955093054e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
@@ -3972,34 +4004,35 @@ d_um~50/seed~3:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~50/seed~3/packing.h5
       --set particles.diameter_m=5.000000e-05 --set run.seed=3 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 5.292044015970396
+    dashpot_mean_sweeps: 3.0862461549036793
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 8.563006051306691e-13
+    final_kinetic_energy_per_particle_mgd: 1.1161903279032088e-11
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 1.8005844511348525e-06
+    final_speed_ratio: 6.636032737502261e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 5.924767630828607e-07
+    last_window_displacement_d: 1.7439038238649491e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1600
+    list_builds: 1615
     list_builds_unit: '1'
-    particle_steps_per_s: 7339912.720164111
+    particle_steps_per_s: 8540322.501837267
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.03612193969897073
+    simulated_time_s: 0.038379560930156396
     simulated_time_s_unit: s
-    state_hash: 1727d0adc54f6118
-    steps: 164304
+    state_hash: 1f79e676a7c16a48
+    steps: 116382
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -4024,19 +4057,19 @@ d_um~50/seed~3:
 
       vdw_well_s: 5.496205159182176e-07
 
-      automatic_s: 2.1984820636728704e-07
+      automatic_s: 3.2977230955093054e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1984820636728704e-07
+      chosen_s: 3.2977230955093054e-07
 
       '
-    time_step_s: 2.1984820636728704e-07
+    time_step_s: 3.2977230955093054e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 22.923115416
+    wall_time_s: 13.955277227
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -4051,9 +4084,9 @@ d_um~50/seed~3:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 2.871451599046924e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1984820636728704e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.2977230955093054e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
@@ -4066,34 +4099,35 @@ d_um~50/seed~4:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~50/seed~4/packing.h5
       --set particles.diameter_m=5.000000e-05 --set run.seed=4 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 6
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 5.261122854049595
+    dashpot_mean_sweeps: 3.1818064649172553
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 4.8205736286122054e-14
+    final_kinetic_energy_per_particle_mgd: 1.4441540992841416e-11
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 4.3030348460826677e-07
+    final_speed_ratio: 7.2994730596701e-06
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 9.790318537398482e-08
+    last_window_displacement_d: 7.323720108422159e-06
     last_window_displacement_d_unit: '1'
-    list_builds: 1617
+    list_builds: 1608
     list_builds_unit: '1'
-    particle_steps_per_s: 7150146.258535915
+    particle_steps_per_s: 8366730.406731247
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.0383795609301564
+    simulated_time_s: 0.038379560930156396
     simulated_time_s_unit: s
-    state_hash: f6887406a1791131
-    steps: 174573
+    state_hash: 1582195a4fbb0c1b
+    steps: 116382
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -4118,19 +4152,19 @@ d_um~50/seed~4:
 
       vdw_well_s: 5.496205159182176e-07
 
-      automatic_s: 2.1984820636728704e-07
+      automatic_s: 3.2977230955093054e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1984820636728704e-07
+      chosen_s: 3.2977230955093054e-07
 
       '
-    time_step_s: 2.1984820636728704e-07
+    time_step_s: 3.2977230955093054e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 25.002135033
+    wall_time_s: 14.244849763
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -4145,9 +4179,9 @@ d_um~50/seed~4:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 2.871451599046924e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1984820636728704e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.2977230955093054e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
@@ -4160,34 +4194,35 @@ d_um~50/seed~5:
     command_line: build/engine/packsim run scenes/paper.yaml -o results/table2_recommended/runs/d_um~50/seed~5/packing.h5
       --set particles.diameter_m=5.000000e-05 --set run.seed=5 --set integrator.scheme=implicit_dashpot
       --set integrator.dashpot_solver=conjugate_gradient --set integrator.contact_velocity=predicted_with_dashpot
-      --set time_step.safety_factor=0.4 --set end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
+      --set time_step.safety_factor=0.6 --set integrator.dashpot_tolerance=0.001 --set
+      end.window_sqrt_d_over_g=1.0 --set end.displacement_tolerance_diameters=0.0002
       --set output.snapshot_times_s=[0.0, 0.008, 0.015, 0.023] --threads 1 --resume
     compiler: GNU 12.2.0
     cxx_flags: ' -O3 -DNDEBUG'
-    dashpot_max_sweeps: 8
+    dashpot_max_sweeps: 5
     dashpot_max_sweeps_unit: '1'
-    dashpot_mean_sweeps: 5.298954985879832
+    dashpot_mean_sweeps: 3.113253481351641
     dashpot_mean_sweeps_unit: '1'
     dashpot_sweep_cap_hits: 0
     dashpot_sweep_cap_hits_unit: '1'
-    final_kinetic_energy_per_particle_mgd: 2.294873928246162e-11
+    final_kinetic_energy_per_particle_mgd: 4.578759373988459e-15
     final_kinetic_energy_per_particle_mgd_unit: '1'
-    final_speed_ratio: 9.442502201261173e-06
+    final_speed_ratio: 1.3546662652278812e-07
     final_speed_ratio_unit: '1'
     git_revision: f9cc3d56c82e
     integrator: velocity Verlet; contact velocity predicted_with_dashpot (v* = 2 v(t+dt/2)
       - v(t), the dashpot impulses included); rolling friction as a non-reversing
       brake; normal dashpot as implicit (backward-Euler) impulses after the kick
-    last_window_displacement_d: 2.390002795898916e-06
+    last_window_displacement_d: 2.5228298196670107e-08
     last_window_displacement_d_unit: '1'
-    list_builds: 1614
+    list_builds: 1616
     list_builds_unit: '1'
-    particle_steps_per_s: 7429195.570838435
+    particle_steps_per_s: 8122299.56109023
     particle_steps_per_s_unit: 1/s
-    simulated_time_s: 0.03612193969897073
+    simulated_time_s: 0.040637182161342066
     simulated_time_s_unit: s
-    state_hash: 7a3c36aed59a806c
-    steps: 164304
+    state_hash: 507026f9cb7ff4bb
+    steps: 123228
     steps_unit: '1'
     stop_reason: settled
     threads: 1
@@ -4212,19 +4247,19 @@ d_um~50/seed~5:
 
       vdw_well_s: 5.496205159182176e-07
 
-      automatic_s: 2.1984820636728704e-07
+      automatic_s: 3.2977230955093054e-07
 
       binding: vdw_well
 
       design_contact: pair
 
-      chosen_s: 2.1984820636728704e-07
+      chosen_s: 3.2977230955093054e-07
 
       '
-    time_step_s: 2.1984820636728704e-07
+    time_step_s: 3.2977230955093054e-07
     time_step_s_unit: s
     version: 0.1.0
-    wall_time_s: 22.647624716
+    wall_time_s: 15.536591389
     wall_time_s_unit: s
   scene_resolved: "material:\n  density_kg_m3: 2500.0\n  youngs_modulus_pa: 1e+07\n\
     \  poisson_ratio: 0.29\n  sliding_friction: 0.3\n  rolling_friction: 0.002\n \
@@ -4239,9 +4274,9 @@ d_um~50/seed~5:
     \  tangential_law: partial_slip\n  normal_law: hertz\n  linear_normal:\n    stiffness_n_m:\
     \ 1000.0\n    damping_n_s_m: 0.0\n  friction_load: eq5\nvan_der_waals:\n  cutoff_gap_m:\
     \ 2.871451599046924e-07\n  cutoff_force_tolerance: 0.001\n  far_update_interval_steps:\
-    \ 1\ntime_step:\n  value_s: 2.1984820636728704e-07\n  safety_factor: 0.4\n  max_overlap_fraction:\
+    \ 1\ntime_step:\n  value_s: 3.2977230955093054e-07\n  safety_factor: 0.6\n  max_overlap_fraction:\
     \ 0.3\nintegrator:\n  scheme: implicit_dashpot\n  contact_velocity: predicted_with_dashpot\n\
-    \  dashpot_tolerance: 1e-06\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
+    \  dashpot_tolerance: 0.001\n  dashpot_solver: conjugate_gradient\n  dashpot_warm_start:\
     \ true\nneighbour:\n  skin_diameters: 0.1\nend:\n  window_s: 0.0022576182049286546\n\
     \  window_sqrt_d_over_g: 1.0\n  displacement_tolerance_diameters: 0.0002\n  speed_tolerance:\
     \ 0.001\n  max_time_s: 5.0\noutput:\n  snapshot_times_s: [0.0, 0.008, 0.015, 0.023]\n\
