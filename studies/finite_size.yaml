@@ -35,9 +35,9 @@
 # Speed settings: the implicit dashpot (conjugate-gradient solve) at safety factor 0.4 with the
 # dashpot-inclusive contact velocity up to 100 µm, the paper's explicit scheme at its factor
 # 0.05 at 1000 µm, the at-rest window of 1 sqrt(d/g) at the default's creep speed
-# (table2_recommended's except its solve tolerance 1e-3 at 2 µm and its implicit scheme at
-# 1000 µm, which this published study predates); analysis as table2_recommended's: slab sample with 2 d margins, contacts at
-# c = 1.005. Without its ParaView snapshots (no figure here reads them; they do not change a
+# (table2_recommended's settings when this study was published; they have changed since,
+# docs/measurements.md §3.7); analysis as table2_recommended's: slab sample with 2 d margins,
+# contacts at c = 1.005. Without its ParaView snapshots (no figure here reads them; they do not change a
 # run's bits).
 name: finite_size
 description: >

@@ -8,8 +8,8 @@
 # - the density rho x 0.25, x 0.5, x 1, x 2, x 4 at 10 and 100 µm (the ratio goes as 1/rho).
 # Speed settings: the implicit dashpot at safety factor 0.4 from 1 to 100 µm, the paper's
 # explicit scheme at 200 and 1000 µm, the at-rest window of 1 sqrt(d/g) (table2_recommended's
-# except its solve tolerance 1e-3 at 1-10 µm and its implicit scheme at 200 and 1000 µm, which
-# this published study predates); N = 1024 as in the paper, so the size route is Table II's scene.
+# settings when this study was published; they have changed since, docs/measurements.md
+# §3.7); N = 1024 as in the paper, so the size route is Table II's scene.
 # Cost: 25 points, two seeds, 50 runs. From table2_recommended's wall times per run (one
 # core: 10.7 minutes a seed for the nine sizes) and the routes' 16 extra runs at 10 and
 # 100 µm (about 14 minutes a seed: a larger H_a costs what a finer size does, a smaller rho

@@ -4,7 +4,8 @@
 # (ours above the paper), 100 and 1000 µm (below). In the speed settings table2_recommended
 # had when this study was published (implicit dashpot, factor 0.4, the dashpot-inclusive
 # contact velocity at 2-100 µm; explicit at 1000 µm; the at-rest window 1 sqrt(d/g); the
-# default solve tolerance), so that its baseline is that study's seeds 1-3 at these sizes.
+# default solve tolerance; changed since, docs/measurements.md §3.7), so that its baseline is
+# that study's seeds 1-3 at these sizes.
 # friction_load_net (|F_n| of Eqs. 6-7 the net force with cohesion), the screen's largest
 # effect, runs at 100 and 1000 µm only: under it the friction of a contact held by van der
 # Waals vanishes, and a 2 µm bed does not come to rest (seed 1 ran 2.6 times the column's

@@ -14,8 +14,8 @@
 #   smallest diameter d sigma_g^-2 (engine/README.md "Size distributions"): at sigma_g = 2 the
 #   step is 4 times shorter than the monosized one.
 # Speed settings: the implicit dashpot at safety factor 0.4 at 5 and 20 µm, the paper's explicit
-# scheme at 1000 µm, the at-rest window of 1 sqrt(d/g) (table2_recommended's except its solve
-# tolerance 1e-3 at 5 µm and its implicit scheme at 1000 µm, which this published study predates).
+# scheme at 1000 µm, the at-rest window of 1 sqrt(d/g) (table2_recommended's settings when this
+# study was published; they have changed since, docs/measurements.md §3.7).
 # Two seeds: (2 sizes x 4 widths + 3 widths at 1000 µm) x 2 seeds = 22 runs. Their cost grows
 # fast with the width (the step follows the smallest sphere; the bed takes longer to rest): at
 # 5 µm a sigma_g = 2 run takes 7.9x the steps of the monosized one (3.57 M against 0.45 M).

@@ -23,7 +23,8 @@ description: >
   Table II reproduction in the recommended speed settings: nine sizes 1-1000 µm, five seeds,
   N = 1024; implicit dashpot (conjugate-gradient solve) at safety factor 0.6 with the
   dashpot-inclusive contact velocity and the solve's tolerance 1e-3 at every size, the far
-  pairs' van der Waals held for 4 steps at 1 and 2 µm; an at-rest window of 1 sqrt(d/g) at the default's creep speed.
+  pairs' van der Waals held for 4 steps at 1 and 2 µm; an at-rest window of 1 sqrt(d/g) at the
+  default's creep speed.
 scene: scenes/paper.yaml
 
 grid:

@@ -228,7 +228,7 @@ def test_full_reproduction_passes_on_its_recorded_disagreements(root, schema):
 
 
 @pytest.mark.parametrize("quantity, d_um, shift", [("coordination_mean", 20, 0.05),
-                                                    ("coordination_mean", 200, -0.12),
+                                                    ("coordination_mean", 1000, -0.08),
                                                     ("porosity", 50, 0.008)])
 def test_full_reproduction_fails_when_a_recorded_value_moves(root, schema, quantity, d_um, shift):
     def move(by_size):
